@@ -1,0 +1,14 @@
+# The DEM engine: Eigen only, no deal.II, so that it compiles in seconds.
+add_library(wedge_dem
+  cell_grid.cpp
+  contact_parameters.cpp
+  dem_system.cpp
+  material.cpp
+  neighbour_list.cpp
+  particle_store.cpp
+  plane_wall.cpp
+  restitution.cpp
+  time_step.cpp
+)
+target_include_directories(wedge_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(wedge_dem PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)

@@ -1,0 +1,101 @@
+#pragma once
+// The DEM engine: particles, walls, a contact law and the velocity Verlet time loop.
+//
+// Call protocol: add materials (MaterialTable), particles and walls; then step() / run().
+// The first step initialises: it derives the pair constants, chooses and checks the time
+// step, checks the input packing for overlaps and builds the neighbour lists.  Particles are
+// re-ordered in memory at every neighbour rebuild (cell order, for locality): address them
+// by their stable id, not by index, across steps.
+#include "cell_grid.h"
+#include "contact_parameters.h"
+#include "dem_settings.h"
+#include "energy_book.h"
+#include "error.h"
+#include "material.h"
+#include "neighbour_list.h"
+#include "particle_store.h"
+#include "phase_timer.h"
+#include "plane_wall.h"
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace dem {
+
+class DemSystem {
+public:
+  DemSystem(MaterialTable materials, DemSettings settings);
+
+  /// Adds a sphere of the given material; returns its stable id.  Allowed before the first step.
+  std::int64_t add_particle(const Vec3 &x, double radius, int material, const Vec3 &v = Vec3::Zero(),
+                            const Vec3 &w = Vec3::Zero());
+  /// Adds a wall; returns its index.
+  std::size_t add_wall(const PlaneWall &wall);
+
+  void step();
+  void run(std::uint64_t steps);
+
+  const ParticleStore &particles() const { return p_; }
+  /// Mutable access for prescribing velocities or positions between steps; positions moved by
+  /// more than the skin require invalidate_neighbours().
+  ParticleStore &particles() { return p_; }
+  void invalidate_neighbours() { rebuild_pending_ = true; }
+
+  PlaneWall &wall(std::size_t i) { return walls_.at(i); }
+  const PlaneWall &wall(std::size_t i) const { return walls_.at(i); }
+  std::size_t n_walls() const { return walls_.size(); }
+
+  const MaterialTable &materials() const { return materials_; }
+  const DemSettings &settings() const { return settings_; }
+
+  double time() const { return time_; }
+  std::uint64_t steps_done() const { return steps_; }
+  /// The step in use (s); valid after the first step or initialize().
+  double time_step() const { return dt_; }
+  /// The critical step of the current particles (s): T_R (Hertz) or 2 sqrt(m/k) (linear).
+  double critical_time_step() const;
+  double skin() const { return skin_; }
+  std::uint64_t neighbour_rebuilds() const { return rebuilds_; }
+  const PhaseTimes &phase_times() const { return times_; }
+
+  /// The energy balance; needs settings.track_energy for the accumulated terms.
+  EnergyBook energy() const;
+
+  /// Particle-particle pairs in contact now (overlap > 0), as sorted (smaller id, larger id).
+  std::vector<std::pair<std::int64_t, std::int64_t>> contact_pairs() const;
+  std::size_t n_contacts() const;        ///< particle-particle contacts now
+  std::size_t n_wall_contacts() const;   ///< particle-wall contacts now
+  std::size_t n_neighbour_pairs() const { return list_.n_pairs(); }
+
+  /// Initialises explicitly (the first step does it otherwise).
+  void initialize();
+
+private:
+  void check_input_packing() const;
+  void rebuild();
+  void compute_forces();
+  template <class Law> void compute_forces_with();
+  template <class Law, class Tally> void compute_forces_impl(Tally &tally);
+  void apply_local_damping();
+
+  MaterialTable materials_;
+  DemSettings settings_;
+  PairConstantsTable pair_constants_;
+  ParticleStore p_;
+  std::vector<PlaneWall> walls_;
+  CellGrid grid_;
+  NeighbourList list_;
+  std::vector<Vec3> x_ref_;            // positions at the last build
+  std::vector<std::uint32_t> new_index_; // old index -> index after the last re-ordering
+  std::vector<std::vector<Vec3>> thread_f_, thread_t_;
+
+  bool initialized_ = false, rebuild_pending_ = true;
+  double dt_ = 0.0, skin_ = 0.0, time_ = 0.0;
+  std::uint64_t steps_ = 0, rebuilds_ = 0;
+  std::int64_t next_id_ = 0;
+  PhaseTimes times_;
+  EnergyBook energy_; // accumulated terms and the elastic energy of the last force evaluation
+};
+
+} // namespace dem

@@ -1,0 +1,135 @@
+// Unit tests of the composed contact laws, driven directly through their kinematics.
+#include "dem/contact_law.h"
+#include "dem/restitution.h"
+#include "scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace dem;
+
+namespace {
+PairConstants steel_pair(double mu) {
+  MaterialTable t = scenes::one_material(scenes::steel(), mu, 1.0);
+  return PairConstantsTable(t, HertzMindlinLaw::normal_exponent, false)(0, 0);
+}
+} // namespace
+
+// Mindlin no-slip: with the overlap held fixed, F_t = -k_t xi with k_t = 8 G* sqrt(R* delta)
+// until |F_t| = mu F_n; it then stays at mu F_n while sliding; on reversal it unloads along the
+// stored history with the same stiffness, down to -mu F_n.  Exact up to round-off (1e-10).
+TEST(MindlinTangential, LoadSlideUnload) {
+  const double mu = 0.3;
+  const PairConstants c = steel_pair(mu);
+  ContactKinematics k;
+  k.normal = Vec3::UnitZ();
+  k.overlap = 2e-6;
+  k.R_eff = 1.25e-3;
+  k.m_eff = 2.5e-4;
+  const double fn = 4.0 / 3.0 * c.E_eff * std::sqrt(k.R_eff) * std::pow(k.overlap, 1.5);
+  const double kt = 8.0 * c.G_eff * std::sqrt(k.R_eff * k.overlap);
+  const double dt = 1e-7, speed = 1e-3; // 0.1 nm per increment
+  const double xi_slip = mu * fn / kt;  // tangential displacement at the onset of sliding
+  Vec3 ft = Vec3::Zero();
+  NoEnergyTally none;
+  double xi = 0.0, xi_turn = 0.0, max_err = 0.0;
+  int n_sliding = 0;
+  // Load to 3 xi_slip, unload to -3 xi_slip.
+  for (int dir : {+1, -1}) {
+    k.v_rel = Vec3(dir * speed, 0.0, 0.0);
+    const int steps = static_cast<int>(std::round((dir > 0 ? 3.0 : 6.0) * xi_slip / (speed * dt)));
+    for (int s = 0; s < steps; ++s) {
+      const Vec3 f = HertzMindlinLaw::force(c, k, dt, ft, none);
+      xi += dir * speed * dt;
+      EXPECT_NEAR(f.z(), fn, 1e-10 * fn); // v_rel has no normal part: no damping force
+      double expected;
+      if (dir > 0)
+        expected = -kt * std::min(xi, xi_slip);
+      else // unloading from -mu F_n at the turning point with slope k_t, capped at +mu F_n
+        expected = std::min(-mu * fn + kt * (xi_turn - xi), mu * fn);
+      max_err = std::max(max_err, std::abs(f.x() - expected));
+      n_sliding += std::abs(std::abs(f.x()) - mu * fn) < 1e-9 * fn;
+    }
+    xi_turn = xi;
+  }
+  EXPECT_LT(max_err, 1e-9 * mu * fn);
+  EXPECT_GT(n_sliding, 100); // the cap was reached in both directions
+  EXPECT_NEAR(ft.x(), mu * fn, 1e-9 * fn);
+}
+
+// Energy booked by the law: the tangential spring holds |F_t|^2/(2 k_t) = mu F_n onset / 2 when
+// sliding, and sliding dissipates mu F_n per unit slip.
+TEST(MindlinTangential, FrictionDissipationIsCoulombWork) {
+  const double mu = 0.2;
+  const PairConstants c = steel_pair(mu);
+  ContactKinematics k;
+  k.normal = Vec3::UnitZ();
+  k.overlap = 1e-6;
+  k.R_eff = 1.25e-3;
+  k.m_eff = 2.5e-4;
+  k.v_rel = Vec3(0.0, 1e-3, 0.0);
+  const double fn = 4.0 / 3.0 * c.E_eff * std::sqrt(k.R_eff) * std::pow(k.overlap, 1.5);
+  const double kt = 8.0 * c.G_eff * std::sqrt(k.R_eff * k.overlap);
+  const double dt = 1e-7;
+  const int steps = 200000; // 20 um of tangential travel, far beyond the ~0.07 um to the onset
+  Vec3 ft = Vec3::Zero();
+  EnergyTally e;
+  for (int s = 0; s < steps; ++s) {
+    e.elastic_tangential = 0.0;
+    HertzMindlinLaw::force(c, k, dt, ft, e);
+  }
+  const double travel = steps * 1e-3 * dt, onset = mu * fn / kt;
+  // Sliding dissipates mu F_n (travel - onset), up to the part of one increment (1e-10 m of
+  // 2e-5 m) at the onset: tolerance 1e-5.
+  const double expected = mu * fn * (travel - onset);
+  EXPECT_NEAR(e.friction_dissipated, expected, 1e-5 * expected);
+  EXPECT_NEAR(e.elastic_tangential, 0.5 * mu * fn * onset, 1e-9 * mu * fn * onset);
+}
+
+// A contact pair rotating rigidly carries its tangential force with it: after turning the
+// normal by 90 degrees in 1e4 increments the force has turned by 90 degrees as well, keeps its
+// magnitude exactly and stays in the tangent plane.
+TEST(TangentialHistory, RotatesWithTheContactFrame) {
+  const int n_steps = 10000;
+  const double dphi = 0.5 * M_PI / n_steps;
+  Vec3 ft(0.0, 0.0, 2.0); // normal along x, force along z
+  for (int s = 1; s <= n_steps; ++s) {
+    const Vec3 n(std::cos(s * dphi), std::sin(s * dphi), 0.0); // rotation about z
+    rotate_tangential_history(ft, n, 0.0);
+    ASSERT_NEAR(ft.dot(n), 0.0, 1e-12);
+  }
+  EXPECT_NEAR(ft.norm(), 2.0, 1e-12);
+  EXPECT_NEAR(ft.z(), 2.0, 1e-12); // a rotation about z leaves a z force unchanged
+
+  // Twist about the normal: spinning the pair by 90 degrees about n turns F_t by 90 degrees,
+  // to first order per increment (error O(n_steps * dphi^2) ~ 1e-4).
+  Vec3 g(1.0, 0.0, 0.0);
+  for (int s = 0; s < n_steps; ++s)
+    rotate_tangential_history(g, Vec3::UnitZ(), dphi);
+  EXPECT_NEAR(g.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(g.y(), 1.0, 1e-3);
+  EXPECT_NEAR(g.x(), 0.0, 1e-3);
+}
+
+// The damping calibration against the exact solution of the clamped linear dashpot
+// x'' = -(x + eta x'): it follows the damped oscillation x = e^(-zeta t) sin(w t) / w
+// (zeta = eta/2, w = sqrt(1 - zeta^2)) until the force x + eta x' vanishes, at
+// w t1 = pi - atan(2 zeta w / (1 - 2 zeta^2)), and leaves with the velocity it has then.
+// For Hertz the calibrated eta reproduces the requested e to 1e-9 by the root search.
+TEST(Restitution, CalibrationMatchesTheoryAndInverts) {
+  for (double eta : {0.02, 0.5, 1.2}) {
+    const double zeta = eta / 2, w = std::sqrt(1 - zeta * zeta);
+    const double t1 = (M_PI - std::atan2(2 * zeta * w, 1 - 2 * zeta * zeta)) / w;
+    const double exact = -std::exp(-zeta * t1) * (std::cos(w * t1) - zeta / w * std::sin(w * t1));
+    EXPECT_NEAR(restitution_of_damping(eta, 1.0), exact, 1e-8) << "eta = " << eta;
+  }
+  EXPECT_NEAR(restitution_of_damping(0.0, 1.5), 1.0, 1e-9);
+  for (double e : {0.1, 0.3, 0.6, 0.9}) {
+    const double h = damping_for_restitution(e, 1.5);
+    EXPECT_NEAR(restitution_of_damping(h, 1.5), e, 1e-9);
+    EXPECT_GT(h, 0.0);
+  }
+  // Heavier damping, lower restitution.
+  EXPECT_GT(damping_for_restitution(0.3, 1.5), damping_for_restitution(0.6, 1.5));
+}
