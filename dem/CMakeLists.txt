@@ -1,13 +1,18 @@
 # The DEM engine: Eigen only, no deal.II, so that it compiles in seconds.
 add_library(wedge_dem
+  cell_bins.cpp
   cell_grid.cpp
   contact_parameters.cpp
   dem_system.cpp
+  fcc_lattice.cpp
   material.cpp
   neighbour_list.cpp
+  packing_generator.cpp
+  packing_region.cpp
   particle_store.cpp
   plane_wall.cpp
   restitution.cpp
+  size_distribution.cpp
   time_step.cpp
 )
 target_include_directories(wedge_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

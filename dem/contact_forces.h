@@ -18,9 +18,10 @@ struct OverlapWatch {
   double worst = 0.0;
   std::size_t i = 0, j = 0; ///< particle indices; j is a wall index when `wall`
   bool wall = false;
-  void see(double rel, std::size_t a, std::size_t b, bool is_wall) {
-    if (rel > worst) {
-      worst = rel;
+  /// Sees an overlap (m) relative to a radius (m); divides only for a new worst.
+  void see(double overlap, double radius, std::size_t a, std::size_t b, bool is_wall) {
+    if (overlap > worst * radius) {
+      worst = overlap / radius;
       i = a;
       j = b;
       wall = is_wall;
@@ -49,17 +50,20 @@ void pair_forces(const ParticleStore &p, const PairConstantsTable &pc, Neighbour
       const double rsum = ri + r[j];
       const double dist2 = d.squaredNorm();
       if (dist2 >= rsum * rsum) {
-        hist[k].setZero();
+        if (!hist[k].isZero(0.0)) // written only when a contact ends: no store per idle pair
+          hist[k].setZero();
         continue;
       }
       const double rj = r[j], mj = m[j];
       const double dist = std::sqrt(dist2);
-      const Vec3 n = d / dist;
+      // One division serves 1/dist, R* = r_i r_j / (r_i + r_j) and m* = m_i m_j / (m_i + m_j).
+      const double msum = mi + mj, inv = 1.0 / (dist * rsum * msum);
+      const Vec3 n = (inv * rsum * msum) * d;
       ContactKinematics kin;
       kin.normal = n;
       kin.overlap = rsum - dist;
-      kin.R_eff = ri * rj / rsum;
-      kin.m_eff = mi * mj / (mi + mj);
+      kin.R_eff = ri * rj * (dist * msum) * inv;
+      kin.m_eff = mi * mj * (dist * rsum) * inv;
       // Velocity of i's contact point relative to j's: v_i - v_j - (r_i w_i + r_j w_j) x n.
       kin.v_rel = vi - v[j] - (ri * wi + rj * w[j]).cross(n);
       rotate_tangential_history(hist[k], n, 0.5 * dt * (wi + w[j]).dot(n));
@@ -70,7 +74,7 @@ void pair_forces(const ParticleStore &p, const PairConstantsTable &pc, Neighbour
       const Vec3 nxf = n.cross(force);
       ti -= ri * nxf;
       T[j] -= rj * nxf;
-      watch.see(kin.overlap / std::min(ri, rj), i, j, false);
+      watch.see(kin.overlap, std::min(ri, rj), i, j, false);
     }
     F[i] += fi;
     T[i] += ti;
@@ -89,7 +93,8 @@ void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall
     const double ri = p.r[i];
     const double overlap = ri - (p.x[i] - o).dot(n);
     if (overlap <= 0.0) {
-      wall.history[q].setZero();
+      if (!wall.history[q].isZero(0.0))
+        wall.history[q].setZero();
       continue;
     }
     ContactKinematics kin;
@@ -104,7 +109,7 @@ void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall
     p.t[i] -= ri * n.cross(force);
     on_wall -= force;
     tally.wall(force.dot(vw) * dt);
-    watch.see(overlap / ri, i, wall_index, true);
+    watch.see(overlap, ri, i, wall_index, true);
   }
   wall.set_force(on_wall);
 }

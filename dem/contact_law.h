@@ -33,10 +33,21 @@ inline void rotate_tangential_history(Vec3 &ft, const Vec3 &n, double twist_angl
   const double old2 = ft.squaredNorm();
   if (old2 == 0.0)
     return;
-  Vec3 rotated = ft - ft.dot(n) * n;
-  rotated += twist_angle * n.cross(rotated);
-  const double new2 = rotated.squaredNorm();
-  ft = new2 > 0.0 ? Vec3(rotated * std::sqrt(old2 / new2)) : Vec3::Zero();
+  const double inv_old2 = 1.0 / old2; // needs no geometry: computed while the normal is
+  const double c = ft.dot(n);
+  Vec3 p = ft - c * n;
+  p += twist_angle * n.cross(p);
+  // |p|^2 = (old2 - c^2)(1 + twist^2) since n x p is orthogonal to p and as long; the magnitude
+  // is restored by s = [(1 - e)(1 + t2)]^(-1/2), e = c^2/old2, t2 = twist^2.  The frame turns
+  // by a tiny angle per step (e, t2 ~ dtheta^2), where the series below is exact to round-off
+  // (next terms 5/16 e^3, 5/16 t2^3 < 1e-15) and keeps divisions and roots off the critical path.
+  const double e = c * c * inv_old2, t2 = twist_angle * twist_angle;
+  if (e < 1e-5 && t2 < 1e-5)
+    ft = p * ((1.0 + e * (0.5 + 0.375 * e)) * (1.0 - t2 * (0.5 - 0.375 * t2)));
+  else if (e < 1.0)
+    ft = p / std::sqrt((1.0 - e) * (1.0 + t2));
+  else // the force lay along the new normal: no tangential direction is left
+    ft.setZero();
 }
 
 template <class Normal, class Tangential, class Damping = ViscousNormalDamping> struct ContactLaw {

@@ -29,12 +29,17 @@ DemSystem::DemSystem(MaterialTable materials, DemSettings s) : materials_(std::m
   require(s.time_step_factor > 0.0 && s.time_step_factor <= 1.0, "time step factor", s.time_step_factor,
           "in (0, 1]");
   require(s.time_step >= 0.0, "time step (s)", s.time_step, ">= 0 (0 = automatic)");
-  require(s.local_damping >= 0.0 && s.local_damping < 1.0, "local damping alpha", s.local_damping, "in [0, 1)");
+  set_local_damping(s.local_damping);
   require(s.overlap_limit > 0.0, "overlap limit (fraction of the radius)", s.overlap_limit, "> 0");
   require(s.input_overlap_limit >= 0.0, "input overlap limit (fraction of the radius)", s.input_overlap_limit,
           ">= 0");
   require(s.threads >= 1, "threads", s.threads, ">= 1");
   require(materials_.size() > 0, "number of materials", materials_.size(), ">= 1");
+}
+
+void DemSystem::set_local_damping(double alpha) {
+  require(alpha >= 0.0 && alpha < 1.0, "local damping alpha", alpha, "in [0, 1)");
+  settings_.local_damping = alpha;
 }
 
 std::int64_t DemSystem::add_particle(const Vec3 &x, double radius, int material, const Vec3 &v, const Vec3 &w) {

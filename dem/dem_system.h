@@ -46,6 +46,9 @@ public:
   const PlaneWall &wall(std::size_t i) const { return walls_.at(i); }
   std::size_t n_walls() const { return walls_.size(); }
 
+  /// Switches Cundall local damping (alpha in [0, 1)) between stages, e.g. on for settling.
+  void set_local_damping(double alpha);
+
   const MaterialTable &materials() const { return materials_; }
   const DemSettings &settings() const { return settings_; }
 

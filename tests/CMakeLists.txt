@@ -5,7 +5,11 @@ function(wedge_add_test name source tier module)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE wedge_dem GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  gtest_discover_tests(${name} PROPERTIES LABELS "${tier};${module}" DISCOVERY_TIMEOUT 60)
+  # gtest_add_tests scans the source for TEST() at configure time and returns the test names,
+  # so that both labels can be set as a list (gtest_discover_tests splits a label list in
+  # CMake 3.25 and the second label becomes a property name).
+  gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_LIST tests)
+  set_tests_properties(${tests} PROPERTIES LABELS "${tier};${module}" TIMEOUT 600)
 endfunction()
 
 wedge_add_test(test_dem_contact_law dem/test_contact_law.cpp unit dem)
@@ -17,3 +21,4 @@ wedge_add_test(test_dem_energy dem/test_energy.cpp validation dem)
 wedge_add_test(test_dem_servo_wall dem/test_servo_wall.cpp validation dem)
 wedge_add_test(test_dem_determinism dem/test_determinism.cpp regression dem)
 
+wedge_add_test(test_dem_packing dem/test_packing.cpp unit dem)

@@ -1,26 +1,11 @@
 // Bad parameters are refused with a message that names the quantity and its allowed range.
 #include "dem/time_step.h"
+#include "expect_error.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>
 
-#include <functional>
-
 using namespace dem;
-
-namespace {
-// Runs f, expects an InputError whose message contains every fragment.
-void expect_input_error(const std::function<void()> &f, const std::vector<std::string> &fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no error raised; expected one mentioning '" << fragments.front() << "'";
-  } catch (const InputError &e) {
-    const std::string what = e.what();
-    for (const std::string &frag : fragments)
-      EXPECT_NE(what.find(frag), std::string::npos) << "message '" << what << "' lacks '" << frag << "'";
-  }
-}
-} // namespace
 
 TEST(InputErrors, MaterialProperties) {
   MaterialTable t;

@@ -1,0 +1,11 @@
+# Benchmarks print their figures; they are run by hand (figures in the README) and a short
+# version of each runs in CTest as a smoke test (label "bench").
+add_executable(dem_throughput dem_throughput.cpp)
+target_link_libraries(dem_throughput PRIVATE wedge_dem)
+target_include_directories(dem_throughput PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(WEDGE_BUILD_TESTS)
+  # Smoke run: the program must settle a packing, step it and print its JSON figures.
+  add_test(NAME bench_dem_throughput_smoke COMMAND dem_throughput --particles 600 --steps 200 --settle-steps 2000)
+  set_tests_properties(bench_dem_throughput_smoke PROPERTIES LABELS "regression;dem"
+    PASS_REGULAR_EXPRESSION "\"particle_steps_per_second\": [1-9][0-9]*")
+endif()
