@@ -26,6 +26,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 add_subdirectory(dem)
+# The deal.II membrane (a required dependency).
+add_subdirectory(fem)
 add_subdirectory(examples)
 
 if(WEDGE_BUILD_BENCH)

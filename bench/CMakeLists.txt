@@ -9,3 +9,7 @@ if(WEDGE_BUILD_TESTS)
   set_tests_properties(bench_dem_throughput_smoke PROPERTIES LABELS "regression;dem"
     PASS_REGULAR_EXPRESSION "\"particle_steps_per_second\": [1-9][0-9]*")
 endif()
+
+# The deal.II membrane: assembly, solve and explicit-step costs at 1k, 10k, 50k DOFs.
+add_executable(membrane_benchmark membrane_benchmark.cpp)
+target_link_libraries(membrane_benchmark PRIVATE wedge_fem)

@@ -22,3 +22,18 @@ wedge_add_test(test_dem_servo_wall dem/test_servo_wall.cpp validation dem)
 wedge_add_test(test_dem_determinism dem/test_determinism.cpp regression dem)
 
 wedge_add_test(test_dem_packing dem/test_packing.cpp unit dem)
+
+# fem: the deal.II membrane.  Few, grouped executables: each deal.II translation unit costs
+# ~20 s to compile.  One CTest test per executable (each runs in about a second): a list of
+# labels set through gtest_discover_tests(PROPERTIES LABELS "a;b") is split on the way, and the
+# second label then becomes a property name (the generated file reads "LABELS unit fem").
+function(wedge_add_fem_test name source tier)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE wedge_fem GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(${name} PROPERTIES LABELS "${tier};fem" TIMEOUT 300)
+endfunction()
+
+wedge_add_fem_test(test_fem_membrane fem/test_membrane_unit.cpp unit)
+wedge_add_fem_test(test_fem_validation fem/test_membrane_validation.cpp validation)

@@ -1,0 +1,61 @@
+#include "membrane_output.h"
+
+#include "fem_error.h"
+
+#include <deal.II/numerics/data_out.h>
+
+#include <cmath>
+#include <fstream>
+
+namespace fem {
+
+using namespace dealii;
+
+void write_membrane_vtu(Membrane &membrane, const std::string &filename) {
+  Vector<double> scratch;
+  membrane.assemble_residual(membrane.displacement(), scratch);
+
+  const unsigned int n_cells = membrane.n_cells(), n_q = membrane.quadrature_points_per_cell();
+  const double t0 = membrane.parameters().material.thickness;
+  Vector<double> stretch[2] = {Vector<double>(n_cells), Vector<double>(n_cells)};
+  Vector<double> stress[2] = {Vector<double>(n_cells), Vector<double>(n_cells)};
+  Vector<double> thickness(n_cells), contact_pressure(n_cells), area(n_cells);
+  for (unsigned int c = 0; c < n_cells; ++c)
+    for (unsigned int q = 0; q < n_q; ++q) {
+      const QuadraturePointData &d = membrane.quadrature_data(c, q);
+      const auto eig = eigenvectors(d.C);
+      const double l3 = membrane.material().thickness_stretch(d.C);
+      const double J = std::sqrt(eig[0].first * eig[1].first) * l3;
+      for (unsigned int i = 0; i < 2; ++i) {
+        const Tensor<1, 2> &e = eig[i].second;
+        stretch[i][c] += std::sqrt(eig[i].first) / n_q;
+        stress[i][c] += eig[i].first * (e * (d.S * e)) / J / n_q;
+      }
+      thickness[c] += t0 * l3 / n_q;
+      area[c] += d.JxW;
+    }
+  for (const PointForce &f : membrane.loads().point_forces) {
+    const QuadraturePointData &d = membrane.quadrature_data(f.cell, 0);
+    contact_pressure[f.cell] += -(f.force * cross_product_3d(d.A[0], d.A[1])) / area[f.cell];
+  }
+
+  DataOut<2, 3> data_out;
+  data_out.attach_dof_handler(membrane.dof_handler());
+  const std::vector<std::string> names(3, "displacement");
+  const std::vector<DataComponentInterpretation::DataComponentInterpretation> vector(
+      3, DataComponentInterpretation::component_is_part_of_vector);
+  data_out.add_data_vector(membrane.displacement(), names, DataOut<2, 3>::type_dof_data, vector);
+  data_out.add_data_vector(stretch[0], "stretch_1", DataOut<2, 3>::type_cell_data);
+  data_out.add_data_vector(stretch[1], "stretch_2", DataOut<2, 3>::type_cell_data);
+  data_out.add_data_vector(thickness, "thickness", DataOut<2, 3>::type_cell_data);
+  data_out.add_data_vector(stress[0], "stress_1", DataOut<2, 3>::type_cell_data);
+  data_out.add_data_vector(stress[1], "stress_2", DataOut<2, 3>::type_cell_data);
+  data_out.add_data_vector(contact_pressure, "contact_pressure", DataOut<2, 3>::type_cell_data);
+  data_out.build_patches(membrane.mapping(), membrane.fe().degree, DataOut<2, 3>::curved_inner_cells);
+  std::ofstream out(filename);
+  if (!out)
+    throw InputError("membrane output: cannot open '" + filename + "' for writing");
+  data_out.write_vtu(out);
+}
+
+} // namespace fem

@@ -1,0 +1,20 @@
+#pragma once
+// The deformed membrane as a .vtu file (ParaView: "Warp By Vector" with `displacement`),
+// written through deal.II's DataOut with the curved (manifold) geometry.  Fields:
+//   displacement (m, nodal vector)
+//   stretch_1, stretch_2    principal in-plane stretches (cell averages)
+//   thickness               t = t0 lambda_3 (m)
+//   stress_1, stress_2      principal Cauchy membrane stresses sigma_i = lambda_i^2 S_i / J (Pa)
+//   contact_pressure        inward normal component of the point forces per reference cell
+//                           area (Pa): the nominal pressure the particles exert
+#include "membrane.h"
+
+#include <string>
+
+namespace fem {
+
+/// Writes `filename`.  Refreshes the stress cache at the current displacement first (one
+/// residual assembly), so the stresses belong to the displacement written.
+void write_membrane_vtu(Membrane &membrane, const std::string &filename);
+
+} // namespace fem

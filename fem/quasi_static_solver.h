@@ -1,0 +1,43 @@
+#pragma once
+// Quasi-static equilibrium r(u) = 0 of the membrane: full Newton-Raphson with the consistent
+// tangent, a backtracking (Armijo) line search on |r|, and load stepping from the loads
+// currently set on the Membrane to the target loads.  Linear systems: UMFPACK (general sparse
+// LU, the follower-pressure tangent is not symmetric).  Hitting the iteration limit or a failed
+// line search throws ConvergenceError; nothing is ever reported as converged that is not.
+#include "membrane.h"
+
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/vector.h>
+
+#include <vector>
+
+namespace fem {
+
+struct NewtonReport {
+  unsigned int load_steps = 0;
+  unsigned int iterations = 0;          ///< total over all load steps
+  std::vector<double> residual_norms;   ///< |r| (N) per iteration of the last load step, from r_0
+  double assembly_seconds = 0.0;        ///< wall time in residual + tangent assembly
+  double linear_solve_seconds = 0.0;    ///< wall time in UMFPACK factorisation + solve
+};
+
+class QuasiStaticSolver {
+public:
+  QuasiStaticSolver(Membrane &membrane, const NewtonParameters &parameters);
+
+  /// Equilibrium under `target`, reached in parameters.load_steps equal increments from the
+  /// membrane's current loads and displacement.  On success the membrane holds the new loads
+  /// and displacement; on ConvergenceError both are left at the last converged load step.
+  NewtonReport solve(const MembraneLoads &target);
+
+private:
+  /// Newton iterations for the loads currently set; returns iterations, appends to report.
+  unsigned int solve_load_step(dealii::Vector<double> &u, NewtonReport &report, unsigned int step);
+
+  Membrane &membrane_;
+  NewtonParameters parameters_;
+  dealii::SparseMatrix<double> tangent_;
+  dealii::Vector<double> residual_, increment_, trial_, trial_residual_;
+};
+
+} // namespace fem
