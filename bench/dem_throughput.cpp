@@ -71,9 +71,9 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char **argv) try {
   const Options opt = parse(argc, argv);
-  // The generator reaches 0.42 for any N (the wall layers are looser, so small boxes cannot be
-  // made much denser geometrically); gravity settling then densifies the packing.
-  const double d = 5e-3, porosity = 0.42;
+  // Start as dense as the generator reliably gets in this box (the looser wall layers weigh
+  // more in small boxes: 0.42 needs ~10,000 spheres), so that settling has little left to do.
+  const double d = 5e-3, porosity = opt.particles >= 10000 ? 0.42 : 0.44;
 
   // A box of square footprint, twice as tall as wide, that holds N spheres at that porosity.
   const double volume = opt.particles * M_PI / 6.0 * d * d * d / (1.0 - porosity);

@@ -1,17 +1,15 @@
 #pragma once
-// Errors raised by the membrane module.  Every input message names the parameter, its value and
-// the allowed range, so that a user can fix the input without reading the code.
-#include <sstream>
+// Errors raised by the membrane module.  Bad input raises the project's one InputError (from
+// dem/error.h, header-only, no Eigen), so that a program catches one type for every module;
+// every input message names the parameter, its value and the allowed range.
+#include "dem/error.h"
+
 #include <stdexcept>
-#include <string>
 
 namespace fem {
 
-/// Invalid user input: a parameter out of range or an inconsistent request.
-class InputError : public std::runtime_error {
-public:
-  using std::runtime_error::runtime_error;
-};
+using dem::InputError;
+using dem::require;
 
 /// The Newton iteration (or its line search) failed: never reported as "converged".
 class ConvergenceError : public std::runtime_error {
@@ -24,15 +22,5 @@ class MaterialBreakdown : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
 };
-
-/// Throws InputError("<parameter> = <value> is out of range: must be <range>") unless ok.
-inline void require(bool ok, const std::string &parameter, double value, const std::string &range) {
-  if (ok)
-    return;
-  std::ostringstream s;
-  s.precision(10);
-  s << parameter << " = " << value << " is out of range: must be " << range;
-  throw InputError(s.str());
-}
 
 } // namespace fem

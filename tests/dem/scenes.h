@@ -30,6 +30,17 @@ inline void add_box_walls(dem::DemSystem &s, const dem::Vec3 &lo, const dem::Vec
   }
 }
 
+/// Fixed side walls at x, y = lo and hi and a floor at z = lo (an open box); returns the floor.
+inline std::size_t add_open_box(dem::DemSystem &s, const dem::Vec3 &lo, const dem::Vec3 &hi, int mat) {
+  for (int d = 0; d < 2; ++d) {
+    dem::Vec3 n = dem::Vec3::Zero();
+    n[d] = 1.0;
+    s.add_wall(dem::PlaneWall::fixed(lo, n, mat));
+    s.add_wall(dem::PlaneWall::fixed(hi, -n, mat));
+  }
+  return s.add_wall(dem::PlaneWall::fixed(lo, dem::Vec3::UnitZ(), mat));
+}
+
 /// n^3 spheres of radius r on a cubic lattice of spacing `spacing` starting at `origin`, with
 /// random velocities of magnitude up to vmax (seeded) and optionally random radii in
 /// [r_min, r] when r_min < r.

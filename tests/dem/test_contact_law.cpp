@@ -14,6 +14,21 @@ PairConstants steel_pair(double mu) {
   MaterialTable t = scenes::one_material(scenes::steel(), mu, 1.0);
   return PairConstantsTable(t, HertzMindlinLaw::normal_exponent, false)(0, 0);
 }
+
+// A steel-steel contact (R* = r/2 of 2.5 mm spheres) held at a fixed overlap, normal along z,
+// with its Hertz normal force and Mindlin stiffness.
+struct HeldContact {
+  ContactKinematics k;
+  double fn, kt;
+  HeldContact(const PairConstants &c, double overlap) {
+    k.normal = Vec3::UnitZ();
+    k.overlap = overlap;
+    k.R_eff = 1.25e-3;
+    k.m_eff = 2.5e-4;
+    fn = 4.0 / 3.0 * c.E_eff * std::sqrt(k.R_eff) * std::pow(overlap, 1.5);
+    kt = 8.0 * c.G_eff * std::sqrt(k.R_eff * overlap);
+  }
+};
 } // namespace
 
 // Mindlin no-slip: with the overlap held fixed, F_t = -k_t xi with k_t = 8 G* sqrt(R* delta)
@@ -22,13 +37,9 @@ PairConstants steel_pair(double mu) {
 TEST(MindlinTangential, LoadSlideUnload) {
   const double mu = 0.3;
   const PairConstants c = steel_pair(mu);
-  ContactKinematics k;
-  k.normal = Vec3::UnitZ();
-  k.overlap = 2e-6;
-  k.R_eff = 1.25e-3;
-  k.m_eff = 2.5e-4;
-  const double fn = 4.0 / 3.0 * c.E_eff * std::sqrt(k.R_eff) * std::pow(k.overlap, 1.5);
-  const double kt = 8.0 * c.G_eff * std::sqrt(k.R_eff * k.overlap);
+  HeldContact held(c, 2e-6);
+  ContactKinematics &k = held.k;
+  const double fn = held.fn, kt = held.kt;
   const double dt = 1e-7, speed = 1e-3; // 0.1 nm per increment
   const double xi_slip = mu * fn / kt;  // tangential displacement at the onset of sliding
   Vec3 ft = Vec3::Zero();
@@ -63,14 +74,10 @@ TEST(MindlinTangential, LoadSlideUnload) {
 TEST(MindlinTangential, FrictionDissipationIsCoulombWork) {
   const double mu = 0.2;
   const PairConstants c = steel_pair(mu);
-  ContactKinematics k;
-  k.normal = Vec3::UnitZ();
-  k.overlap = 1e-6;
-  k.R_eff = 1.25e-3;
-  k.m_eff = 2.5e-4;
+  HeldContact held(c, 1e-6);
+  ContactKinematics &k = held.k;
   k.v_rel = Vec3(0.0, 1e-3, 0.0);
-  const double fn = 4.0 / 3.0 * c.E_eff * std::sqrt(k.R_eff) * std::pow(k.overlap, 1.5);
-  const double kt = 8.0 * c.G_eff * std::sqrt(k.R_eff * k.overlap);
+  const double fn = held.fn, kt = held.kt;
   const double dt = 1e-7;
   const int steps = 200000; // 20 um of tangential travel, far beyond the ~0.07 um to the onset
   Vec3 ft = Vec3::Zero();

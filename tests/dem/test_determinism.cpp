@@ -23,13 +23,7 @@ Snapshot run(int threads, unsigned seed) {
   DemSystem sys(scenes::one_material(scenes::steel(), 0.3, 0.5), s);
   const double spacing = 5.3e-3, L = 10 * spacing;
   scenes::add_lattice(sys, 10, 2.5e-3, spacing, Vec3::Zero(), 0.5, seed, 1.5e-3);
-  for (int d = 0; d < 2; ++d) {
-    Vec3 n = Vec3::Zero();
-    n[d] = 1.0;
-    sys.add_wall(PlaneWall::fixed(Vec3::Zero(), n, 0));
-    sys.add_wall(PlaneWall::fixed(Vec3::Constant(L), -n, 0));
-  }
-  sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+  scenes::add_open_box(sys, Vec3::Zero(), Vec3::Constant(L), 0);
   sys.add_wall(PlaneWall::moving(Vec3(0, 0, L), -Vec3::UnitZ(), 0, Vec3(0, 0, -0.2)));
   sys.run(5000);
   // Sort by id: the memory order is an implementation detail.

@@ -74,13 +74,7 @@ TEST(EnergyBalance, DissipativePackingWithMovingWall) {
   DemSystem sys(scenes::one_material(scenes::steel(), 0.3, 0.6), s);
   scenes::add_lattice(sys, 8, r, spacing, Vec3::Zero(), 0.3, 7);
   const double L = 8 * spacing;
-  for (int d = 0; d < 2; ++d) {
-    Vec3 n = Vec3::Zero();
-    n[d] = 1.0;
-    sys.add_wall(PlaneWall::fixed(Vec3::Zero(), n, 0));
-    sys.add_wall(PlaneWall::fixed(Vec3::Constant(L), -n, 0));
-  }
-  sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+  scenes::add_open_box(sys, Vec3::Zero(), Vec3::Constant(L), 0);
   // A platen pressing down at 0.05 m/s from just above the top layer.
   sys.add_wall(PlaneWall::moving(Vec3(0, 0, L), -Vec3::UnitZ(), 0, Vec3(0, 0, -0.05)));
   sys.initialize();

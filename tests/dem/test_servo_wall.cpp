@@ -17,13 +17,7 @@ TEST(ServoWall, SettlesAtTheTargetStress) {
   s.local_damping = 0.3;
   DemSystem sys(scenes::one_material(scenes::steel(), 0.2, 0.5), s);
   scenes::add_lattice(sys, 8, r, spacing, Vec3::Zero(), 0.0, 3, 0.9 * r);
-  for (int d = 0; d < 2; ++d) {
-    Vec3 n = Vec3::Zero();
-    n[d] = 1.0;
-    sys.add_wall(PlaneWall::fixed(Vec3::Zero(), n, 0));
-    sys.add_wall(PlaneWall::fixed(Vec3::Constant(L), -n, 0));
-  }
-  const std::size_t bottom = sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+  const std::size_t bottom = scenes::add_open_box(sys, Vec3::Zero(), Vec3::Constant(L), 0);
   StressServo servo;
   servo.target_stress = target;
   // Gain: a stress error of 100 kPa moves the platen at 0.1 m/s, i.e. < 1e-7 m per step
