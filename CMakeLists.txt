@@ -24,6 +24,12 @@ string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+# Before any add_subdirectory: examples and benchmarks register CTest runs of their own.
+if(WEDGE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
 
 add_subdirectory(dem)
 # The deal.II membrane (a required dependency).
@@ -35,8 +41,5 @@ if(WEDGE_BUILD_BENCH)
 endif()
 
 if(WEDGE_BUILD_TESTS)
-  enable_testing()
-  find_package(GTest REQUIRED)
-  include(GoogleTest)
   add_subdirectory(tests)
 endif()
