@@ -30,6 +30,9 @@ struct DemSettings {
   double input_overlap_limit = 0.02;
   /// Threads for the force and integration loops; results are deterministic for a given count.
   int threads = 1;
+  /// The domain is the periodic wedge 0 <= phi <= 360/n degrees about the z axis, n >= 1; the
+  /// default 1 is no periodicity (a full cylinder, or any non-wedge scene), at no cost.
+  int wedge_sectors = 1;
 };
 
 } // namespace dem

@@ -15,6 +15,28 @@
 namespace dem {
 
 namespace {
+/// Re-selects the candidates of a wall after a rebuild: the particles i with gap(i) < skin,
+/// their histories carried through the re-ordering (new_index) in the scratch `carried`.
+template <class Gap>
+void select_candidates(std::vector<std::uint32_t> &candidates, std::vector<Vec3> &history,
+                       const std::vector<std::uint32_t> &new_index, std::vector<Vec3> &carried, double skin,
+                       Gap gap) {
+  for (std::size_t q = 0; q < candidates.size(); ++q)
+    carried[new_index[candidates[q]]] = history[q];
+  std::vector<std::uint32_t> cand;
+  std::vector<Vec3> hist;
+  for (std::size_t i = 0; i < carried.size(); ++i)
+    if (gap(i) < skin) {
+      cand.push_back(static_cast<std::uint32_t>(i));
+      hist.push_back(carried[i]);
+      carried[i].setZero();
+    }
+  for (std::uint32_t i : candidates) // clear what was not picked up again
+    carried[new_index[i]].setZero();
+  candidates.swap(cand);
+  history.swap(hist);
+}
+
 double normal_exponent(ContactModel m) {
   return m == ContactModel::hertz_mindlin ? HertzMindlinLaw::normal_exponent : LinearSpringDashpotLaw::normal_exponent;
 }
@@ -23,7 +45,8 @@ bool needs_springs(ContactModel m) {
 }
 } // namespace
 
-DemSystem::DemSystem(MaterialTable materials, DemSettings s) : materials_(std::move(materials)), settings_(s) {
+DemSystem::DemSystem(MaterialTable materials, DemSettings s)
+    : materials_(std::move(materials)), settings_(s), wedge_(s.wedge_sectors) {
   require(s.gravity.allFinite(), "gravity (m/s^2)", s.gravity.norm(), "finite");
   require(s.skin >= 0.0, "neighbour skin (m)", s.skin, ">= 0 (0 = automatic)");
   require(s.time_step_factor > 0.0 && s.time_step_factor <= 1.0, "time step factor", s.time_step_factor,
@@ -111,15 +134,33 @@ void DemSystem::check_input_packing() const {
         fail("particles " + std::to_string(p_.id[i]) + " and " + std::to_string(p_.id[j]),
              overlap / std::min(p_.r[i], p_.r[j]));
     }
+  for (std::size_t q = 0; q < list_.mirror_first.size(); ++q) { // a particle and its half-turn image
+    const std::uint32_t i = list_.mirror_first[q], j = list_.mirror_second[q];
+    const double overlap = p_.r[i] + p_.r[j] - (p_.x[i] - p_.x[j]).norm();
+    if (overlap > 0.0)
+      fail("particle " + std::to_string(p_.id[i]) + " and its image across the axis", overlap / p_.r[i]);
+  }
   for (std::size_t wi = 0; wi < walls_.size(); ++wi)
     for (std::uint32_t i : walls_[wi].candidates) {
       const double overlap = p_.r[i] - (p_.x[i] - walls_[wi].point()).dot(walls_[wi].normal());
       if (overlap > 0.0)
         fail("particle " + std::to_string(p_.id[i]) + " and wall " + std::to_string(wi), overlap / p_.r[i]);
     }
+  if (cylinder_)
+    for (std::uint32_t i : cylinder_->candidates) {
+      const double overlap = std::hypot(p_.x[i].x(), p_.x[i].y()) + p_.r[i] - cylinder_->radius();
+      if (overlap > 0.0)
+        fail("particle " + std::to_string(p_.id[i]) + " and the cylinder wall", overlap / p_.r[i]);
+    }
 }
 
 void DemSystem::rebuild() {
+  const bool periodic = wedge_.periodic();
+  if (periodic) {
+    carry_.save(list_, p_, images_, wedge_);
+    images_.clear(p_);
+    turn_into_wedge();
+  }
   const std::size_t n = p_.size();
   const bool first = rebuilds_ == 0;
   grid_.setup(p_.x, 2.0 * p_.max_radius() + skin_, 2 * n + 64);
@@ -128,31 +169,83 @@ void DemSystem::rebuild() {
   new_index_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     new_index_[perm[k]] = static_cast<std::uint32_t>(k);
-  list_.build(grid_, p_.x, p_.r, skin_, first ? std::vector<std::uint32_t>() : new_index_);
+  if (periodic) {
+    // An image matters if it can come within r_i + r_j of an owned particle before the next
+    // build: owned centres are in the wedge now and move < skin/2 until then, and so do images.
+    image_grid_ = grid_;
+    images_.create(p_, wedge_, 2.0 * p_.max_radius() + skin_, image_grid_);
+    const ImageRows rows{&image_grid_, static_cast<std::uint32_t>(n), images_.owner().data(),
+                         images_.turn().data(), wedge_.sectors()};
+    list_.build(grid_, p_.x, p_.r, skin_, std::vector<std::uint32_t>(), &rows);
+    carry_.restore(list_, p_, images_, wedge_, turn_of_id_);
+  } else {
+    list_.build(grid_, p_.x, p_.r, skin_, first ? std::vector<std::uint32_t>() : new_index_);
+  }
 
   // Wall candidates: particles whose gap to the plane is below the skin; histories follow
   // their particles through the re-ordering.
   std::vector<Vec3> carried(n, Vec3::Zero());
   for (PlaneWall &w : walls_) {
-    for (std::size_t q = 0; q < w.candidates.size(); ++q)
-      carried[new_index_[w.candidates[q]]] = w.history[q];
-    std::vector<std::uint32_t> cand;
-    std::vector<Vec3> hist;
-    for (std::size_t i = 0; i < n; ++i)
-      if ((p_.x[i] - w.point()).dot(w.normal()) - p_.r[i] < skin_) {
-        cand.push_back(static_cast<std::uint32_t>(i));
-        hist.push_back(carried[i]);
-        carried[i].setZero();
-      }
-    for (std::uint32_t i : w.candidates) // clear what was not picked up again
-      carried[new_index_[i]].setZero();
-    w.candidates.swap(cand);
-    w.history.swap(hist);
+    select_candidates(w.candidates, w.history, new_index_, carried, skin_,
+                      [&](std::size_t i) { return (p_.x[i] - w.point()).dot(w.normal()) - p_.r[i]; });
     w.mark_built();
+  }
+  if (cylinder_) {
+    CylinderWall &c = *cylinder_;
+    select_candidates(c.candidates, c.history, new_index_, carried, skin_, [&](std::size_t i) {
+      return c.radius() - std::hypot(p_.x[i].x(), p_.x[i].y()) - p_.r[i];
+    });
+    c.mark_built();
   }
   x_ref_ = p_.x;
   rebuild_pending_ = false;
   ++rebuilds_;
+}
+
+void DemSystem::turn_into_wedge() {
+  // A particle that left through one boundary re-enters through the other: x, v and w turned
+  // together (a rigid rotation of its state), and so are its wall contact histories; its
+  // particle contacts are re-keyed by WedgeHistoryCarry with the turns recorded here.
+  turn_of_id_.assign(static_cast<std::size_t>(next_id_), 0);
+  std::vector<int> turn_of_row(p_.size(), 0);
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    const int m = wedge_.turn_into(p_.x[i]);
+    if (m == 0)
+      continue;
+    const Mat3 &R = wedge_.rotation(m);
+    p_.x[i] = R * p_.x[i];
+    p_.v[i] = R * p_.v[i];
+    p_.w[i] = R * p_.w[i];
+    turn_of_row[i] = m;
+    turn_of_id_[static_cast<std::size_t>(p_.id[i])] = m;
+  }
+  auto turn_histories = [&](const std::vector<std::uint32_t> &candidates, std::vector<Vec3> &history) {
+    for (std::size_t q = 0; q < candidates.size(); ++q)
+      history[q] = wedge_.rotation(turn_of_row[candidates[q]]) * history[q];
+  };
+  for (PlaneWall &w : walls_)
+    turn_histories(w.candidates, w.history);
+  if (cylinder_)
+    turn_histories(cylinder_->candidates, cylinder_->history);
+}
+
+void DemSystem::set_cylinder_wall(const CylinderWall &wall, std::size_t bottom_wall, std::size_t top_wall) {
+  const double last = static_cast<double>(walls_.size()) - 1.0;
+  require(bottom_wall < walls_.size(), "cylinder wall: bottom platen wall index", static_cast<double>(bottom_wall),
+          "in [0, " + std::to_string(last) + "]");
+  require(top_wall < walls_.size() && top_wall != bottom_wall, "cylinder wall: top platen wall index",
+          static_cast<double>(top_wall), "in [0, " + std::to_string(last) + "] and not the bottom one");
+  require(wall.material() < materials_.size(), "cylinder wall material id", wall.material(),
+          "in [0, " + std::to_string(materials_.size() - 1) + "]");
+  cylinder_ = wall;
+  cylinder_bottom_ = bottom_wall;
+  cylinder_top_ = top_wall;
+  rebuild_pending_ = true;
+}
+
+double DemSystem::specimen_height() const {
+  const PlaneWall &b = walls_.at(cylinder_bottom_), &t = walls_.at(cylinder_top_);
+  return (t.point() - b.point()).dot(b.normal());
 }
 
 void DemSystem::compute_forces() {
@@ -178,11 +271,17 @@ template <class Law> void DemSystem::compute_forces_with() {
 }
 
 template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tally) {
-  const std::size_t n = p_.size();
+  const std::size_t n = p_.size(), rows = p_.n_rows();
   const int threads = settings_.threads;
   const Vec3 g = settings_.gravity;
+  if (rows > n)
+    images_.refresh(p_, wedge_);
   for (std::size_t i = 0; i < n; ++i) {
     p_.f[i] = p_.m[i] * g;
+    p_.t[i].setZero();
+  }
+  for (std::size_t i = n; i < rows; ++i) { // images collect reactions only: gravity acts on owners
+    p_.f[i].setZero();
     p_.t[i].setZero();
   }
   OverlapWatch watch;
@@ -209,15 +308,15 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
       const int k = omp_get_thread_num();
       Vec3 *F = p_.f.data(), *T = p_.t.data();
       if (k > 0) {
-        thread_f_[k].assign(n, Vec3::Zero());
-        thread_t_[k].assign(n, Vec3::Zero());
+        thread_f_[k].assign(rows, Vec3::Zero());
+        thread_t_[k].assign(rows, Vec3::Zero());
         F = thread_f_[k].data();
         T = thread_t_[k].data();
       }
       pair_forces<Law>(p_, pair_constants_, list_, bounds[k], bounds[k + 1], dt_, F, T, tallies[k], watches[k]);
 #pragma omp barrier
 #pragma omp for schedule(static)
-      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(rows); ++i)
         for (int q = 1; q < threads; ++q) {
           p_.f[i] += thread_f_[q][i];
           p_.t[i] += thread_t_[q][i];
@@ -229,8 +328,14 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
         watch = watches[k];
     }
   }
+  if (rows > n) {
+    mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch);
+    images_.fold_forces(p_, wedge_);
+  }
   for (std::size_t wi = 0; wi < walls_.size(); ++wi)
     wall_forces<Law>(p_, pair_constants_, walls_[wi], wi, dt_, tally, watch);
+  if (cylinder_)
+    cylinder_wall_forces<Law>(p_, pair_constants_, *cylinder_, dt_, tally, watch, walls_.size());
   if (settings_.local_damping > 0.0)
     apply_local_damping();
 
@@ -274,6 +379,10 @@ void DemSystem::step() {
   for (PlaneWall &w : walls_) {
     w.advance(dt_);
     wall_moved = std::max(wall_moved, w.displacement_since_build());
+  }
+  if (cylinder_) {
+    cylinder_->advance(dt_, wedge_.angle(), specimen_height());
+    wall_moved = std::max(wall_moved, cylinder_->displacement_since_build());
   }
   clock.lap(times_.integration);
   if (!std::isfinite(moved.sum_d2)) {
@@ -327,11 +436,49 @@ std::vector<std::pair<std::int64_t, std::int64_t>> DemSystem::contact_pairs() co
 
 std::size_t DemSystem::n_contacts() const { return contact_pairs().size(); }
 
+std::vector<DemSystem::ContactKey> DemSystem::contact_keys() const {
+  std::vector<ContactKey> out;
+  const std::size_t first = p_.size();
+  auto add = [&](std::uint32_t i, std::uint32_t j) {
+    const double rs = p_.r[i] + p_.r[j];
+    if ((p_.x[i] - p_.x[j]).squaredNorm() >= rs * rs)
+      return;
+    // Keys are those of the particles as they would be in the wedge: a turn of i by m_i and of
+    // j by m_j changes the relative turn k by m_i - m_j.
+    const int k = j < first ? 0 : images_.turn()[j - first];
+    const std::uint32_t oj = j < first ? j : images_.owner()[j - first];
+    const int mi = wedge_.turn_into(p_.x[i]), mj = wedge_.turn_into(p_.x[oj]);
+    ContactKey key{p_.id[i], p_.id[j], wedge_.wrap_turn(k + mi - mj)};
+    if (key.a > key.b || (key.a == key.b && 2 * key.k > wedge_.sectors()))
+      key = {key.b, key.a, wedge_.wrap_turn(-key.k)};
+    out.push_back(key);
+  };
+  for (std::size_t i = 0; i + 1 < list_.offsets.size(); ++i)
+    for (std::uint32_t q = list_.offsets[i]; q < list_.offsets[i + 1]; ++q)
+      add(static_cast<std::uint32_t>(i), list_.neighbours[q]);
+  for (std::size_t q = 0; q < list_.mirror_first.size(); ++q)
+    add(list_.mirror_first[q], list_.mirror_second[q]);
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+double DemSystem::coordination_number() const {
+  if (p_.size() == 0)
+    return 0.0;
+  double contacts = 0.0;
+  for (const ContactKey &c : contact_keys())
+    contacts += c.a == c.b && 2 * c.k == wedge_.sectors() ? 0.5 : 1.0;
+  return 2.0 * contacts / static_cast<double>(p_.size());
+}
+
 std::size_t DemSystem::n_wall_contacts() const {
   std::size_t c = 0;
   for (const PlaneWall &w : walls_)
     for (std::uint32_t i : w.candidates)
       c += (p_.x[i] - w.point()).dot(w.normal()) < p_.r[i];
+  if (cylinder_)
+    for (std::uint32_t i : cylinder_->candidates)
+      c += std::hypot(p_.x[i].x(), p_.x[i].y()) + p_.r[i] > cylinder_->radius();
   return c;
 }
 

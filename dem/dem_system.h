@@ -6,18 +6,30 @@
 // step, checks the input packing for overlaps and builds the neighbour lists.  Particles are
 // re-ordered in memory at every neighbour rebuild (cell order, for locality): address them
 // by their stable id, not by index, across steps.
+//
+// With settings.wedge_sectors = n > 1 the domain is the periodic wedge 0 <= phi <= 360/n degrees
+// about z (PeriodicWedge): particles near a boundary or the axis interact with the images of
+// their neighbours (WedgeImages), and a particle that leaves through one boundary is turned back
+// in through the other at the next neighbour rebuild, with its contacts (WedgeHistoryCarry).
+// Between rebuilds a centre may lie up to half the skin outside the wedge; wrapped_position()
+// gives it inside.  particles() holds the owned particles, rows [0, size()); image rows follow.
 #include "cell_grid.h"
 #include "contact_parameters.h"
+#include "cylinder_wall.h"
 #include "dem_settings.h"
 #include "energy_book.h"
 #include "error.h"
 #include "material.h"
 #include "neighbour_list.h"
 #include "particle_store.h"
+#include "periodic_wedge.h"
 #include "phase_timer.h"
 #include "plane_wall.h"
+#include "wedge_history_carry.h"
+#include "wedge_images.h"
 
 #include <cstdint>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -41,6 +53,18 @@ public:
   /// more than the skin require invalidate_neighbours().
   ParticleStore &particles() { return p_; }
   void invalidate_neighbours() { rebuild_pending_ = true; }
+
+  /// Sets the cylindrical lateral wall.  Its radial stress acts over the height between the
+  /// plane walls bottom_wall and top_wall (the platens), measured along the bottom's normal.
+  /// It is reported as wall n_walls() in instability messages.
+  void set_cylinder_wall(const CylinderWall &wall, std::size_t bottom_wall, std::size_t top_wall);
+  bool has_cylinder_wall() const { return cylinder_.has_value(); }
+  CylinderWall &cylinder_wall() { return cylinder_.value(); }
+  const CylinderWall &cylinder_wall() const { return cylinder_.value(); }
+  /// Distance between the cylinder wall's platens (m); requires a cylinder wall.
+  double specimen_height() const;
+  /// Radial stress on the cylinder wall over the wedge's lateral area theta R H (Pa).
+  double radial_stress() const { return cylinder_wall().radial_stress(wedge_.angle(), specimen_height()); }
 
   PlaneWall &wall(std::size_t i) { return walls_.at(i); }
   const PlaneWall &wall(std::size_t i) const { return walls_.at(i); }
@@ -66,7 +90,24 @@ public:
   EnergyBook energy() const;
 
   /// Particle-particle pairs in contact now (overlap > 0), as sorted (smaller id, larger id).
+  /// In a wedge a contact with an image is listed under the two owners' ids (a pair may then
+  /// appear more than once, and a particle touching its own image as (id, id)); contact_keys()
+  /// tells them apart.
   std::vector<std::pair<std::int64_t, std::int64_t>> contact_pairs() const;
+  /// A contact of particle a with the copy of particle b turned by R^k (k = 0: b itself), in
+  /// the canonical form a < b, or a = b and k <= n - k.
+  struct ContactKey {
+    std::int64_t a, b;
+    int k;
+    bool operator<(const ContactKey &o) const { return a != o.a ? a < o.a : b != o.b ? b < o.b : k < o.k; }
+    bool operator==(const ContactKey &o) const { return a == o.a && b == o.b && k == o.k; }
+  };
+  /// Every physical particle-particle contact now, once, sorted.
+  std::vector<ContactKey> contact_keys() const;
+  /// Mean number of contacts per particle, 2 C / N, each physical contact counted once (a
+  /// particle touching its own half-turn image shares that contact with the opposite wedge:
+  /// it counts one half).
+  double coordination_number() const;
   std::size_t n_contacts() const;        ///< particle-particle contacts now
   std::size_t n_wall_contacts() const;   ///< particle-wall contacts now
   std::size_t n_neighbour_pairs() const { return list_.n_pairs(); }
@@ -74,9 +115,15 @@ public:
   /// Initialises explicitly (the first step does it otherwise).
   void initialize();
 
+  const PeriodicWedge &wedge() const { return wedge_; }
+  /// Position of owned particle row i mapped into the wedge (m).
+  Vec3 wrapped_position(std::size_t i) const { return wedge_.rotation(wedge_.turn_into(p_.x[i])) * p_.x[i]; }
+  std::size_t n_images() const { return images_.size(); }
+
 private:
   void check_input_packing() const;
   void rebuild();
+  void turn_into_wedge();
   void compute_forces();
   template <class Law> void compute_forces_with();
   template <class Law, class Tally> void compute_forces_impl(Tally &tally);
@@ -87,11 +134,18 @@ private:
   PairConstantsTable pair_constants_;
   ParticleStore p_;
   std::vector<PlaneWall> walls_;
+  std::optional<CylinderWall> cylinder_;
+  std::size_t cylinder_bottom_ = 0, cylinder_top_ = 0;
   CellGrid grid_;
   NeighbourList list_;
   std::vector<Vec3> x_ref_;            // positions at the last build
   std::vector<std::uint32_t> new_index_; // old index -> index after the last re-ordering
   std::vector<std::vector<Vec3>> thread_f_, thread_t_;
+  PeriodicWedge wedge_;
+  WedgeImages images_;
+  CellGrid image_grid_;
+  WedgeHistoryCarry carry_;
+  std::vector<int> turn_of_id_; // turn applied to each particle id at the last rebuild
 
   bool initialized_ = false, rebuild_pending_ = true;
   double dt_ = 0.0, skin_ = 0.0, time_ = 0.0;

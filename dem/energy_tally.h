@@ -24,6 +24,14 @@ struct EnergyTally {
     wall_work += o.wall_work;
     return *this;
   }
+  /// Scales every term (a contact that counts for a fraction of itself).
+  void scale(double s) {
+    elastic_normal *= s;
+    elastic_tangential *= s;
+    damping_dissipated *= s;
+    friction_dissipated *= s;
+    wall_work *= s;
+  }
 };
 
 struct NoEnergyTally {
@@ -33,6 +41,7 @@ struct NoEnergyTally {
   void friction(double) {}
   void wall(double) {}
   NoEnergyTally &operator+=(const NoEnergyTally &) { return *this; }
+  void scale(double) {}
 };
 
 } // namespace dem

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dem {
 
 std::size_t ParticleStore::add(const Vec3 &position, double radius, double density, int material_id,
                                std::int64_t particle_id, const Vec3 &velocity, const Vec3 &spin) {
+  if (n_rows() != n_owned_)
+    throw std::logic_error("ParticleStore::add: owned particles are added before image rows");
   const double mass = 4.0 / 3.0 * M_PI * density * radius * radius * radius;
   x.push_back(position);
   v.push_back(velocity);
@@ -19,7 +22,36 @@ std::size_t ParticleStore::add(const Vec3 &position, double radius, double densi
   inv_inertia.push_back(1.0 / (0.4 * mass * radius * radius));
   material.push_back(material_id);
   id.push_back(particle_id);
-  return x.size() - 1;
+  return n_owned_++;
+}
+
+void ParticleStore::append_image(std::size_t owner, const Mat3 &rotation) {
+  x.push_back(rotation * x[owner]);
+  v.push_back(rotation * v[owner]);
+  w.push_back(rotation * w[owner]);
+  f.push_back(Vec3::Zero());
+  t.push_back(Vec3::Zero());
+  r.push_back(r[owner]);
+  m.push_back(m[owner]);
+  inv_m.push_back(inv_m[owner]);
+  inv_inertia.push_back(inv_inertia[owner]);
+  material.push_back(material[owner]);
+  id.push_back(id[owner]);
+}
+
+void ParticleStore::drop_images() {
+  const std::size_t n = n_owned_;
+  x.resize(n);
+  v.resize(n);
+  w.resize(n);
+  f.resize(n);
+  t.resize(n);
+  r.resize(n);
+  m.resize(n);
+  inv_m.resize(n);
+  inv_inertia.resize(n);
+  material.resize(n);
+  id.resize(n);
 }
 
 namespace {
@@ -32,6 +64,8 @@ template <class T> void apply_permutation(std::vector<T> &a, const std::vector<s
 } // namespace
 
 void ParticleStore::reorder(const std::vector<std::uint32_t> &perm) {
+  if (perm.size() != n_owned_ || n_rows() != n_owned_)
+    throw std::logic_error("ParticleStore::reorder: a permutation of the owned particles, without image rows");
   apply_permutation(x, perm);
   apply_permutation(v, perm);
   apply_permutation(w, perm);
@@ -46,12 +80,13 @@ void ParticleStore::reorder(const std::vector<std::uint32_t> &perm) {
 }
 
 std::ptrdiff_t ParticleStore::index_of(std::int64_t particle_id) const {
-  const auto it = std::find(id.begin(), id.end(), particle_id);
-  return it == id.end() ? -1 : it - id.begin();
+  const auto end = id.begin() + static_cast<std::ptrdiff_t>(n_owned_);
+  const auto it = std::find(id.begin(), end, particle_id);
+  return it == end ? -1 : it - id.begin();
 }
 
 double ParticleStore::max_radius() const {
-  return r.empty() ? 0.0 : *std::max_element(r.begin(), r.end());
+  return n_owned_ == 0 ? 0.0 : *std::max_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(n_owned_));
 }
 
 void ParticleStore::reserve(std::size_t n) {

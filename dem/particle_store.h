@@ -1,6 +1,11 @@
 #pragma once
 // Spheres in structure-of-arrays storage: each attribute lives in its own contiguous array so
 // that the force and integration loops stream only the data they use.
+//
+// A periodic wedge appends image rows (rotated copies of owned particles, see WedgeImages)
+// after the owned ones: rows [0, size()) are the owned particles, rows [size(), n_rows()) their
+// images, which carry their owner's id.  Loops over particles use size(); only the force
+// kernels, which write reactions into image rows, see n_rows().
 #include "vec3.h"
 
 #include <cstdint>
@@ -22,15 +27,25 @@ public:
   std::vector<int> material;       ///< index into the MaterialTable
   std::vector<std::int64_t> id;    ///< stable particle id, unchanged by re-ordering
 
-  std::size_t size() const { return x.size(); }
+  /// Owned particles (image rows excluded).
+  std::size_t size() const { return n_owned_; }
+  /// Owned particles and images.
+  std::size_t n_rows() const { return x.size(); }
 
-  /// Appends a sphere; mass and inertia follow from radius and density (kg/m^3).
+  /// Appends a sphere; mass and inertia follow from radius and density (kg/m^3).  Not while
+  /// image rows exist.
   std::size_t add(const Vec3 &position, double radius, double density, int material_id,
                   std::int64_t particle_id, const Vec3 &velocity = Vec3::Zero(),
                   const Vec3 &spin = Vec3::Zero());
 
-  /// Re-orders every attribute so that new index k holds old particle perm[k].
+  /// Re-orders every attribute so that new index k holds old particle perm[k] (no image rows).
   void reorder(const std::vector<std::uint32_t> &perm);
+
+  /// Appends an image row of owned particle `owner`: position, velocity and spin rotated by
+  /// `rotation`, force and torque zero, everything else copied.
+  void append_image(std::size_t owner, const Mat3 &rotation);
+  /// Removes every image row.
+  void drop_images();
 
   /// Index of the particle with stable id `particle_id`, or -1 (linear search; not for loops).
   std::ptrdiff_t index_of(std::int64_t particle_id) const;
@@ -39,6 +54,9 @@ public:
   double max_radius() const;
 
   void reserve(std::size_t n);
+
+private:
+  std::size_t n_owned_ = 0;
 };
 
 } // namespace dem

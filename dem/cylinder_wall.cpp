@@ -1,0 +1,42 @@
+#include "cylinder_wall.h"
+
+#include "error.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dem {
+
+CylinderWall::CylinderWall(double radius, int material)
+    : radius_(radius), radius_at_build_(radius), material_(material) {
+  require(radius > 0.0 && std::isfinite(radius), "cylinder wall radius R (m)", radius, "> 0 and finite");
+  require(material >= 0, "cylinder wall material id", material, ">= 0");
+}
+
+CylinderWall CylinderWall::fixed(double radius, int material) { return CylinderWall(radius, material); }
+
+CylinderWall CylinderWall::servo(double radius, int material, const StressServo &c) {
+  CylinderWall w(radius, material);
+  require(c.target_stress > 0.0, "cylinder servo target radial stress (Pa)", c.target_stress, "> 0");
+  require(c.gain > 0.0, "cylinder servo gain (m/(s Pa))", c.gain, "> 0");
+  require(c.max_speed > 0.0, "cylinder servo maximum speed (m/s)", c.max_speed, "> 0");
+  w.servo_ = c;
+  w.motion_ = Motion::servo;
+  return w;
+}
+
+double CylinderWall::radial_stress(double wedge_angle, double height) const {
+  require(height > 0.0, "specimen height for the radial stress (m)", height, "> 0");
+  return radial_force_ / (wedge_angle * radius_ * height);
+}
+
+void CylinderWall::advance(double dt, double wedge_angle, double height) {
+  if (motion_ == Motion::fixed)
+    return;
+  // Too little stress: the wall moves in (dR/dt < 0) to compress the specimen.
+  speed_ = -std::clamp(servo_.gain * (servo_.target_stress - radial_stress(wedge_angle, height)),
+                       -servo_.max_speed, servo_.max_speed);
+  radius_ += dt * speed_;
+}
+
+} // namespace dem
