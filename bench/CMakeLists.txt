@@ -10,6 +10,15 @@ if(WEDGE_BUILD_TESTS)
     PASS_REGULAR_EXPRESSION "\"particle_steps_per_second\": [1-9][0-9]*")
 endif()
 
+# The periodic wedge's saving: full cylinder against wedges of 90, 45 and 30 degrees.
+add_executable(wedge_cost wedge_cost.cpp)
+target_link_libraries(wedge_cost PRIVATE wedge_dem)
+if(WEDGE_BUILD_TESTS)
+  add_test(NAME bench_wedge_cost_smoke COMMAND wedge_cost --wedge-particles 300 --steps 50)
+  set_tests_properties(bench_wedge_cost_smoke PROPERTIES LABELS "regression;dem"
+    PASS_REGULAR_EXPRESSION "\"image_overhead\": ")
+endif()
+
 # The deal.II membrane: assembly, solve and explicit-step costs at 1k, 10k, 50k DOFs.
 add_executable(membrane_benchmark membrane_benchmark.cpp)
 target_link_libraries(membrane_benchmark PRIVATE wedge_fem)
