@@ -1,5 +1,6 @@
 # The DEM engine: Eigen only, no deal.II, so that it compiles in seconds.
 add_library(wedge_dem
+  atomic_file.cpp
   cell_bins.cpp
   cell_grid.cpp
   contact_parameters.cpp
@@ -8,6 +9,8 @@ add_library(wedge_dem
   fcc_lattice.cpp
   material.cpp
   neighbour_list.cpp
+  packing_csv.cpp
+  packing_data.cpp
   packing_generator.cpp
   packing_region.cpp
   particle_store.cpp

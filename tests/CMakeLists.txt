@@ -39,3 +39,21 @@ endfunction()
 
 wedge_add_fem_test(test_fem_membrane fem/test_membrane_unit.cpp unit)
 wedge_add_fem_test(test_fem_validation fem/test_membrane_validation.cpp validation)
+
+# dem: packing files.
+wedge_add_test(test_dem_packing_csv dem/test_packing_csv.cpp unit dem)
+
+# app: the `triaxial` program.  HDF5 packing files (unit) and the program end to end (its
+# short wedge run is a regression test; the parameter checks run the program as a user does).
+function(wedge_add_app_test name source tier)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE wedge_app GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE TRIAXIAL_EXE="$<TARGET_FILE:triaxial>")
+  add_dependencies(${name} triaxial)
+  gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_LIST tests)
+  set_tests_properties(${tests} PROPERTIES LABELS "${tier};app" TIMEOUT 600)
+endfunction()
+
+wedge_add_app_test(test_app_packing_hdf5 app/test_packing_hdf5.cpp unit)
+wedge_add_app_test(test_app_triaxial_cli app/test_triaxial_cli.cpp regression)

@@ -1,0 +1,107 @@
+#include "specimen_packing.h"
+
+#include "packing_hdf5.h"
+
+#include "dem/error.h"
+#include "dem/fcc_lattice.h"
+#include "dem/packing_csv.h"
+#include "dem/packing_generator.h"
+#include "dem/wedge_region.h"
+
+#include <cmath>
+#include <memory>
+
+namespace app {
+
+namespace {
+
+dem::SizeDistribution sizes(const ParticleParameters &p) {
+  if (p.size_kind == SizeKind::uniform)
+    return dem::SizeDistribution::uniform(p.min_diameter, p.max_diameter);
+  return p.basis == FractionBasis::mass ? dem::SizeDistribution::by_mass(p.diameters, p.fractions)
+                                        : dem::SizeDistribution::by_number(p.diameters, p.fractions);
+}
+
+dem::PackingData generated(const TriaxialParameters &prm, const std::shared_ptr<const dem::WedgeRegion> &region) {
+  dem::PackingSpec spec;
+  spec.region = region;
+  spec.sizes = sizes(prm.particles);
+  spec.target_porosity = prm.particles.porosity;
+  spec.seed = prm.numerics.seed;
+  spec.threads = static_cast<int>(prm.numerics.threads);
+  const dem::Packing packing = dem::PackingGenerator(spec).run();
+  dem::PackingData p;
+  p.positions = packing.centres;
+  p.radii = packing.radii;
+  return p;
+}
+
+// FCC with the cube axis vertical and a site on the z axis: the lattice is then invariant under
+// quarter turns about z, so it is periodic in a wedge of 90, 180 or 360 degrees.  A site at
+// distance rho from the axis is 2 rho sin(theta/2) from its own image: closer than 2 r, it would
+// overlap it, so such sites (on the axis) are left out.  Sites on the boundary phi = theta are
+// the images of those on phi = 0 and are left out too.
+dem::PackingData lattice(const TriaxialParameters &prm, const dem::WedgeRegion &region) {
+  const double r = 0.5 * prm.particles.diameters.front(), theta = prm.geometry.wedge_angle();
+  const unsigned int n = prm.geometry.n_sectors();
+  if (n != 1 && n != 2 && n != 4)
+    throw dem::InputError("Particles/Source = lattice needs Geometry/Number of sectors 1, 2 or 4 (an FCC lattice is "
+                          "periodic under quarter turns about its cube axis only); it is " +
+                          std::to_string(n));
+  const double eps = 1e-9 * r;
+  dem::PackingData p;
+  for (const dem::Vec3 &x : dem::FccLattice(r).fill_box(region.lower_corner(), region.upper_corner(),
+                                                        dem::Vec3(0, 0, region.lower_corner().z() + r))) {
+    const double phi = std::atan2(x.y(), x.x()), rho = std::hypot(x.x(), x.y());
+    const bool inside_wedge = n == 1 || (phi >= -eps && phi < theta - eps);
+    const bool clear_of_images = n == 1 || 2.0 * rho * std::sin(0.5 * theta) >= 2.0 * r - eps;
+    if (inside_wedge && clear_of_images && region.gap(x, r) >= -eps) {
+      p.positions.push_back(x);
+      p.radii.push_back(r);
+    }
+  }
+  return p;
+}
+
+dem::PackingData from_file(const std::string &path, const GeometryParameters &geometry) {
+  const auto ends_with = [&](const std::string &s) {
+    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
+  };
+  dem::PackingData p;
+  if (ends_with(".csv"))
+    p = dem::read_packing_csv(path);
+  else if (ends_with(".h5") || ends_with(".hdf5"))
+    p = read_packing_hdf5(path);
+  else
+    throw dem::InputError("Particles/File = '" + path + "': must end in .csv, .h5 or .hdf5");
+  // A sphere may straddle the periodic planes (its image covers the other side), never a wall:
+  // rho + r <= R and r <= z <= H - r, within a rounding allowance.
+  const double R = geometry.radius, H = geometry.height;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const dem::Vec3 &x = p.positions[i];
+    const double r = p.radii[i], eps = 1e-9 * r;
+    if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
+      throw dem::InputError(path + ": particle " + std::to_string(i) + " (data line " + std::to_string(i + 1) +
+                            ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                            std::to_string(x.z()) + ") m crosses the cylinder or a platen of the specimen (Geometry)");
+  }
+  return p;
+}
+
+} // namespace
+
+dem::PackingData specimen_packing(const TriaxialParameters &prm) {
+  const auto region = std::make_shared<const dem::WedgeRegion>(prm.geometry.radius, 0.0, prm.geometry.height,
+                                                               static_cast<int>(prm.geometry.n_sectors()));
+  switch (prm.particles.source) {
+  case PackingSource::lattice:
+    return lattice(prm, *region);
+  case PackingSource::file:
+    return from_file(prm.particles.file, prm.geometry);
+  case PackingSource::generation:
+    break;
+  }
+  return generated(prm, region);
+}
+
+} // namespace app

@@ -1,0 +1,14 @@
+#pragma once
+// The initial packing of the wedge specimen, from Particles/Source: a seeded random packing
+// (PackingGenerator in the WedgeRegion), an FCC lattice, or a CSV/HDF5 file.
+#include "triaxial_parameters.h"
+
+#include "dem/packing_data.h"
+
+namespace app {
+
+/// Throws dem::InputError naming the entry (or the file and the particle) when the packing
+/// cannot be made or does not fit the specimen.
+dem::PackingData specimen_packing(const TriaxialParameters &prm);
+
+} // namespace app

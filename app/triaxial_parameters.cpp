@@ -1,0 +1,424 @@
+#include "triaxial_parameters.h"
+
+#include "dem/error.h"
+#include "dem/size_distribution.h"
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <boost/property_tree/json_parser.hpp>
+#include <boost/property_tree/ptree.hpp>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace app {
+
+using dealii::ParameterHandler;
+using dem::InputError;
+using dem::require;
+namespace Patterns = dealii::Patterns;
+
+namespace {
+constexpr double pi = 3.14159265358979323846;
+const double max_double = std::numeric_limits<double>::max();
+
+std::vector<double> doubles(const std::string &list) {
+  std::vector<double> out;
+  for (const std::string &s : dealii::Utilities::split_string_list(list))
+    out.push_back(std::stod(s));
+  return out;
+}
+} // namespace
+
+// ------------------------------------------------------------------------------ Geometry
+unsigned int GeometryParameters::n_sectors() const {
+  return wedge_angle_deg > 0.0 ? static_cast<unsigned int>(std::lround(360.0 / wedge_angle_deg)) : sectors;
+}
+
+double GeometryParameters::wedge_angle() const { return 2.0 * pi / n_sectors(); }
+
+void GeometryParameters::validate() const {
+  if (wedge_angle_deg > 0.0)
+    require(std::abs(360.0 / wedge_angle_deg - n_sectors()) < 1e-9 * n_sectors(), "Geometry/Wedge angle",
+            wedge_angle_deg, "0 or 360/n degrees for an integer n (the wedge must tile the cylinder)");
+}
+
+void GeometryParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Radius", "0.0505", Patterns::Double(0, max_double), "Specimen radius R (m).");
+  prm.declare_entry("Height", "0.1", Patterns::Double(0, max_double),
+                    "Initial specimen height H (m), the distance between the platens.");
+  prm.declare_entry("Number of sectors", "4", Patterns::Integer(1, 360),
+                    "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.");
+  prm.declare_entry("Wedge angle", "0", Patterns::Double(0, 360),
+                    "theta (degrees); 0 uses the number of sectors, otherwise it replaces it and 360/theta "
+                    "must be an integer.");
+  prm.leave_subsection();
+}
+
+void GeometryParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  radius = prm.get_double("Radius");
+  height = prm.get_double("Height");
+  sectors = static_cast<unsigned int>(prm.get_integer("Number of sectors"));
+  wedge_angle_deg = prm.get_double("Wedge angle");
+  prm.leave_subsection();
+}
+
+// ----------------------------------------------------------------------------- Particles
+void ParticleParameters::validate() const {
+  require(poisson_ratio > -1.0 && poisson_ratio < 0.5, "Particles/Poisson's ratio", poisson_ratio, "in (-1, 0.5)");
+  if (size_kind == SizeKind::uniform) {
+    require(max_diameter >= min_diameter, "Particles/Maximum diameter", max_diameter,
+            ">= Particles/Minimum diameter = " + std::to_string(min_diameter) + " (m)");
+  } else {
+    require(fractions.size() == diameters.size(), "Particles/Fractions: number of values",
+            static_cast<double>(fractions.size()),
+            "equal to the number of Particles/Diameters (" + std::to_string(diameters.size()) + ")");
+    double sum = 0.0;
+    for (const double f : fractions)
+      sum += f;
+    require(std::abs(sum - 1.0) <= 1e-9, "Particles/Fractions: sum", sum, "1 (within 1e-9)");
+  }
+  if (source == PackingSource::lattice)
+    require(size_kind == SizeKind::classes && diameters.size() == 1, "Particles/Diameters: number of classes",
+            static_cast<double>(diameters.size()), "1 for Source = lattice (an FCC lattice of equal spheres)");
+  if (source == PackingSource::file && file.empty())
+    throw InputError("Particles/File is empty: Source = file needs a .csv or .h5 packing");
+}
+
+void ParticleParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Density", "7800", Patterns::Double(0, max_double), "Particle density rho (kg/m^3).");
+  prm.declare_entry("Young's modulus", "210e9", Patterns::Double(0, max_double), "Particle E (Pa).");
+  prm.declare_entry("Poisson's ratio", "0.28", Patterns::Double(-1, 0.5), "Particle nu, in (-1, 0.5).");
+  prm.declare_entry("Size distribution", "classes", Patterns::Selection("classes|uniform"),
+                    "classes: Diameters with Fractions; uniform: diameters uniform by number in "
+                    "[Minimum diameter, Maximum diameter].");
+  prm.declare_entry("Diameters", "5e-3", Patterns::List(Patterns::Double(0, max_double), 1),
+                    "Class diameters (m), comma separated.");
+  prm.declare_entry("Fractions", "1", Patterns::List(Patterns::Double(0, 1), 1),
+                    "Fraction of each class (summing to 1), by Fraction basis.");
+  prm.declare_entry("Fraction basis", "number", Patterns::Selection("number|mass"),
+                    "Whether Fractions count particles or mass (equal densities: n_k ~ w_k / d_k^3).");
+  prm.declare_entry("Minimum diameter", "4e-3", Patterns::Double(0, max_double), "Uniform range: d_min (m).");
+  prm.declare_entry("Maximum diameter", "6e-3", Patterns::Double(0, max_double), "Uniform range: d_max (m).");
+  prm.declare_entry("Source", "generation", Patterns::Selection("generation|lattice|file"),
+                    "generation: a seeded random packing at Porosity (Numerics/Seed); lattice: FCC with "
+                    "the cube axis vertical and a site on the axis (one diameter class; the spheres that "
+                    "would overlap their own periodic images near the axis are left out); file: File.");
+  prm.declare_entry("Porosity", "0.42", Patterns::Double(0.26, 1),
+                    "Target porosity of a generated packing, 1 - solid volume / (theta/2 R^2 H); a loose "
+                    "value (0.42-0.45) is densified by the consolidation.");
+  prm.declare_entry("File", "", Patterns::Anything(),
+                    "Initial packing for Source = file: .csv (x,y,z,r[,vx,vy,vz,wx,wy,wz]) or .h5 "
+                    "(positions, radii[, velocities, spins]); every sphere inside the wedge specimen.");
+  prm.leave_subsection();
+}
+
+void ParticleParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  density = prm.get_double("Density");
+  youngs_modulus = prm.get_double("Young's modulus");
+  poisson_ratio = prm.get_double("Poisson's ratio");
+  size_kind = prm.get("Size distribution") == "uniform" ? SizeKind::uniform : SizeKind::classes;
+  diameters = doubles(prm.get("Diameters"));
+  fractions = doubles(prm.get("Fractions"));
+  basis = prm.get("Fraction basis") == "mass" ? FractionBasis::mass : FractionBasis::number;
+  min_diameter = prm.get_double("Minimum diameter");
+  max_diameter = prm.get_double("Maximum diameter");
+  const std::string s = prm.get("Source");
+  source = s == "lattice" ? PackingSource::lattice : s == "file" ? PackingSource::file : PackingSource::generation;
+  porosity = prm.get_double("Porosity");
+  file = prm.get("File");
+  prm.leave_subsection();
+}
+
+// --------------------------------------------------------------------------- Contact law
+void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Model", "hertz_mindlin", Patterns::Selection("hertz_mindlin|linear"),
+                    "hertz_mindlin: F_n = 4/3 E* sqrt(R*) delta^3/2 with Mindlin no-slip tangential springs; "
+                    "linear: spring-dashpot with the stiffnesses below.  Serves every contact.");
+  prm.declare_entry("Friction", "0.096", Patterns::Double(0, max_double),
+                    "Particle-particle Coulomb coefficient mu (|F_t| <= mu F_n).");
+  prm.declare_entry("Restitution", "0.5", Patterns::Double(0, 1),
+                    "Normal coefficient of restitution e in (0, 1] (viscous normal damping), every contact.");
+  prm.declare_entry("Normal stiffness", "1e6", Patterns::Double(0, max_double), "Linear model: k_n (N/m).");
+  prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double), "Linear model: k_t (N/m).");
+  prm.leave_subsection();
+}
+
+void ContactLawParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  model = prm.get("Model") == "linear" ? ContactLawKind::linear : ContactLawKind::hertz_mindlin;
+  friction = prm.get_double("Friction");
+  restitution = prm.get_double("Restitution");
+  normal_stiffness = prm.get_double("Normal stiffness");
+  tangential_stiffness = prm.get_double("Tangential stiffness");
+  prm.leave_subsection();
+}
+
+// ---------------------------------------------------------------------- Lateral boundary
+void LateralBoundaryParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Type", "servo", Patterns::Selection("fixed|servo"),
+                    "The rigid cylinder rho = R: fixed (consolidation and shear at constant R: only the "
+                    "axial stress reaches sigma_3) or a radial stress servo holding sigma_3 throughout.");
+  prm.declare_entry("Friction", "0", Patterns::Double(0, max_double), "Particle-cylinder Coulomb coefficient.");
+  prm.leave_subsection();
+}
+
+void LateralBoundaryParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  type = prm.get("Type") == "fixed" ? LateralKind::fixed : LateralKind::servo;
+  friction = prm.get_double("Friction");
+  prm.leave_subsection();
+}
+
+// ------------------------------------------------------------------------------- Platens
+void PlatenParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Friction", "0.228", Patterns::Double(0, max_double),
+                    "Particle-platen Coulomb coefficient (both platens).");
+  prm.leave_subsection();
+}
+
+void PlatenParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  friction = prm.get_double("Friction");
+  prm.leave_subsection();
+}
+
+// ------------------------------------------------------------------------------- Loading
+void LoadingParameters::validate() const {
+  require(consolidation_max_steps >= consolidation_window, "Loading/Consolidation maximum steps",
+          consolidation_max_steps, ">= Loading/Consolidation window = " + std::to_string(consolidation_window));
+}
+
+void LoadingParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Confining stress", "80e3", Patterns::Double(0, max_double),
+                    "sigma_3 (Pa): consolidation brings the axial and radial stresses to it; shearing "
+                    "keeps the radial stress at it (servo lateral boundary).");
+  prm.declare_entry("Servo speed", "0.05", Patterns::Double(0, max_double),
+                    "Wall speed (m/s) of the stress servos at a stress error equal to sigma_3 "
+                    "(gain = speed / sigma_3), and their speed limit.");
+  prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
+                    "Consolidated when |sigma / sigma_3 - 1| is below this for the axial and (servo) "
+                    "radial stress, both averaged over a window.");
+  prm.declare_entry("Consolidation window", "2000", Patterns::Integer(1),
+                    "Steps over which the stresses are averaged for each consolidation check.");
+  prm.declare_entry("Consolidation maximum steps", "400000", Patterns::Integer(1),
+                    "Reaching it unconsolidated stops the run with an error.");
+  prm.declare_entry("Strain rate", "1", Patterns::Double(0, max_double),
+                    "Axial strain rate of the shearing (1/s): the top platen moves at -rate H_0.  "
+                    "Quasi-static needs the inertial number rate d sqrt(rho / sigma_3) below ~1e-3.");
+  prm.declare_entry("Final axial strain", "0.05", Patterns::Double(0, 1),
+                    "Shearing ends at this axial strain (measured from the consolidated height).");
+  prm.leave_subsection();
+}
+
+void LoadingParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  confining_stress = prm.get_double("Confining stress");
+  servo_speed = prm.get_double("Servo speed");
+  consolidation_tolerance = prm.get_double("Consolidation tolerance");
+  consolidation_window = static_cast<unsigned int>(prm.get_integer("Consolidation window"));
+  consolidation_max_steps = static_cast<unsigned int>(prm.get_integer("Consolidation maximum steps"));
+  strain_rate = prm.get_double("Strain rate");
+  final_axial_strain = prm.get_double("Final axial strain");
+  prm.leave_subsection();
+}
+
+// -------------------------------------------------------------------------------- Output
+void OutputParameters::validate() const {
+  if (unit == IntervalUnit::steps)
+    require(interval >= 1.0 && interval == std::floor(interval), "Output/Interval", interval,
+            "a whole number of steps >= 1 (Interval unit = steps)");
+}
+
+void OutputParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Interval", "1000", Patterns::Double(0, max_double),
+                    "Between rows of history.csv, in Interval unit; the stresses of a row are averaged "
+                    "over the interval.");
+  prm.declare_entry("Interval unit", "steps", Patterns::Selection("steps|seconds"),
+                    "steps or seconds of simulated time (rounded to whole steps, at least 1).");
+  prm.declare_entry("Final packing", "final_packing.csv", Patterns::FileName(Patterns::FileName::output),
+                    "The final packing (positions wrapped into the wedge), in the output directory.");
+  prm.leave_subsection();
+}
+
+void OutputParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  interval = prm.get_double("Interval");
+  unit = prm.get("Interval unit") == "seconds" ? IntervalUnit::seconds : IntervalUnit::steps;
+  final_packing = prm.get("Final packing");
+  prm.leave_subsection();
+}
+
+// ------------------------------------------------------------------------------ Numerics
+void NumericsParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Time step factor", "0.2", Patterns::Double(0, 1),
+                    "dt = factor * critical step (Rayleigh T_R for Hertz, 2 sqrt(m/k) for linear).");
+  prm.declare_entry("Consolidation damping", "0.3", Patterns::Double(0, 0.999),
+                    "Cundall local damping alpha in [0, 1) during consolidation (dF = -alpha |F| sgn v).");
+  prm.declare_entry("Shear damping", "0", Patterns::Double(0, 0.999),
+                    "Cundall local damping alpha in [0, 1) during shearing.");
+  prm.declare_entry("Seed", "2026", Patterns::Integer(0), "Seed of the random packing generation.");
+  prm.declare_entry("Threads", "1", Patterns::Integer(1, 1024),
+                    "OpenMP threads; results are deterministic for a given count.");
+  prm.leave_subsection();
+}
+
+void NumericsParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  time_step_factor = prm.get_double("Time step factor");
+  consolidation_damping = prm.get_double("Consolidation damping");
+  shear_damping = prm.get_double("Shear damping");
+  seed = static_cast<unsigned long>(prm.get_integer("Seed"));
+  threads = static_cast<unsigned int>(prm.get_integer("Threads"));
+  prm.leave_subsection();
+}
+
+// ---------------------------------------------------------------------------- All of it
+void TriaxialParameters::validate() const {
+  geometry.validate();
+  particles.validate();
+  loading.validate();
+  output.validate();
+}
+
+void TriaxialParameters::declare_parameters(ParameterHandler &prm) {
+  GeometryParameters::declare_parameters(prm);
+  ParticleParameters::declare_parameters(prm);
+  ContactLawParameters::declare_parameters(prm);
+  LateralBoundaryParameters::declare_parameters(prm);
+  PlatenParameters::declare_parameters(prm);
+  LoadingParameters::declare_parameters(prm);
+  OutputParameters::declare_parameters(prm);
+  NumericsParameters::declare_parameters(prm);
+}
+
+void TriaxialParameters::parse_parameters(ParameterHandler &prm) {
+  geometry.parse_parameters(prm);
+  particles.parse_parameters(prm);
+  contact.parse_parameters(prm);
+  lateral.parse_parameters(prm);
+  platens.parse_parameters(prm);
+  loading.parse_parameters(prm);
+  output.parse_parameters(prm);
+  numerics.parse_parameters(prm);
+  validate();
+}
+
+namespace {
+// deal.II's exceptions carry the file, line and entry in their "additional information"; what()
+// adds the source location inside deal.II, which is no help to a user.
+std::string information(const dealii::ExceptionBase &e) {
+  std::ostringstream s;
+  e.print_info(s);
+  std::string text = s.str();
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    text.pop_back();
+  return text;
+}
+
+// Applies "Section/Subsection/Entry=value".
+void apply_override(ParameterHandler &prm, const std::string &assignment) {
+  const std::size_t eq = assignment.find('=');
+  if (eq == std::string::npos)
+    throw InputError("--set '" + assignment + "': must be \"Section/Entry=value\"");
+  std::vector<std::string> path = dealii::Utilities::split_string_list(assignment.substr(0, eq), '/');
+  const std::string value = dealii::Utilities::trim(assignment.substr(eq + 1));
+  if (path.size() < 2)
+    throw InputError("--set '" + assignment + "': must be \"Section/Entry=value\"");
+  const std::string entry = path.back();
+  path.pop_back();
+  for (const std::string &s : path)
+    prm.enter_subsection(s);
+  try {
+    prm.set(entry, value);
+  } catch (const dealii::ExceptionBase &e) {
+    throw InputError("--set '" + assignment + "': " + information(e));
+  }
+  for (std::size_t k = 0; k < path.size(); ++k)
+    prm.leave_subsection();
+}
+
+// ParameterHandler's JSON writer escapes the names of entries and subsections (a character
+// other than a letter or digit becomes _xx, its hex code).
+std::string demangle(const std::string &s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    if (s[i] == '_' && i + 2 < s.size()) {
+      out += static_cast<char>(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  return out;
+}
+
+void comment(std::ostream &out, const std::string &indent, const std::string &text) {
+  // Wrapped at about 100 columns so that the file stays readable.
+  std::istringstream words(text);
+  std::string word, line;
+  while (words >> word) {
+    if (!line.empty() && line.size() + word.size() > 96 - indent.size()) {
+      out << indent << "# " << line << '\n';
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+  }
+  if (!line.empty())
+    out << indent << "# " << line << '\n';
+}
+
+void print_tree(std::ostream &out, const boost::property_tree::ptree &tree, const std::string &indent) {
+  for (const auto &[key, node] : tree) {
+    const std::string name = demangle(key);
+    if (node.count("value")) {
+      comment(out, indent, node.get<std::string>("documentation"));
+      comment(out, indent, "Default: " + node.get<std::string>("default_value") +
+                               "; range: " + node.get<std::string>("pattern_description"));
+      out << indent << "set " << name << " = " << node.get<std::string>("value") << "\n\n";
+    } else {
+      out << indent << "subsection " << name << '\n';
+      print_tree(out, node, indent + "  ");
+      out << indent << "end\n\n";
+    }
+  }
+}
+} // namespace
+
+TriaxialParameters read_parameters(const std::string &file, const std::vector<std::string> &overrides) {
+  ParameterHandler prm;
+  TriaxialParameters::declare_parameters(prm);
+  try {
+    prm.parse_input(file);
+  } catch (const dealii::ExceptionBase &e) {
+    throw InputError("parameter file '" + file + "': " + information(e));
+  }
+  for (const std::string &o : overrides)
+    apply_override(prm, o);
+  TriaxialParameters p;
+  p.parse_parameters(prm);
+  return p;
+}
+
+void print_parameters(std::ostream &out) {
+  ParameterHandler prm;
+  TriaxialParameters::declare_parameters(prm);
+  std::stringstream json;
+  prm.print_parameters(json, ParameterHandler::JSON | ParameterHandler::KeepDeclarationOrder);
+  boost::property_tree::ptree tree;
+  boost::property_tree::read_json(json, tree);
+  out << "# Parameters of `triaxial run` (deal.II ParameterHandler syntax), every entry at its default.\n\n";
+  print_tree(out, tree, "");
+}
+
+} // namespace app

@@ -1,0 +1,154 @@
+#pragma once
+// The parameters of `triaxial run`, one struct per ParameterHandler section.  Each declares its
+// entries (ranges in the patterns, documentation in the declaration: `print-parameters` prints
+// them) and parses them back; validate() checks what a pattern cannot (consistency between
+// entries) and throws dem::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
+// includes deal.II.
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace dealii {
+class ParameterHandler;
+}
+
+namespace app {
+
+/// The specimen: the wedge 0 <= phi <= theta of the cylinder of radius R, height H.
+struct GeometryParameters {
+  static constexpr const char *section = "Geometry";
+  double radius = 0.0505;      ///< R (m)
+  double height = 0.1;         ///< H (m), the initial distance between the platens
+  unsigned int sectors = 4;    ///< n: theta = 360/n degrees
+  double wedge_angle_deg = 0;  ///< theta (degrees); 0 = from the sectors, else 360/theta must be an integer
+
+  unsigned int n_sectors() const; ///< n after the wedge angle is applied
+  double wedge_angle() const;     ///< theta (rad)
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+enum class SizeKind { classes, uniform };
+enum class FractionBasis { number, mass };
+enum class PackingSource { generation, lattice, file };
+
+/// The spheres: material, size distribution and where the initial packing comes from.
+struct ParticleParameters {
+  static constexpr const char *section = "Particles";
+  double density = 7800.0;        ///< kg/m^3
+  double youngs_modulus = 210e9;  ///< E (Pa)
+  double poisson_ratio = 0.28;    ///< nu
+  SizeKind size_kind = SizeKind::classes;
+  std::vector<double> diameters{5e-3}; ///< class diameters (m)
+  std::vector<double> fractions{1.0};  ///< class fractions, summing to 1
+  FractionBasis basis = FractionBasis::number;
+  double min_diameter = 4e-3, max_diameter = 6e-3; ///< uniform range (m)
+  PackingSource source = PackingSource::generation;
+  double porosity = 0.42;  ///< target porosity of a generated packing
+  std::string file;        ///< a .csv or .h5 packing (source = file)
+
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+enum class ContactLawKind { hertz_mindlin, linear };
+
+/// The particle-particle contact law; walls use the same law with their own friction.
+struct ContactLawParameters {
+  static constexpr const char *section = "Contact law";
+  ContactLawKind model = ContactLawKind::hertz_mindlin;
+  double friction = 0.096;            ///< particle-particle mu
+  double restitution = 0.5;           ///< e, every contact
+  double normal_stiffness = 1e6;      ///< k_n (N/m), linear only
+  double tangential_stiffness = 0.8e6; ///< k_t (N/m), linear only
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+enum class LateralKind { fixed, servo };
+
+/// The rigid lateral cylinder standing in for the membrane.
+struct LateralBoundaryParameters {
+  static constexpr const char *section = "Lateral boundary";
+  LateralKind type = LateralKind::servo;
+  double friction = 0.0; ///< particle-wall mu
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+struct PlatenParameters {
+  static constexpr const char *section = "Platens";
+  double friction = 0.228; ///< particle-platen mu
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+/// Consolidation to sigma_3, then strain-controlled shearing.
+struct LoadingParameters {
+  static constexpr const char *section = "Loading";
+  double confining_stress = 80e3;        ///< sigma_3 (Pa)
+  double servo_speed = 0.05;             ///< wall speed at a stress error of sigma_3 (m/s); also the limit
+  double consolidation_tolerance = 0.01; ///< |sigma / sigma_3 - 1| to reach, averaged over a window
+  unsigned int consolidation_window = 2000;       ///< steps averaged per check
+  unsigned int consolidation_max_steps = 400000;  ///< an unreached target is an error
+  double strain_rate = 1.0;              ///< axial strain rate (1/s)
+  double final_axial_strain = 0.05;      ///< shearing ends here
+
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+enum class IntervalUnit { steps, seconds };
+
+struct OutputParameters {
+  static constexpr const char *section = "Output";
+  double interval = 1000;                  ///< between history rows, in `unit`
+  IntervalUnit unit = IntervalUnit::steps;
+  std::string final_packing = "final_packing.csv"; ///< in the output directory
+
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+struct NumericsParameters {
+  static constexpr const char *section = "Numerics";
+  double time_step_factor = 0.2;        ///< dt = factor * critical step
+  double consolidation_damping = 0.3;   ///< Cundall alpha while consolidating
+  double shear_damping = 0.0;           ///< Cundall alpha while shearing
+  unsigned long seed = 2026;            ///< of the packing generation
+  unsigned int threads = 1;
+
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+struct TriaxialParameters {
+  GeometryParameters geometry;
+  ParticleParameters particles;
+  ContactLawParameters contact;
+  LateralBoundaryParameters lateral;
+  PlatenParameters platens;
+  LoadingParameters loading;
+  OutputParameters output;
+  NumericsParameters numerics;
+
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+/// Reads a parameter file (.prm, or .json), then applies the overrides "Section/Entry=value" in
+/// order.  An unknown entry or a value out of range throws dem::InputError naming the file (or
+/// the override), the line and the entry; so does a failed validate().
+TriaxialParameters read_parameters(const std::string &file, const std::vector<std::string> &overrides);
+/// Every entry with its default, pattern and documentation, as a valid .prm input file.
+void print_parameters(std::ostream &out);
+
+} // namespace app

@@ -1,0 +1,79 @@
+#pragma once
+// The DEM-only triaxial test on the periodic wedge (the rigid cylinder stands in for the
+// membrane): make the specimen, consolidate it to sigma_3, shear it at a constant axial strain
+// rate, and write DIR/history.csv, DIR/summary.json and the final packing.
+//
+// Measurements (SI units, compression positive):
+//   sigma_axial  = top platen force / (theta/2 R^2)           (R: current cylinder radius)
+//   sigma_radial = cylinder radial force / (theta R H)         (DemSystem::radial_stress)
+//   axial_strain = 1 - H / H_ref, volumetric_strain = 1 - V / V_ref with V = theta/2 R^2 H;
+//     the reference is the initial specimen during consolidation and the consolidated one
+//     during shear (strains restart at 0 when shearing starts)
+//   porosity     = 1 - sum(4/3 pi r^3) / V
+//   unbalanced_force_ratio = mean_i |F_i| / f_c: the mean net force on a particle (last force
+//     evaluation, local damping included) over the mean contact force implied by the mean stress
+//     (Love-Weber: 3 p V = sum_c f_c . l_c ~ N_c f_c d_mean for normal forces along branch
+//     vectors of length d_mean); -> 0 at equilibrium, nan without contacts.
+// The stress columns of a history row are averages over the output interval (single steps see
+// the stresses fluctuate as contacts make and break); the others are the state at its end.
+#include "triaxial_parameters.h"
+
+#include "dem/dem_system.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace app {
+
+class TriaxialTest {
+public:
+  /// Builds the specimen (throws dem::InputError for a bad packing) and creates the output
+  /// directory.
+  TriaxialTest(const TriaxialParameters &prm, const std::string &output_dir);
+  ~TriaxialTest();
+  /// Consolidates, shears and writes the outputs; prints progress and the timing report.
+  /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.
+  void run();
+
+private:
+  enum class Stage { consolidation, shear };
+  struct StressMean {
+    double axial = 0.0, radial = 0.0;
+    std::uint64_t n = 0;
+    void add(double a, double r) { axial += a, radial += r, ++n; }
+    double mean_axial() const { return axial / n; }
+    double mean_radial() const { return radial / n; }
+  };
+
+  void make_specimen();
+  void consolidate();
+  void shear();
+  /// One step with the measurements: area update, averages, a history row per interval.
+  void step(Stage stage);
+  void write_row(Stage stage, const StressMean &s);
+  void write_final_packing() const;
+  void write_summary() const;
+  void print_timing() const;
+
+  double platen_area() const; ///< theta/2 R^2 (m^2)
+  double volume() const;      ///< theta/2 R^2 H (m^3)
+
+  TriaxialParameters prm_;
+  std::string dir_;
+  std::unique_ptr<dem::DemSystem> sys_;
+  std::size_t bottom_ = 0, top_ = 0;
+  double solid_volume_ = 0.0, mean_diameter_ = 0.0;
+  double h_ref_ = 0.0, v_ref_ = 0.0;
+  std::uint64_t interval_steps_ = 1, consolidation_steps_ = 0;
+  StressMean row_;
+  std::uint64_t shear_rows_ = 0, progress_rows_ = 1; // history rows written in shear; rows per progress line
+  std::FILE *history_ = nullptr;
+  double peak_ratio_ = 0.0, strain_at_peak_ = 0.0;
+  double consolidated_porosity_ = 0.0;
+  // wall-clock seconds per stage
+  double t_setup_ = 0.0, t_consolidation_ = 0.0, t_shear_ = 0.0, t_output_ = 0.0;
+};
+
+} // namespace app

@@ -1,0 +1,197 @@
+// The `triaxial` program end to end: a tiny wedge run, print-parameters round trip, bad input
+// (exit code 2 naming file, line and entry) and --set overrides.
+#include "triaxial_parameters.h"
+
+#include "dem/error.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path work_dir() {
+  const fs::path d = fs::temp_directory_path() / "wedge_triaxial_cli";
+  fs::create_directories(d);
+  return d;
+}
+
+// Runs the program with `args`; returns its exit code and puts stdout + stderr in `output`.
+int triaxial(const std::string &args, std::string &output) {
+  const fs::path log = work_dir() / "log.txt";
+  const std::string command = std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(log);
+  std::stringstream s;
+  s << in.rdbuf();
+  output = s.str();
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::string write_file(const std::string &name, const std::string &text) {
+  const fs::path p = work_dir() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// A 90 degree wedge of ~500 spheres of d = 3 mm, soft (E = 5 GPa: a 12x longer time step than
+// steel) so that the run takes seconds.
+const char *const tiny_case = R"(subsection Geometry
+  set Radius = 0.02
+  set Height = 0.04
+  set Number of sectors = 4
+end
+subsection Particles
+  set Young's modulus = 5e9
+  set Diameters = 3e-3
+  set Porosity = 0.44
+end
+subsection Loading
+  set Confining stress = 80e3
+  set Consolidation tolerance = 0.02
+  set Consolidation window = 1000
+  set Consolidation maximum steps = 200000
+  set Servo speed = 0.05
+  set Strain rate = 1
+  set Final axial strain = 0.02
+end
+subsection Output
+  set Interval = 200
+end
+)";
+
+std::vector<std::map<std::string, std::string>> read_history(const fs::path &path, std::string &header) {
+  std::ifstream in(path);
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string n; std::getline(hs, n, ',');)
+    names.push_back(n);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream ls(line);
+    std::map<std::string, std::string> row;
+    std::string v;
+    for (std::size_t c = 0; c < names.size() && std::getline(ls, v, ','); ++c)
+      row[names[c]] = v;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+} // namespace
+
+TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
+  const std::string prm = write_file("tiny.prm", tiny_case);
+  const fs::path out = work_dir() / "tiny_out";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 0) << log;
+  EXPECT_NE(log.find("timing"), std::string::npos) << log;
+  std::string header;
+  const auto rows = read_history(out / "history.csv", header);
+  EXPECT_EQ(header.rfind("time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
+                         "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio",
+                         0),
+            0u)
+      << header;
+  std::size_t last_consolidation = 0, shear_rows = 0;
+  double max_ratio = 0.0;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].at("stage") == "consolidation") {
+      last_consolidation = i;
+    } else {
+      ASSERT_EQ(rows[i].at("stage"), "shear");
+      ++shear_rows;
+      const double eps = std::stod(rows[i].at("axial_strain")), ratio = std::stod(rows[i].at("stress_ratio"));
+      if (eps > 0.005) { // past the start-up of the platen
+        EXPECT_GT(ratio, 1.0) << "row " << i;
+      }
+      max_ratio = std::max(max_ratio, ratio);
+    }
+  ASSERT_GT(shear_rows, 5u);
+  const auto &c = rows[last_consolidation];
+  EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.05 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.05 * 80e3);
+  EXPECT_GT(max_ratio, 1.25); // this loose specimen (n = 0.43) peaks at about 1.4
+  const double n = std::stod(rows.back().at("porosity"));
+  EXPECT_GT(n, 0.33);
+  EXPECT_LT(n, 0.46);
+  EXPECT_NEAR(std::stod(rows.back().at("axial_strain")), 0.02, 1e-3);
+  EXPECT_TRUE(fs::exists(out / "summary.json"));
+  EXPECT_TRUE(fs::exists(out / "final_packing.csv"));
+  std::ifstream summary(out / "summary.json");
+  std::stringstream s;
+  s << summary.rdbuf();
+  for (const char *key : {"n_particles", "wedge_angle_deg", "steps", "wall_seconds", "particle_steps_per_second",
+                          "peak_stress_ratio", "axial_strain_at_peak", "version", "timing"})
+    EXPECT_NE(s.str().find(std::string("\"") + key + "\""), std::string::npos) << key;
+}
+
+TEST(TriaxialCli, PrintParametersParsesBack) {
+  std::string printed;
+  ASSERT_EQ(triaxial("print-parameters", printed), 0);
+  EXPECT_NE(printed.find("set Confining stress = 80e3"), std::string::npos);
+  EXPECT_NE(printed.find("range: [Double 0...1"), std::string::npos);
+  const std::string path = write_file("printed.prm", printed);
+  const app::TriaxialParameters p = app::read_parameters(path, {});
+  const app::TriaxialParameters defaults;
+  EXPECT_EQ(p.geometry.radius, defaults.geometry.radius);
+  EXPECT_EQ(p.loading.confining_stress, defaults.loading.confining_stress);
+  EXPECT_EQ(p.platens.friction, defaults.platens.friction);
+  EXPECT_EQ(p.numerics.seed, defaults.numerics.seed);
+}
+
+TEST(TriaxialCli, UnknownEntryExitsWithCode2NamingFileLineAndEntry) {
+  const std::string path = write_file("unknown.prm", "subsection Geometry\n  set Radius = 0.02\n  set Raduis = 1\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + path + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_NE(log.find("unknown.prm"), std::string::npos) << log;
+  EXPECT_NE(log.find("Line <3>"), std::string::npos) << log;
+  EXPECT_NE(log.find("Raduis"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
+
+TEST(TriaxialCli, ValueOutOfRangeExitsWithCode2NamingFileLineAndEntry) {
+  const std::string path = write_file("range.prm", "subsection Loading\n\n  set Consolidation tolerance = 1.5\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + path, log), 2);
+  EXPECT_NE(log.find("range.prm"), std::string::npos) << log;
+  EXPECT_NE(log.find("Line <3>"), std::string::npos) << log;
+  EXPECT_NE(log.find("Consolidation tolerance"), std::string::npos) << log;
+  EXPECT_NE(log.find("Double 0...1"), std::string::npos) << log;
+}
+
+TEST(TriaxialCli, SetOverridesTheFile) {
+  const std::string path = write_file("set.prm", tiny_case);
+  const app::TriaxialParameters p =
+      app::read_parameters(path, {"Loading/Confining stress=50e3", "Geometry/Number of sectors = 8"});
+  EXPECT_EQ(p.loading.confining_stress, 50e3);
+  EXPECT_EQ(p.geometry.n_sectors(), 8u);
+  EXPECT_EQ(p.geometry.radius, 0.02);
+  try {
+    app::read_parameters(path, {"Loading/Confining stress=-1"});
+    ADD_FAILURE() << "no error";
+  } catch (const dem::InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("--set 'Loading/Confining stress=-1'"), std::string::npos) << e.what();
+  }
+  std::string log;
+  EXPECT_EQ(triaxial("run " + path + " --set \"Loading/No such entry=1\"", log), 2);
+  EXPECT_NE(log.find("No such entry"), std::string::npos) << log;
+}
+
+TEST(TriaxialCli, HelpAndVersion) {
+  std::string out;
+  EXPECT_EQ(triaxial("--help", out), 0);
+  EXPECT_NE(out.find("triaxial run CASE.prm"), std::string::npos);
+  EXPECT_EQ(triaxial("--version", out), 0);
+  EXPECT_NE(out.find("triaxial 0."), std::string::npos);
+  EXPECT_EQ(triaxial("frobnicate", out), 2);
+}
