@@ -5,3 +5,12 @@ if(WEDGE_BUILD_TESTS)
   add_test(NAME example_platen_compression COMMAND platen_compression --particles 600)
   set_tests_properties(example_platen_compression PROPERTIES LABELS "regression;dem")
 endif()
+if(WEDGE_BUILD_TESTS)
+  # The wedge triaxial example through the command line, shortened to 0.5% axial strain on one
+  # thread; the program fails (non-zero exit) if consolidation does not reach sigma_3.
+  add_test(NAME example_wedge_triaxial
+    COMMAND triaxial run ${CMAKE_CURRENT_SOURCE_DIR}/wedge_triaxial/wedge_triaxial.prm
+            --output ${CMAKE_CURRENT_BINARY_DIR}/wedge_triaxial_out
+            --set "Loading/Final axial strain=0.005" --set "Numerics/Threads=1")
+  set_tests_properties(example_wedge_triaxial PROPERTIES LABELS "regression;app" TIMEOUT 300)
+endif()
