@@ -202,9 +202,11 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Confining stress", "80e3", Patterns::Double(0, max_double),
                     "sigma_3 (Pa): consolidation brings the axial and radial stresses to it; shearing "
                     "keeps the radial stress at it (servo lateral boundary).");
+  prm.declare_entry("Servo gain", "0.2", Patterns::Double(0, 1),
+                    "Fraction of its force error a stress-servo wall (top platen, cylinder) removes per "
+                    "step at the summed normal stiffness of its contacts, in (0, 1].");
   prm.declare_entry("Servo speed", "0.05", Patterns::Double(0, max_double),
-                    "Wall speed (m/s) of the stress servos at a stress error equal to sigma_3 "
-                    "(gain = speed / sigma_3), and their speed limit.");
+                    "Speed limit (m/s) of the stress-servo walls.");
   prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
                     "Consolidated when |sigma / sigma_3 - 1| is below this for the axial and (servo) "
                     "radial stress, both averaged over a window.");
@@ -223,6 +225,7 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
 void LoadingParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   confining_stress = prm.get_double("Confining stress");
+  servo_gain = prm.get_double("Servo gain");
   servo_speed = prm.get_double("Servo speed");
   consolidation_tolerance = prm.get_double("Consolidation tolerance");
   consolidation_window = static_cast<unsigned int>(prm.get_integer("Consolidation window"));

@@ -92,7 +92,8 @@ struct PlatenParameters {
 struct LoadingParameters {
   static constexpr const char *section = "Loading";
   double confining_stress = 80e3;        ///< sigma_3 (Pa)
-  double servo_speed = 0.05;             ///< wall speed at a stress error of sigma_3 (m/s); also the limit
+  double servo_gain = 0.2;               ///< fraction of the force error removed per step, (0, 1]
+  double servo_speed = 0.05;             ///< speed limit of the servo walls (m/s)
   double consolidation_tolerance = 0.01; ///< |sigma / sigma_3 - 1| to reach, averaged over a window
   unsigned int consolidation_window = 2000;       ///< steps averaged per check
   unsigned int consolidation_max_steps = 400000;  ///< an unreached target is an error

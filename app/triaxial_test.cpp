@@ -86,8 +86,7 @@ void TriaxialTest::make_specimen() {
   mean_diameter_ = 2.0 * std::accumulate(packing.radii.begin(), packing.radii.end(), 0.0) / packing.size();
 
   const double R = prm_.geometry.radius, H = prm_.geometry.height, sigma3 = prm_.loading.confining_stress;
-  // Servo gain: a stress error of sigma_3 moves a wall at the servo speed.
-  dem::StressServo servo{sigma3, prm_.loading.servo_speed / sigma3, prm_.loading.servo_speed};
+  dem::StressServo servo{sigma3, prm_.loading.servo_gain, prm_.loading.servo_speed};
   bottom_ = sys_->add_wall(dem::PlaneWall::fixed(dem::Vec3::Zero(), dem::Vec3::UnitZ(), platen));
   top_ = sys_->add_wall(
       dem::PlaneWall::servo(dem::Vec3(0, 0, H), -dem::Vec3::UnitZ(), platen, 0.5 * sys_->wedge().angle() * R * R, servo));

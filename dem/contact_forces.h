@@ -123,10 +123,13 @@ void mirror_pair_forces(ParticleStore &p, const PairConstantsTable &pc, Neighbou
 
 /// The force on particle i from a rigid wall touching it with unit normal n (from the wall to
 /// i) and overlap delta > 0, the wall surface moving at v_wall; the wall is flat at the
-/// contact (R* = r_i) and infinitely heavy (m* = m_i).  Adds force and torque to i.
+/// contact (R* = r_i) and infinitely heavy (m* = m_i).  Adds force and torque to i, and the
+/// contact's elastic normal force and stiffness to `servo` (what a stress servo acts on: the
+/// viscous part follows the wall's own speed and would turn its feedback into chatter).
 template <class Law, class Tally>
 Vec3 wall_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t i, const Vec3 &n, double overlap,
-                  const Vec3 &v_wall, int wall_material, double dt, Vec3 &history, Tally &tally) {
+                  const Vec3 &v_wall, int wall_material, double dt, Vec3 &history, Tally &tally,
+                  ServoFeedback &servo) {
   const double ri = p.r[i];
   ContactKinematics kin;
   kin.normal = n;
@@ -135,7 +138,11 @@ Vec3 wall_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t 
   kin.m_eff = p.m[i];
   kin.v_rel = p.v[i] - ri * p.w[i].cross(n) - v_wall;
   rotate_tangential_history(history, n, 0.5 * dt * p.w[i].dot(n));
-  const Vec3 force = Law::force(pc(p.material[i], wall_material), kin, dt, history, tally);
+  const PairConstants &c = pc(p.material[i], wall_material);
+  const Vec3 force = Law::force(c, kin, dt, history, tally);
+  const NormalResponse elastic = Law::elastic_normal(c, overlap, ri);
+  servo.force += elastic.force;
+  servo.stiffness += elastic.stiffness;
   p.f[i] += force;
   p.t[i] -= ri * n.cross(force);
   return force;
@@ -148,6 +155,7 @@ void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall
   const Vec3 n = wall.normal(), o = wall.point(), vw = wall.velocity();
   const int matw = wall.material();
   Vec3 on_wall = Vec3::Zero();
+  ServoFeedback servo;
   for (std::size_t q = 0; q < wall.candidates.size(); ++q) {
     const std::uint32_t i = wall.candidates[q];
     const double ri = p.r[i];
@@ -157,12 +165,12 @@ void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall
         wall.history[q].setZero();
       continue;
     }
-    const Vec3 force = wall_contact<Law>(p, pc, i, n, overlap, vw, matw, dt, wall.history[q], tally);
+    const Vec3 force = wall_contact<Law>(p, pc, i, n, overlap, vw, matw, dt, wall.history[q], tally, servo);
     on_wall -= force;
     tally.wall(force.dot(vw) * dt);
     watch.see(overlap, ri, i, wall_index, true);
   }
-  wall.set_force(on_wall);
+  wall.set_force(on_wall, servo);
 }
 
 /// Forces between the particles and the cylindrical lateral wall; records its radial force.
@@ -171,6 +179,7 @@ void cylinder_wall_forces(ParticleStore &p, const PairConstantsTable &pc, Cylind
                           Tally &tally, OverlapWatch &watch, std::size_t wall_index) {
   const double R = wall.radius(), speed = wall.radial_speed();
   double radial = 0.0;
+  ServoFeedback servo;
   for (std::size_t q = 0; q < wall.candidates.size(); ++q) {
     const std::uint32_t i = wall.candidates[q];
     const double rho = std::hypot(p.x[i].x(), p.x[i].y()), overlap = rho + p.r[i] - R;
@@ -181,12 +190,13 @@ void cylinder_wall_forces(ParticleStore &p, const PairConstantsTable &pc, Cylind
     }
     const Vec3 n(-p.x[i].x() / rho, -p.x[i].y() / rho, 0.0);
     const Vec3 v_wall = -speed * n; // the surface moves radially at dR/dt
-    const Vec3 force = wall_contact<Law>(p, pc, i, n, overlap, v_wall, wall.material(), dt, wall.history[q], tally);
+    const Vec3 force =
+        wall_contact<Law>(p, pc, i, n, overlap, v_wall, wall.material(), dt, wall.history[q], tally, servo);
     radial += force.dot(n);
     tally.wall(force.dot(v_wall) * dt);
     watch.see(overlap, p.r[i], i, wall_index, true);
   }
-  wall.set_radial_force(radial);
+  wall.set_radial_force(radial, servo);
 }
 
 } // namespace dem

@@ -54,6 +54,11 @@ template <class Normal, class Tangential, class Damping = ViscousNormalDamping> 
   static constexpr double normal_exponent = Normal::exponent;
   static constexpr bool needs_springs = Normal::needs_springs;
 
+  /// Elastic normal force and stiffness alone (no damping), for the stress servos of the walls.
+  static NormalResponse elastic_normal(const PairConstants &c, double overlap, double R_eff) {
+    return Normal::response(c, overlap, R_eff);
+  }
+
   /// Force on body i (N).  `ft` is the tangential force history on i, already rotated into
   /// the current tangent plane; it is updated with the increment -k_t v_t dt and capped at
   /// mu F_n (Coulomb); the slip is booked as friction dissipation mu F_n |slip|.

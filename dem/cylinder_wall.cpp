@@ -17,9 +17,7 @@ CylinderWall CylinderWall::fixed(double radius, int material) { return CylinderW
 
 CylinderWall CylinderWall::servo(double radius, int material, const StressServo &c) {
   CylinderWall w(radius, material);
-  require(c.target_stress > 0.0, "cylinder servo target radial stress (Pa)", c.target_stress, "> 0");
-  require(c.gain > 0.0, "cylinder servo gain (m/(s Pa))", c.gain, "> 0");
-  require(c.max_speed > 0.0, "cylinder servo maximum speed (m/s)", c.max_speed, "> 0");
+  c.validate("cylinder servo");
   w.servo_ = c;
   w.motion_ = Motion::servo;
   return w;
@@ -34,8 +32,9 @@ void CylinderWall::advance(double dt, double wedge_angle, double height) {
   if (motion_ == Motion::fixed)
     return;
   // Too little stress: the wall moves in (dR/dt < 0) to compress the specimen.
-  speed_ = -std::clamp(servo_.gain * (servo_.target_stress - radial_stress(wedge_angle, height)),
-                       -servo_.max_speed, servo_.max_speed);
+  require(height > 0.0, "specimen height for the radial stress (m)", height, "> 0");
+  const double error = servo_.target_stress * wedge_angle * radius_ * height - feedback_.force;
+  speed_ = -servo_.speed(error, feedback_.stiffness, dt);
   radius_ += dt * speed_;
 }
 

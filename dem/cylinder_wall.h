@@ -20,7 +20,8 @@ public:
   enum class Motion { fixed, servo };
 
   static CylinderWall fixed(double radius, int material);
-  /// The servo moves the wall radially at dR/dt = -clamp(gain (sigma_target - sigma_r), +-v_max).
+  /// The servo moves the wall radially at dR/dt = -StressServo::speed(radial force error,
+  /// contact stiffness, dt).
   static CylinderWall servo(double radius, int material, const StressServo &control);
 
   double radius() const { return radius_; }
@@ -43,7 +44,10 @@ public:
   std::vector<std::uint32_t> candidates;
   std::vector<Vec3> history;
   void mark_built() { radius_at_build_ = radius_; }
-  void set_radial_force(double f) { radial_force_ = f; }
+  void set_radial_force(double f, const ServoFeedback &feedback) {
+    radial_force_ = f;
+    feedback_ = feedback;
+  }
 
 private:
   CylinderWall(double radius, int material);
@@ -52,6 +56,7 @@ private:
   Motion motion_ = Motion::fixed;
   StressServo servo_;
   double speed_ = 0.0, radial_force_ = 0.0;
+  ServoFeedback feedback_;
 };
 
 } // namespace dem

@@ -5,14 +5,34 @@
 #include "vec3.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace dem {
 
+/// What a wall's stress servo acts on, summed over its contacts in a force evaluation: the
+/// elastic normal force (N) and the normal contact stiffness (N/m).
+struct ServoFeedback {
+  double force = 0.0;
+  double stiffness = 0.0;
+};
+
+/// A stress servo scaled by the wall's own contact stiffness (as PFC's servo): each step the
+/// wall moves by gain * (F_target - F_el) / K, F_el and K the elastic normal force and summed
+/// normal stiffness of its contacts, so that the gain is a dimensionless fraction of the force
+/// error removed per step, whatever the stiffness, the contact count or the wall area.  A
+/// fixed gain in m/(s Pa) either chatters (stiff packing) or lags (dilating specimen); the
+/// viscous contact force is left out because it follows the wall's own speed.
 struct StressServo {
   double target_stress = 0.0; ///< compressive normal stress to reach (Pa), > 0
-  double gain = 0.0;          ///< wall speed per stress error (m/(s Pa)), > 0
+  double gain = 0.0;          ///< fraction of the force error removed per step, in (0, 1]
   double max_speed = 0.0;     ///< speed limit (m/s), > 0
+
+  /// Throws InputError naming `who` unless every field is in range.
+  void validate(const std::string &who) const;
+  /// Speed (m/s) in the direction that raises the stress, for a force error F_target - F (N),
+  /// contact stiffness K (N/m) and step dt (s); without contacts the wall approaches at the limit.
+  double speed(double force_error, double stiffness, double dt) const;
 };
 
 class PlaneWall {
@@ -39,13 +59,15 @@ public:
 
   /// Force exerted on the wall by the particles in the last force evaluation (N).
   const Vec3 &force() const { return force_; }
+  /// Elastic normal force and stiffness of the wall's contacts in the last force evaluation.
+  const ServoFeedback &servo_feedback() const { return feedback_; }
   /// Compressive normal stress -F.n / area (Pa); requires an area.
   double normal_stress() const;
   /// Distance the wall has moved since the last neighbour build (m).
   double displacement_since_build() const { return (point_ - point_at_build_).norm(); }
 
-  /// Moves the wall over one step; a servo first sets its normal speed
-  /// v = clamp(gain (sigma_target - sigma), +-v_max) from the last recorded force.
+  /// Moves the wall over one step; a servo first sets its normal speed from the last recorded
+  /// force and contact stiffness (StressServo::speed).
   void advance(double dt);
 
   // Candidate particles (distance to the plane < r + skin at the last build) and the tangential
@@ -53,7 +75,10 @@ public:
   std::vector<std::uint32_t> candidates;
   std::vector<Vec3> history;
   void mark_built() { point_at_build_ = point_; }
-  void set_force(const Vec3 &f) { force_ = f; }
+  void set_force(const Vec3 &f, const ServoFeedback &feedback) {
+    force_ = f;
+    feedback_ = feedback;
+  }
 
 private:
   PlaneWall(const Vec3 &point, const Vec3 &normal, int material);
@@ -61,6 +86,7 @@ private:
   int material_ = 0;
   Motion motion_ = Motion::fixed;
   double area_ = 0.0;
+  ServoFeedback feedback_;
   StressServo servo_;
 };
 

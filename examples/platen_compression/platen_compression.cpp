@@ -109,12 +109,10 @@ int main(int argc, char **argv) {
     DemSystem sys(mats, settings);
     for (std::size_t i = 0; i < packing.centres.size(); ++i)
       sys.add_particle(packing.centres[i], packing.radii[i], ball);
-    // Servo gain: a stress error of sigma_3 moves a wall at 5 cm/s, i.e. 26 nm per step, a tenth
-    // of the ~0.3 um contact overlaps at 50 kPa.  Four times that gain makes the walls chatter;
-    // with it the lateral stress lags ~20% above sigma_3 while the specimen dilates in shear.
+    // Each step a servo wall removes a fifth of its force error at its contact stiffness.
     StressServo servo;
     servo.target_stress = sigma3;
-    servo.gain = 0.05 / sigma3;
+    servo.gain = 0.2;
     servo.max_speed = 0.05;
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitX(), side));
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitY(), side));

@@ -20,9 +20,8 @@ TEST(ServoWall, SettlesAtTheTargetStress) {
   const std::size_t bottom = scenes::add_open_box(sys, Vec3::Zero(), Vec3::Constant(L), 0);
   StressServo servo;
   servo.target_stress = target;
-  // Gain: a stress error of 100 kPa moves the platen at 0.1 m/s, i.e. < 1e-7 m per step
-  // (0.2 T_R = 0.5 us), a small fraction of the ~1 um overlaps at this stress.
-  servo.gain = 1e-6;
+  // Each step the platen removes a fifth of its force error at its current contact stiffness.
+  servo.gain = 0.2;
   servo.max_speed = 0.1;
   const std::size_t top = sys.add_wall(PlaneWall::servo(Vec3(0, 0, L + 0.1 * r), -Vec3::UnitZ(), 0, L * L, servo));
   sys.wall(bottom).set_area(L * L);
