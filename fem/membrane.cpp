@@ -17,6 +17,16 @@ namespace fem {
 using namespace dealii;
 
 namespace {
+/// The surface metric C_ab = f_a . f_b of the deformed tangents f_a = dx/dxi_a: the right
+/// Cauchy-Green tensor restricted to the membrane's tangent plane.
+SymmetricTensor<2, 2> surface_metric(const Tensor<1, 3> f[2]) {
+  SymmetricTensor<2, 2> C;
+  C[0][0] = f[0] * f[0];
+  C[1][1] = f[1] * f[1];
+  C[0][1] = f[0] * f[1];
+  return C;
+}
+
 /// A node on an edge of the sleeve: its reference position and its x, y, z dofs.
 struct EdgeNode {
   Point<3> position;
@@ -294,10 +304,7 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
       const Tensor<1, 2> *dN = &shape_grad_[(c * n_q_ + q) * nb];
       Tensor<1, 3> f[2];
       deformed_tangents(c, q, u_nodes.data(), f);
-      SymmetricTensor<2, 2> C;
-      C[0][0] = f[0] * f[0];
-      C[1][1] = f[1] * f[1];
-      C[0][1] = f[0] * f[1];
+      const SymmetricTensor<2, 2> C = surface_metric(f);
       const MaterialResponse m = material_->evaluate(C);
       d.C = C;
       d.S = m.stress;
@@ -371,11 +378,7 @@ double Membrane::strain_energy(const Vector<double> &u) const {
     for (unsigned int q = 0; q < n_q_; ++q) {
       Tensor<1, 3> f[2];
       deformed_tangents(c, q, u_nodes.data(), f);
-      SymmetricTensor<2, 2> C;
-      C[0][0] = f[0] * f[0];
-      C[1][1] = f[1] * f[1];
-      C[0][1] = f[0] * f[1];
-      energy += qp_data_[c * n_q_ + q].JxW * t0 * material_->energy_density(C);
+      energy += qp_data_[c * n_q_ + q].JxW * t0 * material_->energy_density(surface_metric(f));
     }
   }
   return energy;

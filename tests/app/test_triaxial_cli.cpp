@@ -17,8 +17,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// One directory per test: CTest runs the tests of this file in parallel processes, which must
+// not share a log or an output directory.
 fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / "wedge_triaxial_cli";
+  const fs::path d = fs::temp_directory_path() / "wedge_triaxial_cli" /
+                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
   fs::create_directories(d);
   return d;
 }
