@@ -88,12 +88,11 @@ int main(int argc, char **argv) try {
   const Packing packing = PackingGenerator(spec).run();
   const double generate_seconds = seconds_since(t0);
 
-  MaterialTable materials;
-  const int mat = materials.add({"glass-like", 7800.0, 70e9, 0.3});
   PairProperties pair;
   pair.friction = 0.3;
   pair.restitution = 0.5;
-  materials.set_pair(mat, mat, pair);
+  const MaterialTable materials = MaterialTable::single({"glass-like", 7800.0, 70e9, 0.3}, pair);
+  const int mat = 0;
   DemSettings settings;
   settings.gravity = Vec3(0, 0, -9.81);
   settings.time_step_factor = 0.2;

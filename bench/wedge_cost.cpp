@@ -37,12 +37,11 @@ struct Cost {
 // `steps` timed steps.
 Cost run(const std::vector<Vec3> &centres, const std::vector<double> &radii, int sectors, double R, double H,
          std::uint64_t steps) {
-  MaterialTable mats;
-  const int steel = mats.add({"steel", 7800.0, 210e9, 0.28});
   PairProperties pp;
   pp.friction = 0.3;
   pp.restitution = 0.5;
-  mats.set_pair(steel, steel, pp);
+  const MaterialTable mats = MaterialTable::single({"steel", 7800.0, 210e9, 0.28}, pp);
+  const int steel = 0;
   DemSettings s;
   s.wedge_sectors = sectors;
   s.skin = 0.1 * 5e-3;

@@ -6,6 +6,13 @@
 
 namespace dem {
 
+MaterialTable MaterialTable::single(const Material &material, const PairProperties &pair) {
+  MaterialTable t;
+  const int a = t.add(material);
+  t.set_pair(a, a, pair);
+  return t;
+}
+
 int MaterialTable::add(const Material &m) {
   const std::string who = "material '" + m.name + "': ";
   require(m.density > 0.0 && std::isfinite(m.density), who + "density (kg/m^3)", m.density, "> 0");

@@ -28,6 +28,9 @@ struct PairProperties {
 /// The materials of a run and the properties of each (unordered) pair of them.
 class MaterialTable {
 public:
+  /// A table of one material (id 0) interacting with itself (and with walls of it) through `pair`.
+  static MaterialTable single(const Material &material, const PairProperties &pair);
+
   /// Validates and adds a material; returns its id.
   int add(const Material &material);
   /// Sets the properties of the pair (a, b) (and (b, a)); validates the ranges.

@@ -11,13 +11,10 @@ inline dem::Material steel() { return {"steel", 7800.0, 210e9, 0.28}; }
 
 /// A table with one material and the given pair properties.
 inline dem::MaterialTable one_material(const dem::Material &m, double friction, double restitution) {
-  dem::MaterialTable t;
-  const int a = t.add(m);
   dem::PairProperties p;
   p.friction = friction;
   p.restitution = restitution;
-  t.set_pair(a, a, p);
-  return t;
+  return dem::MaterialTable::single(m, p);
 }
 
 /// Six fixed walls of material `mat` around the box [lo, hi].
