@@ -4,6 +4,7 @@
 // no virtual call, no branch on the model and no energy work unless asked for.
 #include "contact_law.h"
 #include "contact_parameters.h"
+#include "contact_record.h"
 #include "cylinder_wall.h"
 #include "neighbour_list.h"
 #include "particle_store.h"
@@ -48,10 +49,12 @@ inline ContactKinematics pair_kinematics(const Vec3 &d, double dist2, double ri,
 }
 
 /// Forces of the pairs of particles i in [i0, i1), added to F and T (which may be a thread's
-/// private buffers).  Pairs that no longer touch lose their tangential history.
+/// private buffers), and appended to `record` unless it is null.  Pairs that no longer touch
+/// lose their tangential history.
 template <class Law, class Tally>
 void pair_forces(const ParticleStore &p, const PairConstantsTable &pc, NeighbourList &list, std::size_t i0,
-                 std::size_t i1, double dt, Vec3 *F, Vec3 *T, Tally &tally, OverlapWatch &watch) {
+                 std::size_t i1, double dt, Vec3 *F, Vec3 *T, Tally &tally, OverlapWatch &watch,
+                 ContactRecord *record) {
   const Vec3 *x = p.x.data(), *v = p.v.data(), *w = p.w.data();
   const double *r = p.r.data(), *m = p.m.data();
   const int *mat = p.material.data();
@@ -84,6 +87,9 @@ void pair_forces(const ParticleStore &p, const PairConstantsTable &pc, Neighbour
       ti -= ri * nxf;
       T[j] -= rj * nxf;
       watch.see(kin.overlap, std::min(ri, rj), i, j, false);
+      if (record)
+        record->push_back({static_cast<std::uint32_t>(i), j, false, force, n, ri - 0.5 * kin.overlap,
+                           rj - 0.5 * kin.overlap});
     }
     F[i] += fi;
     T[i] += ti;
@@ -92,10 +98,10 @@ void pair_forces(const ParticleStore &p, const PairConstantsTable &pc, Neighbour
 
 /// Forces of the self-mirror pairs of a wedge (a particle and its own image at k = n/2, see
 /// NeighbourList): the contact is computed in full (its history is the whole tangential force)
-/// and half of it is applied to each side, energies booked at one half.
+/// and half of it is applied to each side, energies booked at one half; recorded with the half.
 template <class Law, class Tally>
 void mirror_pair_forces(ParticleStore &p, const PairConstantsTable &pc, NeighbourList &list, double dt,
-                        Tally &tally, OverlapWatch &watch) {
+                        Tally &tally, OverlapWatch &watch, ContactRecord *record) {
   Tally own;
   for (std::size_t q = 0; q < list.mirror_first.size(); ++q) {
     const std::uint32_t i = list.mirror_first[q], j = list.mirror_second[q];
@@ -116,6 +122,8 @@ void mirror_pair_forces(ParticleStore &p, const PairConstantsTable &pc, Neighbou
     p.t[i] -= p.r[i] * nxf;
     p.t[j] -= p.r[j] * nxf;
     watch.see(kin.overlap, p.r[i], i, j, false);
+    if (record)
+      record->push_back({i, j, false, half, kin.normal, p.r[i] - 0.5 * kin.overlap, p.r[j] - 0.5 * kin.overlap});
   }
   own.scale(0.5);
   tally += own;
@@ -148,10 +156,11 @@ Vec3 wall_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t 
   return force;
 }
 
-/// Forces between the particles and one wall; records the force on the wall.
+/// Forces between the particles and one wall; records the force on the wall (and each contact
+/// in `record` unless it is null).
 template <class Law, class Tally>
 void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall, std::size_t wall_index,
-                 double dt, Tally &tally, OverlapWatch &watch) {
+                 double dt, Tally &tally, OverlapWatch &watch, ContactRecord *record) {
   const Vec3 n = wall.normal(), o = wall.point(), vw = wall.velocity();
   const int matw = wall.material();
   Vec3 on_wall = Vec3::Zero();
@@ -169,14 +178,17 @@ void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall
     on_wall -= force;
     tally.wall(force.dot(vw) * dt);
     watch.see(overlap, ri, i, wall_index, true);
+    if (record)
+      record->push_back({i, static_cast<std::uint32_t>(wall_index), true, force, n, ri - 0.5 * overlap, 0.0});
   }
   wall.set_force(on_wall, servo);
 }
 
-/// Forces between the particles and the cylindrical lateral wall; records its radial force.
+/// Forces between the particles and the cylindrical lateral wall; records its radial force
+/// (and each contact in `record` unless it is null).
 template <class Law, class Tally>
 void cylinder_wall_forces(ParticleStore &p, const PairConstantsTable &pc, CylinderWall &wall, double dt,
-                          Tally &tally, OverlapWatch &watch, std::size_t wall_index) {
+                          Tally &tally, OverlapWatch &watch, std::size_t wall_index, ContactRecord *record) {
   const double R = wall.radius(), speed = wall.radial_speed();
   double radial = 0.0;
   ServoFeedback servo;
@@ -195,6 +207,9 @@ void cylinder_wall_forces(ParticleStore &p, const PairConstantsTable &pc, Cylind
     radial += force.dot(n);
     tally.wall(force.dot(v_wall) * dt);
     watch.see(overlap, p.r[i], i, wall_index, true);
+    if (record)
+      record->push_back(
+          {i, static_cast<std::uint32_t>(wall_index), true, force, n, p.r[i] - 0.5 * overlap, 0.0});
   }
   wall.set_radial_force(radial, servo);
 }

@@ -285,17 +285,23 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
     p_.t[i].setZero();
   }
   OverlapWatch watch;
+  ContactRecord *record = record_contacts_ ? &record_ : nullptr;
+  if (record)
+    record->clear();
   if (threads == 1) {
-    pair_forces<Law>(p_, pair_constants_, list_, 0, n, dt_, p_.f.data(), p_.t.data(), tally, watch);
+    pair_forces<Law>(p_, pair_constants_, list_, 0, n, dt_, p_.f.data(), p_.t.data(), tally, watch, record);
   } else {
     // Each thread takes a contiguous block of particles with about the same number of pairs
     // and adds into its own buffers (thread 0 into the particle arrays); the buffers are then
     // summed in thread order, so the result depends on the thread count only.
     thread_f_.resize(threads);
     thread_t_.resize(threads);
+    if (record)
+      thread_records_.resize(threads);
     std::vector<Tally> tallies(threads);
-    std::vector<OverlapWatch> watches(threads);
-    std::vector<std::size_t> bounds(threads + 1, n);
+    watches_.assign(threads, OverlapWatch());
+    std::vector<std::size_t> &bounds = thread_bounds_;
+    bounds.assign(threads + 1, n);
     bounds[0] = 0;
     const double pairs = static_cast<double>(list_.n_pairs());
     for (int k = 1; k < threads; ++k)
@@ -313,7 +319,13 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
         F = thread_f_[k].data();
         T = thread_t_[k].data();
       }
-      pair_forces<Law>(p_, pair_constants_, list_, bounds[k], bounds[k + 1], dt_, F, T, tallies[k], watches[k]);
+      ContactRecord *own_record = nullptr;
+      if (record) {
+        own_record = &thread_records_[k];
+        own_record->clear();
+      }
+      pair_forces<Law>(p_, pair_constants_, list_, bounds[k], bounds[k + 1], dt_, F, T, tallies[k], watches_[k],
+                       own_record);
 #pragma omp barrier
 #pragma omp for schedule(static)
       for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(rows); ++i)
@@ -324,18 +336,20 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
     }
     for (int k = 0; k < threads; ++k) {
       tally += tallies[k];
-      if (watches[k].worst > watch.worst)
-        watch = watches[k];
+      if (watches_[k].worst > watch.worst)
+        watch = watches_[k];
+      if (record) // in thread order: the record, like the forces, depends on the thread count only
+        record->insert(record->end(), thread_records_[k].begin(), thread_records_[k].end());
     }
   }
   if (rows > n) {
-    mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch);
+    mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch, record);
     images_.fold_forces(p_, wedge_);
   }
   for (std::size_t wi = 0; wi < walls_.size(); ++wi)
-    wall_forces<Law>(p_, pair_constants_, walls_[wi], wi, dt_, tally, watch);
+    wall_forces<Law>(p_, pair_constants_, walls_[wi], wi, dt_, tally, watch, record);
   if (cylinder_)
-    cylinder_wall_forces<Law>(p_, pair_constants_, *cylinder_, dt_, tally, watch, walls_.size());
+    cylinder_wall_forces<Law>(p_, pair_constants_, *cylinder_, dt_, tally, watch, walls_.size(), record);
   if (settings_.local_damping > 0.0)
     apply_local_damping();
 
@@ -423,18 +437,12 @@ EnergyBook DemSystem::energy() const {
 
 std::vector<std::pair<std::int64_t, std::int64_t>> DemSystem::contact_pairs() const {
   std::vector<std::pair<std::int64_t, std::int64_t>> out;
-  for (std::size_t i = 0; i + 1 < list_.offsets.size(); ++i)
-    for (std::uint32_t k = list_.offsets[i]; k < list_.offsets[i + 1]; ++k) {
-      const std::uint32_t j = list_.neighbours[k];
-      const double rs = p_.r[i] + p_.r[j];
-      if ((p_.x[i] - p_.x[j]).squaredNorm() < rs * rs)
-        out.emplace_back(std::min(p_.id[i], p_.id[j]), std::max(p_.id[i], p_.id[j]));
-    }
-  std::sort(out.begin(), out.end());
+  for (const ContactKey &c : contact_keys())
+    out.emplace_back(c.a, c.b);
   return out;
 }
 
-std::size_t DemSystem::n_contacts() const { return contact_pairs().size(); }
+std::size_t DemSystem::n_contacts() const { return contact_keys().size(); }
 
 std::vector<DemSystem::ContactKey> DemSystem::contact_keys() const {
   std::vector<ContactKey> out;
@@ -469,6 +477,35 @@ double DemSystem::coordination_number() const {
   for (const ContactKey &c : contact_keys())
     contacts += c.a == c.b && 2 * c.k == wedge_.sectors() ? 0.5 : 1.0;
   return 2.0 * contacts / static_cast<double>(p_.size());
+}
+
+void DemSystem::set_record_contacts(bool on) {
+  record_contacts_ = on;
+  if (!on)
+    record_.clear();
+}
+
+std::vector<Mat3> DemSystem::particle_stress_moments() const {
+  if (!record_contacts_)
+    throw std::logic_error("DemSystem::particle_stress_moments: call set_record_contacts(true) before the step");
+  const std::size_t n = p_.size();
+  std::vector<Mat3> moments(n, Mat3::Zero());
+  // Both sides of a contact add arm n (x) f: i sees -arm_i n to the contact point and the force
+  // f, j sees +arm_j n and -f.  An image's share is turned back into its owner's frame.
+  for (const RecordedContact &c : record_) {
+    const Mat3 nf = c.normal * c.force.transpose();
+    moments[c.i] += c.arm_i * nf;
+    if (c.wall)
+      continue;
+    if (c.j < n) {
+      moments[c.j] += c.arm_j * nf;
+    } else {
+      const std::size_t g = c.j - n;
+      const Mat3 &R = wedge_.rotation(images_.turn()[g]);
+      moments[images_.owner()[g]] += c.arm_j * (R.transpose() * nf * R);
+    }
+  }
+  return moments;
 }
 
 std::size_t DemSystem::n_wall_contacts() const {

@@ -14,7 +14,9 @@
 // Between rebuilds a centre may lie up to half the skin outside the wedge; wrapped_position()
 // gives it inside.  particles() holds the owned particles, rows [0, size()); image rows follow.
 #include "cell_grid.h"
+#include "contact_forces.h"
 #include "contact_parameters.h"
+#include "contact_record.h"
 #include "cylinder_wall.h"
 #include "dem_settings.h"
 #include "energy_book.h"
@@ -89,10 +91,10 @@ public:
   /// The energy balance; needs settings.track_energy for the accumulated terms.
   EnergyBook energy() const;
 
-  /// Particle-particle pairs in contact now (overlap > 0), as sorted (smaller id, larger id).
-  /// In a wedge a contact with an image is listed under the two owners' ids (a pair may then
-  /// appear more than once, and a particle touching its own image as (id, id)); contact_keys()
-  /// tells them apart.
+  /// Particle-particle contacts now (overlap > 0), each physical contact once, as sorted
+  /// (smaller id, larger id).  In a wedge a contact with an image is listed under the two
+  /// owners' ids: two particles touching through two different images appear twice, and a
+  /// particle touching its own image as (id, id); contact_keys() tells them apart.
   std::vector<std::pair<std::int64_t, std::int64_t>> contact_pairs() const;
   /// A contact of particle a with the copy of particle b turned by R^k (k = 0: b itself), in
   /// the canonical form a < b, or a = b and k <= n - k.
@@ -108,9 +110,22 @@ public:
   /// particle touching its own half-turn image shares that contact with the opposite wedge:
   /// it counts one half).
   double coordination_number() const;
-  std::size_t n_contacts() const;        ///< particle-particle contacts now
+  std::size_t n_contacts() const;        ///< physical particle-particle contacts now (contact_keys())
   std::size_t n_wall_contacts() const;   ///< particle-wall contacts now
   std::size_t n_neighbour_pairs() const { return list_.n_pairs(); }
+
+  /// From now on every force evaluation keeps its contacts and their forces (off: none kept,
+  /// and the kernels do no extra work).
+  void set_record_contacts(bool on);
+  /// The contacts of the last force evaluation, rows as in particles() now; each physical
+  /// contact once (a half-turn self contact with half its force, see NeighbourList).
+  const ContactRecord &recorded_contacts() const { return record_; }
+  /// The stress moment of every owned particle row from the last force evaluation, compression
+  /// positive (N m):  M_p = -sum_c (x_c - x_p) (x) f_c  over its contacts c with particles,
+  /// images (turned back into the owner's frame) and walls.  The average stress (Pa) of a set
+  /// of particles filling a volume V (voids included) is sum_p M_p / V (Love-Weber; for a set in
+  /// static equilibrium the sum is symmetric).  Requires set_record_contacts(true) before.
+  std::vector<Mat3> particle_stress_moments() const;
 
   /// Initialises explicitly (the first step does it otherwise).
   void initialize();
@@ -140,7 +155,12 @@ private:
   NeighbourList list_;
   std::vector<Vec3> x_ref_;            // positions at the last build
   std::vector<std::uint32_t> new_index_; // old index -> index after the last re-ordering
-  std::vector<std::vector<Vec3>> thread_f_, thread_t_;
+  std::vector<std::vector<Vec3>> thread_f_, thread_t_; // per-thread force buffers (threads > 1)
+  std::vector<OverlapWatch> watches_;
+  std::vector<std::size_t> thread_bounds_;
+  bool record_contacts_ = false;
+  ContactRecord record_;
+  std::vector<ContactRecord> thread_records_;
   PeriodicWedge wedge_;
   WedgeImages images_;
   CellGrid image_grid_;

@@ -52,4 +52,11 @@ void PeriodicWedge::image_turns(const Vec3 &x, double reach, std::vector<int> &t
       turns.push_back(k);
 }
 
+Mat3 PeriodicWedge::cylinder_average(const Mat3 &s) const {
+  Mat3 sum = Mat3::Zero();
+  for (const Mat3 &R : rotations_)
+    sum += R * s * R.transpose();
+  return sum / static_cast<double>(n_);
+}
+
 } // namespace dem

@@ -31,6 +31,9 @@ public:
   /// Distance (m) from the projection of x on the xy plane to the sector 0 <= phi <= theta;
   /// 0 inside.
   double sector_distance(const Vec3 &x) const;
+  /// The average over the full cylinder of a tensor known in the wedge:
+  /// (1/n) sum_k R^k S (R^k)^T.  For n >= 3 it is transversely isotropic about z.
+  Mat3 cylinder_average(const Mat3 &s) const;
   /// Appends the turns k in [1, n) whose image R^k x lies closer than reach (m) to the sector.
   void image_turns(const Vec3 &x, double reach, std::vector<int> &turns) const;
 

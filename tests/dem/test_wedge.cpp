@@ -77,8 +77,11 @@ TEST_P(Replication, WedgeRunEqualsTheFullCylinder) {
     s->set_cylinder_wall(CylinderWall::fixed(R, 0), b, t);
   }
   const std::uint64_t steps = 2000;
-  wedge.run(steps);
-  full.run(steps);
+  for (DemSystem *s : {&wedge, &full}) {
+    s->run(steps - 1);
+    s->set_record_contacts(true); // the stress moments of the last step
+    s->run(1);
+  }
   ASSERT_EQ(wedge.time_step(), full.time_step());
   EXPECT_GT(wedge.neighbour_rebuilds(), 1u);
   EXPECT_GT(wedge.n_images(), 0u);
@@ -99,9 +102,18 @@ TEST_P(Replication, WedgeRunEqualsTheFullCylinder) {
   }
   const double fw = wedge.wall(1).force().z(), ff = full.wall(1).force().z();
   const double dplaten = std::abs(ff - n * fw) / std::abs(ff);
+  // The stress moment of the specimen: the full cylinder's is the sum of the wedge's over the
+  // n turns, n times its cylinder average.
+  Mat3 mw = Mat3::Zero(), mf = Mat3::Zero();
+  for (const Mat3 &m : wedge.particle_stress_moments())
+    mw += m;
+  for (const Mat3 &m : full.particle_stress_moments())
+    mf += m;
+  const double dmoment = (mf - n * wedge.wedge().cylinder_average(mw)).norm() / mf.norm();
   std::printf("n = %d: %zu particles per wedge, %zu near the axis, %zu images; max relative error: "
-              "position %.2e, force %.2e, platen force %.2e\n",
-              n, N, near_axis, wedge.n_images(), dx, df, dplaten);
+              "position %.2e, force %.2e, platen force %.2e, stress moment %.2e\n",
+              n, N, near_axis, wedge.n_images(), dx, df, dplaten, dmoment);
+  EXPECT_LT(dmoment, 1e-9);
   EXPECT_LT(dx, 1e-9);
   EXPECT_LT(df, 1e-9);
   EXPECT_LT(dplaten, 1e-9);
