@@ -25,6 +25,7 @@ wedge_add_test(test_dem_packing dem/test_packing.cpp unit dem)
 wedge_add_test(test_dem_wedge dem/test_wedge.cpp validation dem)
 wedge_add_test(test_dem_wedge_packing dem/test_wedge_packing.cpp unit dem)
 wedge_add_test(test_dem_stress_average dem/test_stress_average.cpp validation dem)
+wedge_add_test(test_dem_thornton_fcc dem/test_thornton_fcc.cpp validation dem)
 
 # fem: the deal.II membrane.  Few, grouped executables: each deal.II translation unit costs
 # ~20 s to compile.  One CTest test per executable (each runs in about a second): a list of
