@@ -83,7 +83,6 @@ void TriaxialTest::make_specimen() {
                        packing.has_motion() ? packing.spins[i] : dem::Vec3::Zero());
     solid_volume_ += 4.0 / 3.0 * M_PI * std::pow(packing.radii[i], 3);
   }
-  mean_diameter_ = 2.0 * std::accumulate(packing.radii.begin(), packing.radii.end(), 0.0) / packing.size();
 
   const double R = prm_.geometry.radius, H = prm_.geometry.height, sigma3 = prm_.loading.confining_stress;
   dem::StressServo servo{sigma3, prm_.loading.servo_gain, prm_.loading.servo_speed};
@@ -105,8 +104,9 @@ void TriaxialTest::make_specimen() {
               sys_->time_step());
 }
 
-void TriaxialTest::step(Stage stage) {
+void TriaxialTest::step(Stage stage, bool closing) {
   sys_->wall(top_).set_area(platen_area());
+  sys_->set_record_contacts(closing || row_.n + 1 == interval_steps_); // for the row's contact forces
   sys_->step();
   row_.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
   if (row_.n == interval_steps_) {
@@ -123,8 +123,12 @@ void TriaxialTest::write_row(Stage stage, const StressMean &s) {
   for (std::size_t i = 0; i < ps.size(); ++i)
     net += ps.f[i].norm();
   net /= static_cast<double>(ps.size());
-  const double z = sys_->coordination_number(), contacts = 0.5 * z * ps.size();
-  const double mean_contact_force = contacts > 0.0 ? 3.0 * p * v / (contacts * mean_diameter_) : 0.0;
+  double contact_force = 0.0;
+  for (const dem::RecordedContact &c : sys_->recorded_contacts())
+    contact_force += c.force.norm();
+  const std::size_t contacts = sys_->recorded_contacts().size();
+  const double mean_contact_force = contacts > 0 ? contact_force / static_cast<double>(contacts) : 0.0;
+  const double z = sys_->coordination_number();
   const double ratio = sa / sr, eps_a = 1.0 - sys_->specimen_height() / h_ref_;
   std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g\n", sys_->time(),
                stage_name(stage == Stage::shear), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
@@ -150,7 +154,7 @@ void TriaxialTest::consolidate() {
   while (!done && sys_->steps_done() + l.consolidation_window <= l.consolidation_max_steps) {
     StressMean window;
     for (unsigned int k = 0; k < l.consolidation_window; ++k) {
-      step(Stage::consolidation);
+      step(Stage::consolidation, k + 1 == l.consolidation_window);
       window.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
     }
     sa = window.mean_axial();
@@ -187,7 +191,7 @@ void TriaxialTest::shear() {
   // About ten progress lines, each with the stresses of a history row (interval averages).
   progress_rows_ = std::max<std::uint64_t>(1, steps / interval_steps_ / 10);
   for (std::uint64_t k = 1; k <= steps; ++k)
-    step(Stage::shear);
+    step(Stage::shear, k == steps);
   if (row_.n > 0)
     write_row(Stage::shear, row_);
   t_shear_ = seconds_since(start);

@@ -10,10 +10,10 @@
 //     the reference is the initial specimen during consolidation and the consolidated one
 //     during shear (strains restart at 0 when shearing starts)
 //   porosity     = 1 - sum(4/3 pi r^3) / V
-//   unbalanced_force_ratio = mean_i |F_i| / f_c: the mean net force on a particle (last force
-//     evaluation, local damping included) over the mean contact force implied by the mean stress
-//     (Love-Weber: 3 p V = sum_c f_c . l_c ~ N_c f_c d_mean for normal forces along branch
-//     vectors of length d_mean); -> 0 at equilibrium, nan without contacts.
+//   unbalanced_force_ratio = mean_i |F_i| / mean_c |f_c|: the mean net force on a particle over
+//     the mean contact force (particle and wall contacts), both of the row's last step (local
+//     damping included in F_i); -> 0 at equilibrium, nan without contacts.  The contacts are
+//     recorded (DemSystem::set_record_contacts) on that step only.
 // The stress columns of a history row are averages over the output interval (single steps see
 // the stresses fluctuate as contacts make and break); the others are the state at its end.
 #include "triaxial_parameters.h"
@@ -51,7 +51,8 @@ private:
   void consolidate();
   void shear();
   /// One step with the measurements: area update, averages, a history row per interval.
-  void step(Stage stage);
+  /// closing: the stage may end after this step and write a partial row.
+  void step(Stage stage, bool closing);
   void write_row(Stage stage, const StressMean &s);
   void write_final_packing() const;
   void write_summary() const;
@@ -64,7 +65,7 @@ private:
   std::string dir_;
   std::unique_ptr<dem::DemSystem> sys_;
   std::size_t bottom_ = 0, top_ = 0;
-  double solid_volume_ = 0.0, mean_diameter_ = 0.0;
+  double solid_volume_ = 0.0;
   double h_ref_ = 0.0, v_ref_ = 0.0;
   std::uint64_t interval_steps_ = 1, consolidation_steps_ = 0;
   StressMean row_;

@@ -120,6 +120,14 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
       max_ratio = std::max(max_ratio, ratio);
     }
   ASSERT_GT(shear_rows, 5u);
+  // Quasi-static shear (strain rate 1/s in a 498-sphere specimen): the mean net force stays a
+  // small fraction of the mean contact force (measured 0.003-0.007; 0.05 is the usual
+  // equilibrium criterion of PFC-like codes), every row has its own contact forces.
+  for (std::size_t i = last_consolidation + 1; i < rows.size(); ++i) {
+    const double unbalanced = std::stod(rows[i].at("unbalanced_force_ratio"));
+    EXPECT_GT(unbalanced, 0.0) << "row " << i;
+    EXPECT_LT(unbalanced, 0.05) << "row " << i;
+  }
   const auto &c = rows[last_consolidation];
   EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.05 * 80e3);
   EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.05 * 80e3);
