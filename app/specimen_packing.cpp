@@ -2,6 +2,7 @@
 
 #include "packing_hdf5.h"
 
+#include "dem/dem_settings.h"
 #include "dem/error.h"
 #include "dem/fcc_lattice.h"
 #include "dem/packing_csv.h"
@@ -74,12 +75,15 @@ dem::PackingData from_file(const std::string &path, const GeometryParameters &ge
     p = read_packing_hdf5(path);
   else
     throw dem::InputError("Particles/File = '" + path + "': must end in .csv, .h5 or .hdf5");
-  // A sphere may straddle the periodic planes (its image covers the other side), never a wall:
-  // rho + r <= R and r <= z <= H - r, within a rounding allowance.
+  // A sphere may straddle the periodic planes (its image covers the other side), not a wall:
+  // rho + r <= R and r <= z <= H - r, up to the overlap the DEM accepts in an input packing (a
+  // packing saved under stress touches its walls with the contact overlaps; the DEM then checks
+  // every overlap against the same limit).
   const double R = geometry.radius, H = geometry.height;
+  const double allowance = dem::DemSettings().input_overlap_limit;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const dem::Vec3 &x = p.positions[i];
-    const double r = p.radii[i], eps = 1e-9 * r;
+    const double r = p.radii[i], eps = allowance * r;
     if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
       throw dem::InputError(path + ": particle " + std::to_string(i) + " (data line " + std::to_string(i + 1) +
                             ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +

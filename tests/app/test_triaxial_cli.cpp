@@ -206,3 +206,33 @@ TEST(TriaxialCli, HelpAndVersion) {
   EXPECT_NE(out.find("triaxial 0."), std::string::npos);
   EXPECT_EQ(triaxial("frobnicate", out), 2);
 }
+
+// The other two packing sources end to end: an FCC lattice run, then a run from the lattice
+// run's final packing (CSV) — the same spheres, inside the wedge, with no overlap refused.
+TEST(TriaxialCli, LatticeAndFileSourcesRun) {
+  const std::string base = std::string(tiny_case) + "subsection Loading\n  set Final axial strain = 0.002\nend\n";
+  const std::string prm = write_file("sources.prm", base);
+  const fs::path lattice_out = work_dir() / "lattice_out", file_out = work_dir() / "file_out";
+  fs::remove_all(lattice_out);
+  fs::remove_all(file_out);
+  std::string log;
+  ASSERT_EQ(triaxial("run " + prm + " --output " + lattice_out.string() + " --set \"Particles/Source=lattice\"", log),
+            0)
+      << log;
+  const fs::path packing = lattice_out / "final_packing.csv";
+  ASSERT_TRUE(fs::exists(packing));
+  std::ifstream in(packing);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);)
+    ++lines;
+  ASSERT_GT(lines, 100u);
+  ASSERT_EQ(triaxial("run " + prm + " --output " + file_out.string() + " --set \"Particles/Source=file\" --set " +
+                         "\"Particles/File=" + packing.string() + "\"",
+                     log),
+            0)
+      << log;
+  std::ifstream summary(file_out / "summary.json");
+  std::stringstream s;
+  s << summary.rdbuf();
+  EXPECT_NE(s.str().find("\"n_particles\": " + std::to_string(lines - 1)), std::string::npos) << s.str();
+}
