@@ -236,3 +236,17 @@ TEST(TriaxialCli, LatticeAndFileSourcesRun) {
   s << summary.rdbuf();
   EXPECT_NE(s.str().find("\"n_particles\": " + std::to_string(lines - 1)), std::string::npos) << s.str();
 }
+
+// A packing file whose sphere crosses a platen by more than the input overlap limit (2% of r)
+// stops with exit code 2, naming the file, the data line and the geometry section.
+TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
+  const std::string csv = write_file("crossing.csv", "x,y,z,r\n0.01,0.005,0.0015,0.0015\n0.01,0.005,0.0008,0.0015\n");
+  const std::string prm = write_file("crossing.prm", std::string(tiny_case) +
+                                                         "subsection Particles\n  set Source = file\n  set File = " +
+                                                         csv + "\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_NE(log.find("crossing.csv: particle 1 (data line 2)"), std::string::npos) << log;
+  EXPECT_NE(log.find("crosses the cylinder or a platen"), std::string::npos) << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
