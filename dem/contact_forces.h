@@ -7,6 +7,7 @@
 #include "contact_record.h"
 #include "cylinder_wall.h"
 #include "neighbour_list.h"
+#include "overlap_watch.h"
 #include "particle_store.h"
 #include "plane_wall.h"
 
@@ -14,22 +15,6 @@
 #include <cmath>
 
 namespace dem {
-
-/// Largest overlap seen, relative to the smaller radius, and where (for the instability report).
-struct OverlapWatch {
-  double worst = 0.0;
-  std::size_t i = 0, j = 0; ///< particle indices; j is a wall index when `wall`
-  bool wall = false;
-  /// Sees an overlap (m) relative to a radius (m); divides only for a new worst.
-  void see(double overlap, double radius, std::size_t a, std::size_t b, bool is_wall) {
-    if (overlap > worst * radius) {
-      worst = overlap / radius;
-      i = a;
-      j = b;
-      wall = is_wall;
-    }
-  }
-};
 
 /// Kinematics of the contact of spheres i and j at separation d = x_i - x_j, |d|^2 = dist2 <
 /// (r_i + r_j)^2.

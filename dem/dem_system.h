@@ -14,7 +14,6 @@
 // Between rebuilds a centre may lie up to half the skin outside the wedge; wrapped_position()
 // gives it inside.  particles() holds the owned particles, rows [0, size()); image rows follow.
 #include "cell_grid.h"
-#include "contact_forces.h"
 #include "contact_parameters.h"
 #include "contact_record.h"
 #include "cylinder_wall.h"
@@ -23,6 +22,7 @@
 #include "error.h"
 #include "material.h"
 #include "neighbour_list.h"
+#include "overlap_watch.h"
 #include "particle_store.h"
 #include "periodic_wedge.h"
 #include "phase_timer.h"
