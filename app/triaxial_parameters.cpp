@@ -266,7 +266,7 @@ void OutputParameters::parse_parameters(ParameterHandler &prm) {
 void NumericsParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   prm.declare_entry("Time step factor", "0.2", Patterns::Double(0, 1),
-                    "dt = factor * critical step (Rayleigh T_R for Hertz, 2 sqrt(m/k) for linear).");
+                    "dt = factor * critical step (Rayleigh T_R for Hertz, sqrt(2 m/k) for linear: two equal spheres, reduced mass m/2).");
   prm.declare_entry("Consolidation damping", "0.3", Patterns::Double(0, 0.999),
                     "Cundall local damping alpha in [0, 1) during consolidation (dF = -alpha |F| sgn v).");
   prm.declare_entry("Shear damping", "0", Patterns::Double(0, 0.999),

@@ -18,13 +18,13 @@ PairConstantsTable::PairConstantsTable(const MaterialTable &materials, double ex
       c.G_eff = 1.0 / ((2 - ma.poisson_ratio) / ma.shear_modulus() + (2 - mb.poisson_ratio) / mb.shear_modulus());
       c.k_n = pp.normal_stiffness;
       c.k_t = pp.tangential_stiffness;
+      const std::string who = "pair (" + ma.name + ", " + mb.name + "): ";
       if (needs_springs) {
-        const std::string who = "pair (" + ma.name + ", " + mb.name + "): ";
         require(c.k_n > 0.0, who + "normal stiffness k_n (N/m) of the linear law", c.k_n, "> 0");
         require(c.k_t >= 0.0, who + "tangential stiffness k_t (N/m) of the linear law", c.k_t, ">= 0");
       }
       c.friction = pp.friction;
-      c.damping = damping_for_restitution(pp.restitution, exponent);
+      c.damping = damping_for_restitution(pp.restitution, exponent, who);
       table_[a * n_ + b] = c;
       table_[b * n_ + a] = c;
     }

@@ -82,6 +82,21 @@ std::int64_t DemSystem::add_particle(const Vec3 &x, double radius, int material,
 std::size_t DemSystem::add_wall(const PlaneWall &wall) {
   require(wall.material() < materials_.size(), "wall material id", wall.material(),
           "in [0, " + std::to_string(materials_.size() - 1) + "]");
+  // Walls act on the owned particles only, not on their images: in a periodic wedge that is
+  // exact only for a wall every turn R_z(k theta) maps onto itself, a plane z = const (a
+  // platen), moving along z.  Any other plane would be seen by a particle but not by the
+  // image of it across the periodic boundary, so the wedge would no longer equal the cylinder.
+  if (wedge_.periodic()) {
+    const Vec3 &nw = wall.normal(), &vw = wall.velocity();
+    if (std::abs(std::abs(nw.z()) - 1.0) > 1e-12 || std::hypot(vw.x(), vw.y()) > 0.0) {
+      std::ostringstream s;
+      s << "plane wall " << walls_.size() << " with normal (" << nw.x() << ", " << nw.y() << ", " << nw.z()
+        << ") and velocity (" << vw.x() << ", " << vw.y() << ", " << vw.z() << ") m/s in a periodic wedge of "
+        << wedge_.sectors() << " sectors: only horizontal walls (normal along z) moving along z are allowed there, "
+        << "as walls see the owned particles only, not their periodic images";
+      throw InputError(s.str());
+    }
+  }
   walls_.push_back(wall);
   rebuild_pending_ = true;
   return walls_.size() - 1;
@@ -104,7 +119,7 @@ void DemSystem::initialize() {
       std::ostringstream s;
       s.precision(6);
       s << "time step = " << settings_.time_step << " s is above the critical step " << critical << " s ("
-        << (settings_.contact_model == ContactModel::hertz_mindlin ? "Rayleigh time" : "2 sqrt(m/k)")
+        << (settings_.contact_model == ContactModel::hertz_mindlin ? "Rayleigh time" : "sqrt(2 m/k)")
         << "): choose a step <= " << critical << " s, leave it 0 for the automatic "
         << settings_.time_step_factor * critical << " s, or force it explicitly";
       throw InputError(s.str());

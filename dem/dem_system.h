@@ -82,7 +82,8 @@ public:
   std::uint64_t steps_done() const { return steps_; }
   /// The step in use (s); valid after the first step or initialize().
   double time_step() const { return dt_; }
-  /// The critical step of the current particles (s): T_R (Hertz) or 2 sqrt(m/k) (linear).
+  /// The critical step of the current particles (s): T_R (Hertz) or sqrt(2 m/k) (linear,
+  /// two equal spheres: reduced mass m/2).
   double critical_time_step() const;
   double skin() const { return skin_; }
   std::uint64_t neighbour_rebuilds() const { return rebuilds_; }

@@ -1,5 +1,7 @@
 #include "material.h"
 
+#include "restitution.h"
+
 #include "error.h"
 
 #include <cmath>
@@ -37,8 +39,8 @@ void MaterialTable::set_pair(int a, int b, const PairProperties &p) {
   const std::string who = "pair (" + materials_[a].name + ", " + materials_[b].name + "): ";
   require(p.friction >= 0.0 && std::isfinite(p.friction), who + "friction coefficient mu", p.friction,
           ">= 0");
-  require(p.restitution > 0.0 && p.restitution <= 1.0, who + "coefficient of restitution e", p.restitution,
-          "in (0, 1]");
+  require(p.restitution >= min_restitution && p.restitution <= 1.0, who + "coefficient of restitution e",
+          p.restitution, std::string("in ") + restitution_range + " (calibrated viscous damping)");
   require(p.normal_stiffness >= 0.0, who + "normal stiffness k_n (N/m)", p.normal_stiffness, ">= 0");
   require(p.tangential_stiffness >= 0.0, who + "tangential stiffness k_t (N/m)", p.tangential_stiffness,
           ">= 0");

@@ -6,7 +6,7 @@
 
 namespace dem {
 
-double restitution_of_damping(double eta, double p) {
+double restitution_of_damping(double eta, double p, double horizon) {
   // RK4 on (x, u = x') with a fixed step; the contact lasts tau ~ 3, so 1e4 steps resolve the
   // rebound velocity to far better than the 1e-4 the engine needs.
   const double c = eta * std::sqrt(p);
@@ -17,7 +17,8 @@ double restitution_of_damping(double eta, double p) {
   };
   const double h = 4e-4;
   double x = 0.0, u = 1.0;
-  for (int step = 0; step < 10000000; ++step) {
+  const auto steps = static_cast<long>(std::ceil(horizon / h));
+  for (long step = 0; step < steps; ++step) {
     const double k1x = u, k1u = accel(x, u);
     const double k2x = u + 0.5 * h * k1u, k2u = accel(x + 0.5 * h * k1x, u + 0.5 * h * k1u);
     const double k3x = u + 0.5 * h * k2u, k3u = accel(x + 0.5 * h * k2x, u + 0.5 * h * k2u);
@@ -32,23 +33,32 @@ double restitution_of_damping(double eta, double p) {
     x = xn;
     u = un;
   }
-  return 0.0;
+  return std::nan("");
 }
 
-double damping_for_restitution(double e, double p) {
-  require(e > 0.0 && e <= 1.0, "coefficient of restitution e", e, "in (0, 1]");
+double damping_for_restitution(double e, double p, const std::string &who) {
+  require(e >= min_restitution && e <= 1.0, who + "coefficient of restitution e", e,
+          std::string("in ") + restitution_range);
   if (e == 1.0)
     return 0.0;
+  // An unresolved rebound would read as e = 0 and bias the bisection: refuse it instead.
+  const auto rebound = [&](double eta) {
+    const double r = restitution_of_damping(eta, p);
+    if (std::isnan(r))
+      throw InputError(who + "coefficient of restitution e = " + std::to_string(e) +
+                       " cannot be calibrated: at viscous damping eta = " + std::to_string(eta) +
+                       " the impact has not rebounded within the calibration horizon; choose a larger e");
+    return r;
+  };
   // e(eta) decreases monotonically: bracket, then bisect to a relative 1e-12.
   double lo = 0.0, hi = 1.0;
-  while (restitution_of_damping(hi, p) > e) {
+  while (rebound(hi) > e) {
     lo = hi;
     hi *= 2.0;
-    require(hi < 1e6, "coefficient of restitution e", e, "reachable by viscous damping (e > ~1e-6)");
   }
   for (int it = 0; it < 60 && hi - lo > 1e-12 * hi; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (restitution_of_damping(mid, p) > e ? lo : hi) = mid;
+    (rebound(mid) > e ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }

@@ -11,12 +11,24 @@
 // once per material pair gives the *exact* restitution of the discrete law, where the usual
 // closed forms (ln e / sqrt(ln^2 e + pi^2)) are exact for p = 1 without the clamp only.
 
+#include <string>
+
 namespace dem {
 
-/// Restitution of the dimensionless impact for damping coefficient eta and exponent p.
-double restitution_of_damping(double eta, double exponent);
+/// The smallest restitution the calibration accepts: e = 1e-4 needs eta ~ 200, a rebound
+/// after ~1e3 dimensionless times (the impact lasts ~3 undamped); granular materials have
+/// e > 0.01.
+constexpr double min_restitution = 1e-4;
+constexpr const char *restitution_range = "[1e-4, 1]"; ///< the accepted range, for messages
 
-/// The damping coefficient eta >= 0 whose impact rebounds with restitution e (0 < e <= 1).
-double damping_for_restitution(double restitution, double exponent);
+/// Restitution of the dimensionless impact for damping coefficient eta and exponent p, or NaN
+/// when the sphere has not left the contact by the dimensionless time `horizon` (a heavily
+/// damped rebound creeps out: the time grows like eta).
+double restitution_of_damping(double eta, double exponent, double horizon = 4000.0);
+
+/// The damping coefficient eta >= 0 whose impact rebounds with restitution e, in
+/// [min_restitution, 1]; `who` names the material pair in the InputError raised otherwise, or
+/// when a rebound is not resolved within the horizon.
+double damping_for_restitution(double restitution, double exponent, const std::string &who);
 
 } // namespace dem

@@ -32,7 +32,8 @@ double critical_step_linear(const ParticleStore &p, const MaterialTable &materia
     if (used[a])
       for (int b = 0; b < materials.size(); ++b)
         k_max = std::max(k_max, materials.pair(a, b).normal_stiffness);
-  return k_max > 0.0 ? 2.0 * std::sqrt(m_min / k_max) : std::numeric_limits<double>::infinity();
+  // Two spheres of the lightest mass on the stiffest spring: m* = m_min / 2, dt_c = 2 sqrt(m* / k).
+  return k_max > 0.0 ? std::sqrt(2.0 * m_min / k_max) : std::numeric_limits<double>::infinity();
 }
 
 } // namespace dem

@@ -133,10 +133,29 @@ TEST(Restitution, CalibrationMatchesTheoryAndInverts) {
   }
   EXPECT_NEAR(restitution_of_damping(0.0, 1.5), 1.0, 1e-9);
   for (double e : {0.1, 0.3, 0.6, 0.9}) {
-    const double h = damping_for_restitution(e, 1.5);
+    const double h = damping_for_restitution(e, 1.5, "");
     EXPECT_NEAR(restitution_of_damping(h, 1.5), e, 1e-9);
     EXPECT_GT(h, 0.0);
   }
   // Heavier damping, lower restitution.
-  EXPECT_GT(damping_for_restitution(0.3, 1.5), damping_for_restitution(0.6, 1.5));
+  EXPECT_GT(damping_for_restitution(0.3, 1.5, ""), damping_for_restitution(0.6, 1.5, ""));
+}
+
+// A rebound not resolved within the calibration horizon is reported, never taken as e = 0:
+// the undamped impact lasts pi (linear) and ~3.2 (Hertz) dimensionless times, so it has not
+// ended at 2 and has at 4.
+TEST(Restitution, UnresolvedReboundIsAnErrorNamingThePair) {
+  EXPECT_TRUE(std::isnan(restitution_of_damping(0.0, 1.0, 2.0)));
+  EXPECT_NEAR(restitution_of_damping(0.0, 1.0, 4.0), 1.0, 1e-8);
+  EXPECT_TRUE(std::isnan(restitution_of_damping(0.5, 1.5, 2.0)));
+  // The smallest accepted e calibrates (eta ~ 200); below it the pair is named.
+  const double eta = damping_for_restitution(min_restitution, 1.5, "pair (steel, latex): ");
+  EXPECT_NEAR(restitution_of_damping(eta, 1.5), min_restitution, 1e-9);
+  try {
+    damping_for_restitution(0.5 * min_restitution, 1.5, "pair (steel, latex): ");
+    ADD_FAILURE() << "no error";
+  } catch (const InputError &e) {
+    EXPECT_NE(std::string(e.what()).find("pair (steel, latex): coefficient of restitution e"), std::string::npos)
+        << e.what();
+  }
 }

@@ -18,7 +18,9 @@ TEST(InputErrors, MaterialProperties) {
   expect_input_error([&] { t.set_pair(a, a, p); }, {"friction", "-0.1", ">= 0"});
   p.friction = 0.1;
   p.restitution = 1.2;
-  expect_input_error([&] { t.set_pair(a, a, p); }, {"restitution", "1.2", "(0, 1]"});
+  expect_input_error([&] { t.set_pair(a, a, p); }, {"restitution", "1.2", "[1e-4, 1]"});
+  p.restitution = 0.0;
+  expect_input_error([&] { t.set_pair(a, a, p); }, {"pair (steel, steel)", "restitution", "[1e-4, 1]"});
   expect_input_error([&] { t.set_pair(a, 3, PairProperties()); }, {"material id", "3"});
 }
 
@@ -89,4 +91,24 @@ TEST(InstabilityDetection, ExcessiveOverlapIsReported) {
   } catch (const dem::NumericalInstability &e) {
     EXPECT_NE(std::string(e.what()).find("reduce the time step"), std::string::npos) << e.what();
   }
+}
+
+// Walls see the owned particles only: in a periodic wedge only horizontal walls moving along z
+// are invariant under the wedge's turns; any other is refused with what is allowed.
+TEST(InputErrors, NonHorizontalWallInAWedge) {
+  DemSettings s;
+  s.wedge_sectors = 4;
+  DemSystem sys(scenes::one_material(scenes::steel(), 0.3, 0.5), s);
+  expect_input_error([&] { sys.add_wall(PlaneWall::fixed(Vec3(0.01, 0, 0), -Vec3::UnitX(), 0)); },
+                     {"plane wall 0", "periodic wedge of 4 sectors", "only horizontal walls"});
+  expect_input_error([&] { sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3(0, 0.1, 1), 0)); },
+                     {"only horizontal walls"});
+  expect_input_error(
+      [&] { sys.add_wall(PlaneWall::moving(Vec3::Zero(), Vec3::UnitZ(), 0, Vec3(1e-3, 0, 0))); },
+      {"velocity (0.001, 0, 0)", "moving along z"});
+  EXPECT_EQ(sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0)), 0u);
+  EXPECT_EQ(sys.add_wall(PlaneWall::moving(Vec3(0, 0, 0.01), -Vec3::UnitZ(), 0, Vec3(0, 0, -0.1))), 1u);
+  // Without periodicity any wall is fine.
+  DemSystem box(scenes::one_material(scenes::steel(), 0.3, 0.5), DemSettings());
+  EXPECT_EQ(box.add_wall(PlaneWall::fixed(Vec3(0.01, 0, 0), -Vec3::UnitX(), 0)), 0u);
 }

@@ -36,13 +36,39 @@ int matching_copy(const PeriodicWedge &w, const Vec3 &full, const Vec3 &wedge_x)
 
 class Replication : public ::testing::TestWithParam<int> {};
 
+/// Largest differences between two runs of the same scene, relative to R (positions) and to
+/// the largest force (forces, platen force, specimen stress moment).
+struct RunDifference {
+  double x = 0.0, f = 0.0, platen = 0.0, moment = 0.0;
+  RunDifference max(const RunDifference &o) const {
+    return {std::max(x, o.x), std::max(f, o.f), std::max(platen, o.platen), std::max(moment, o.moment)};
+  }
+};
+
+/// The specimen stress moment sum_p M_p of a run whose contacts were recorded.
+Mat3 stress_moment(const DemSystem &s) {
+  Mat3 m = Mat3::Zero();
+  for (const Mat3 &mp : s.particle_stress_moments())
+    m += mp;
+  return m;
+}
+
 // A random packing (porosity 0.45, radii 0.8-1 mm, overlaps <= 1e-3 r) in the wedge of angle
 // 360/n, radius 6 mm, height 6 mm; the full cylinder is its n rotated copies (particle c N + i
-// is copy c of i).  Both runs: frictional (mu = 0.3) fixed cylinder wall at R, fixed bottom, top
-// platen moving down at 1 m/s, 2,000 steps.  Forces are compared relative to the largest one.
+// is copy c of i).  Runs: frictional (mu = 0.3) fixed cylinder wall at R, fixed bottom, top
+// platen moving down at 1 m/s, 2,000 steps.
+//
+// The packing is chaotic: round-off differences grow by orders of magnitude over the run, so
+// no fixed tolerance separates "equal" from "wrong".  The control is the same full cylinder
+// turned about the axis by an arbitrary angle (0.3 rad, no multiple of theta): physically the
+// same run, it differs from the full cylinder by round-off alone, amplified by the same chaos.
+// At every checkpoint the wedge must sit at that floor (within kFloorFactor of the control's
+// largest difference so far; measured ratios 0.1-2); a wrong image force, fold or crossing gives differences
+// of order 1e-3 or more from the first contact on (the first checkpoint at step 250).
 TEST_P(Replication, WedgeRunEqualsTheFullCylinder) {
   const int n = GetParam();
-  const double R = 12 * r, H = 12 * r, u = 1.0;
+  const double R = 12 * r, H = 12 * r, u = 1.0, alpha = 0.3;
+  constexpr double kFloorFactor = 10.0;
   auto region = std::make_shared<WedgeRegion>(R, 0.0, H, n);
   PackingSpec spec;
   spec.region = region;
@@ -67,56 +93,93 @@ TEST_P(Replication, WedgeRunEqualsTheFullCylinder) {
   DemSettings fs; // the full cylinder: no periodicity
   DemSystem wedge(scenes::one_material(scenes::steel(), 0.3, 0.5), ws);
   DemSystem full(scenes::one_material(scenes::steel(), 0.3, 0.5), fs);
+  DemSystem turned(scenes::one_material(scenes::steel(), 0.3, 0.5), fs);
+  const Mat3 turn = Eigen::AngleAxisd(alpha, Vec3::UnitZ()).toRotationMatrix();
   for (std::size_t i = 0; i < N; ++i)
     wedge.add_particle(pack.centres[i], pack.radii[i], 0);
   for (int c = 0; c < n; ++c)
-    for (std::size_t i = 0; i < N; ++i)
-      full.add_particle(region->wedge().rotation(c) * pack.centres[i], pack.radii[i], 0);
-  for (DemSystem *s : {&wedge, &full}) {
+    for (std::size_t i = 0; i < N; ++i) {
+      const Vec3 x = region->wedge().rotation(c) * pack.centres[i];
+      full.add_particle(x, pack.radii[i], 0);
+      turned.add_particle(turn * x, pack.radii[i], 0);
+    }
+  for (DemSystem *s : {&wedge, &full, &turned}) {
     const auto [b, t] = add_platens(*s, H, u);
     s->set_cylinder_wall(CylinderWall::fixed(R, 0), b, t);
+    s->set_record_contacts(true); // the stress moments at every checkpoint
   }
-  const std::uint64_t steps = 2000;
-  for (DemSystem *s : {&wedge, &full}) {
-    s->run(steps - 1);
-    s->set_record_contacts(true); // the stress moments of the last step
-    s->run(1);
+
+  // The wedge against the full cylinder: each wedge particle against the copy of it that lies
+  // where it is (a particle may have crossed a periodic plane).
+  const auto wedge_difference = [&] {
+    const ParticleStore &pw = wedge.particles(), &pf = full.particles();
+    double f_scale = 0.0;
+    for (std::size_t i = 0; i < N; ++i)
+      f_scale = std::max(f_scale, pw.f[i].norm());
+    RunDifference d;
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::size_t j = static_cast<std::size_t>(pf.index_of(pw.id[i])); // copy 0 of particle id
+      const Mat3 &Rc = wedge.wedge().rotation(matching_copy(wedge.wedge(), pf.x[j], pw.x[i]));
+      d.x = std::max(d.x, (Rc * pf.x[j] - pw.x[i]).norm() / R);
+      d.f = std::max(d.f, (Rc * pf.f[j] - pw.f[i]).norm() / f_scale);
+    }
+    const double ff = full.wall(1).force().z();
+    d.platen = std::abs(ff - n * wedge.wall(1).force().z()) / std::abs(ff);
+    const Mat3 mf = stress_moment(full);
+    d.moment = (mf - n * wedge.wedge().cylinder_average(stress_moment(wedge))).norm() / mf.norm();
+    return d;
+  };
+  // The control: every particle of the turned cylinder, turned back, against the same one.
+  const auto control_difference = [&] {
+    const ParticleStore &pt = turned.particles(), &pf = full.particles();
+    double f_scale = 0.0;
+    for (std::size_t i = 0; i < pf.size(); ++i)
+      f_scale = std::max(f_scale, pf.f[i].norm());
+    RunDifference d;
+    for (std::size_t i = 0; i < pt.size(); ++i) {
+      const std::size_t j = static_cast<std::size_t>(pf.index_of(pt.id[i]));
+      d.x = std::max(d.x, (turn.transpose() * pt.x[i] - pf.x[j]).norm() / R);
+      d.f = std::max(d.f, (turn.transpose() * pt.f[i] - pf.f[j]).norm() / f_scale);
+    }
+    const double ff = full.wall(1).force().z();
+    d.platen = std::abs(ff - turned.wall(1).force().z()) / std::abs(ff);
+    const Mat3 mf = stress_moment(full);
+    d.moment = (mf - turn.transpose() * stress_moment(turned) * turn).norm() / mf.norm();
+    return d;
+  };
+
+  const std::uint64_t checkpoint = 250, steps = 2000;
+  RunDifference worst_wedge, worst_control;
+  for (std::uint64_t done = 0; done < steps; done += checkpoint) {
+    for (DemSystem *s : {&wedge, &full, &turned})
+      s->run(checkpoint);
+    const RunDifference w = wedge_difference(), c = control_difference();
+    worst_wedge = worst_wedge.max(w);
+    worst_control = worst_control.max(c);
+    std::printf("n = %d, step %4llu: wedge / control: position %.1e / %.1e, force %.1e / %.1e, platen %.1e / "
+                "%.1e, stress moment %.1e / %.1e\n",
+                n, static_cast<unsigned long long>(done + checkpoint), w.x, c.x, w.f, c.f, w.platen, c.platen,
+                w.moment, c.moment);
+    // The floor of a comparison: the control's largest difference so far (a single checkpoint
+    // of a sum such as the platen force may happen to agree better), never below 1e-15.
+    const auto at_floor = [&](double wedge_value, double control_value) {
+      return wedge_value <= kFloorFactor * std::max(control_value, 1e-15);
+    };
+    EXPECT_TRUE(at_floor(w.x, worst_control.x)) << "position, step " << done + checkpoint;
+    EXPECT_TRUE(at_floor(w.f, worst_control.f)) << "force, step " << done + checkpoint;
+    EXPECT_TRUE(at_floor(w.platen, worst_control.platen)) << "platen force, step " << done + checkpoint;
+    EXPECT_TRUE(at_floor(w.moment, worst_control.moment)) << "stress moment, step " << done + checkpoint;
   }
   ASSERT_EQ(wedge.time_step(), full.time_step());
   EXPECT_GT(wedge.neighbour_rebuilds(), 1u);
   EXPECT_GT(wedge.n_images(), 0u);
-
-  const ParticleStore &pw = wedge.particles(), &pf = full.particles();
-  double f_scale = 0.0;
-  for (std::size_t i = 0; i < N; ++i)
-    f_scale = std::max(f_scale, pw.f[i].norm());
-  ASSERT_GT(f_scale, 0.0);
-  double dx = 0.0, df = 0.0;
-  for (std::size_t i = 0; i < N; ++i) {
-    const std::int64_t id = pw.id[i];
-    const std::size_t j = static_cast<std::size_t>(pf.index_of(id)); // copy 0 of particle id
-    const int c = matching_copy(wedge.wedge(), pf.x[j], pw.x[i]);
-    const Mat3 &Rc = wedge.wedge().rotation(c);
-    dx = std::max(dx, (Rc * pf.x[j] - pw.x[i]).norm() / R);
-    df = std::max(df, (Rc * pf.f[j] - pw.f[i]).norm() / f_scale);
-  }
-  const double fw = wedge.wall(1).force().z(), ff = full.wall(1).force().z();
-  const double dplaten = std::abs(ff - n * fw) / std::abs(ff);
-  // The stress moment of the specimen: the full cylinder's is the sum of the wedge's over the
-  // n turns, n times its cylinder average.
-  Mat3 mw = Mat3::Zero(), mf = Mat3::Zero();
-  for (const Mat3 &m : wedge.particle_stress_moments())
-    mw += m;
-  for (const Mat3 &m : full.particle_stress_moments())
-    mf += m;
-  const double dmoment = (mf - n * wedge.wedge().cylinder_average(mw)).norm() / mf.norm();
-  std::printf("n = %d: %zu particles per wedge, %zu near the axis, %zu images; max relative error: "
-              "position %.2e, force %.2e, platen force %.2e, stress moment %.2e\n",
-              n, N, near_axis, wedge.n_images(), dx, df, dplaten, dmoment);
-  EXPECT_LT(dmoment, 1e-9);
-  EXPECT_LT(dx, 1e-9);
-  EXPECT_LT(df, 1e-9);
-  EXPECT_LT(dplaten, 1e-9);
+  // The control must be a real floor: the turned run differs by round-off, yet differs.
+  EXPECT_GT(worst_control.f, 0.0);
+  EXPECT_LT(worst_control.f, 1e-6);
+  std::printf("n = %d: %zu particles per wedge, %zu near the axis, %zu images; worst wedge / control: position "
+              "%.1e / %.1e, force %.1e / %.1e, platen %.1e / %.1e, stress moment %.1e / %.1e\n",
+              n, N, near_axis, wedge.n_images(), worst_wedge.x, worst_control.x, worst_wedge.f, worst_control.f,
+              worst_wedge.platen, worst_control.platen, worst_wedge.moment, worst_control.moment);
   EXPECT_NEAR(wedge.coordination_number(), full.coordination_number(), 1e-12);
 }
 
