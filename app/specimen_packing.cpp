@@ -94,8 +94,16 @@ dem::PackingData from_file(const std::string &path, const GeometryParameters &ge
 
 } // namespace
 
+double mould_height(const TriaxialParameters &prm) {
+  const PreparationParameters &p = prm.preparation;
+  const bool compacted_to_target = p.method == PreparationMethod::compaction && p.target_porosity > 0.0;
+  if (prm.particles.source != PackingSource::generation || !compacted_to_target)
+    return prm.geometry.height;
+  return prm.geometry.height * (1.0 - p.target_porosity) / (1.0 - prm.particles.porosity);
+}
+
 dem::PackingData specimen_packing(const TriaxialParameters &prm) {
-  const auto region = std::make_shared<const dem::WedgeRegion>(prm.geometry.radius, 0.0, prm.geometry.height,
+  const auto region = std::make_shared<const dem::WedgeRegion>(prm.geometry.radius, 0.0, mould_height(prm),
                                                                static_cast<int>(prm.geometry.n_sectors()));
   switch (prm.particles.source) {
   case PackingSource::lattice:

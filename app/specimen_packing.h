@@ -7,6 +7,12 @@
 
 namespace app {
 
+/// The height (m) of the mould the packing is made in: Geometry/Height, or for a generated
+/// packing that Preparation/Method = compaction brings to Preparation/Target porosity, the
+/// height that compaction at a fixed radius brings down to Geometry/Height,
+/// H (1 - n_target) / (1 - n_generated).
+double mould_height(const TriaxialParameters &prm);
+
 /// Throws dem::InputError naming the entry (or the file and the particle) when the packing
 /// cannot be made or does not fit the specimen.
 dem::PackingData specimen_packing(const TriaxialParameters &prm);

@@ -191,10 +191,58 @@ void PlatenParameters::parse_parameters(ParameterHandler &prm) {
   prm.leave_subsection();
 }
 
+// --------------------------------------------------------------------------- Preparation
+void PreparationParameters::validate() const {
+  if (method == PreparationMethod::compaction && target_porosity > 0.0)
+    require(target_porosity >= 0.26, "Preparation/Target porosity", target_porosity,
+            "0 (the densest state) or in [0.26, 1) (0.26: the densest packing of equal spheres)");
+}
+
+void PreparationParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  prm.declare_entry("Method", "none", Patterns::Selection("none|compaction"),
+                    "none: the packing is consolidated as it is. compaction: it is first densified in the "
+                    "mould (lateral wall fixed at Geometry/Radius, bottom platen fixed, top platen a stress servo "
+                    "at Stress) with Friction on every contact, until the porosity reaches Target porosity or "
+                    "the packing comes to rest; then the test frictions are restored with the tangential "
+                    "histories cleared, and the consolidation follows.  With a target porosity a generated "
+                    "packing is made in a mould taller by (1 - target) / (1 - Particles/Porosity), so that the "
+                    "prepared specimen is Geometry/Height high.");
+  prm.declare_entry("Friction", "0", Patterns::Double(0, max_double),
+                    "Coulomb coefficient of every contact while compacting: 0 gives the densest state (porosity "
+                    "~0.39 for equal spheres in a cylinder 20 diameters wide), larger values looser ones.");
+  prm.declare_entry("Target porosity", "0", Patterns::Double(0, 1),
+                    "Compaction stops when the porosity 1 - solid volume / (theta/2 R^2 H) reaches it, or when "
+                    "the packing is at rest (for three Loading/Consolidation windows in a row the platen stress "
+                    "within Loading/Consolidation tolerance of Stress and the porosity changing by less than "
+                    "Porosity tolerance); 0: at rest, the densest state of Friction.  A target that the packing comes to "
+                    "rest above is an error.  The compaction moves the platen at most at Loading/Servo speed.");
+  prm.declare_entry("Porosity tolerance", "1e-4", Patterns::Double(0, 1),
+                    "At rest (see Target porosity) when the porosity changes by less than this over a window.");
+  prm.declare_entry("Stress", "0", Patterns::Double(0, max_double),
+                    "Compaction stress of the top platen (Pa); 0 uses Loading/Confining stress.");
+  prm.declare_entry("Maximum steps", "1000000", Patterns::Integer(1),
+                    "Reaching it before the target or rest stops the run with an error.");
+  prm.leave_subsection();
+}
+
+void PreparationParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  method = prm.get("Method") == "compaction" ? PreparationMethod::compaction : PreparationMethod::none;
+  friction = prm.get_double("Friction");
+  target_porosity = prm.get_double("Target porosity");
+  stress = prm.get_double("Stress");
+  porosity_tolerance = prm.get_double("Porosity tolerance");
+  max_steps = static_cast<unsigned int>(prm.get_integer("Maximum steps"));
+  prm.leave_subsection();
+}
+
 // ------------------------------------------------------------------------------- Loading
 void LoadingParameters::validate() const {
   require(consolidation_max_steps >= consolidation_window, "Loading/Consolidation maximum steps",
           consolidation_max_steps, ">= Loading/Consolidation window = " + std::to_string(consolidation_window));
+  require(servo_window == 0.0 || servo_window >= 1.0, "Loading/Servo averaging steps", servo_window,
+          "0 (hold the elastic force) or >= 1 (steps)");
 }
 
 void LoadingParameters::declare_parameters(ParameterHandler &prm) {
@@ -207,9 +255,23 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
                     "step at the summed normal stiffness of its contacts, in (0, 1].");
   prm.declare_entry("Servo speed", "0.05", Patterns::Double(0, max_double),
                     "Speed limit (m/s) of the stress-servo walls.");
+  prm.declare_entry("Servo averaging steps", "25", Patterns::Double(0, max_double),
+                    "A servo wall holds its measured (total) stress on average: a slow integral of the stress "
+                    "error with this time constant (steps) corrects the fast loop, which acts on the elastic "
+                    "contact force (the viscous part follows the wall's own speed and, fed back step by step, "
+                    "makes the wall oscillate); about 4 / Servo gain is critically damped.  0: no integral, the "
+                    "elastic force is held and the viscous forces add 2-12% to sigma_3 in shear.");
   prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
                     "Consolidated when |sigma / sigma_3 - 1| is below this for the axial and (servo) "
                     "radial stress, both averaged over a window.");
+  prm.declare_entry("Consolidation unbalanced force ratio", "0.01", Patterns::Double(0, 1),
+                    "Consolidated (and, with Preparation/Target porosity = 0, compacted) also needs the mean net "
+                    "force on a particle below this fraction of the mean contact force, at the end of a window: "
+                    "the shear then starts from equilibrium.");
+  prm.declare_entry("Consolidation creep fraction", "0.01", Patterns::Double(0, 1),
+                    "Consolidated also needs the specimen at rest: its axial and volumetric strain rates over a "
+                    "window below this fraction of Loading/Strain rate (a loose specimen can creep at the "
+                    "shearing rate with balanced forces; the shear would then start from a moving state).");
   prm.declare_entry("Consolidation window", "2000", Patterns::Integer(1),
                     "Steps over which the stresses are averaged for each consolidation check.");
   prm.declare_entry("Consolidation maximum steps", "400000", Patterns::Integer(1),
@@ -217,6 +279,11 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Strain rate", "1", Patterns::Double(0, max_double),
                     "Axial strain rate of the shearing (1/s): the top platen moves at -rate H_0.  "
                     "Quasi-static needs the inertial number rate d sqrt(rho / sigma_3) below ~1e-3.");
+  prm.declare_entry("Ramp strain", "0.002", Patterns::Double(0, 1),
+                    "The top platen starts from rest and reaches the full speed -rate H_0 smoothly (half-cosine in "
+                    "time) when the axial strain reaches this value: a sudden start sends a stress wave of "
+                    "rho c v through the specimen (for steel balls at 0.1 m/s of the order of sigma_3).  The "
+                    "peak stress ratio is taken past the ramp.");
   prm.declare_entry("Final axial strain", "0.05", Patterns::Double(0, 1),
                     "Shearing ends at this axial strain (measured from the consolidated height).");
   prm.leave_subsection();
@@ -227,6 +294,10 @@ void LoadingParameters::parse_parameters(ParameterHandler &prm) {
   confining_stress = prm.get_double("Confining stress");
   servo_gain = prm.get_double("Servo gain");
   servo_speed = prm.get_double("Servo speed");
+  servo_window = prm.get_double("Servo averaging steps");
+  consolidation_unbalanced = prm.get_double("Consolidation unbalanced force ratio");
+  consolidation_creep = prm.get_double("Consolidation creep fraction");
+  ramp_strain = prm.get_double("Ramp strain");
   consolidation_tolerance = prm.get_double("Consolidation tolerance");
   consolidation_window = static_cast<unsigned int>(prm.get_integer("Consolidation window"));
   consolidation_max_steps = static_cast<unsigned int>(prm.get_integer("Consolidation maximum steps"));
@@ -291,8 +362,15 @@ void NumericsParameters::parse_parameters(ParameterHandler &prm) {
 void TriaxialParameters::validate() const {
   geometry.validate();
   particles.validate();
+  preparation.validate();
   loading.validate();
   output.validate();
+  if (preparation.method == PreparationMethod::compaction && preparation.target_porosity > 0.0 &&
+      particles.source == PackingSource::generation)
+    require(preparation.target_porosity < particles.porosity, "Preparation/Target porosity",
+            preparation.target_porosity,
+            "below Particles/Porosity = " + std::to_string(particles.porosity) +
+                " (compaction densifies the generated packing)");
 }
 
 void TriaxialParameters::declare_parameters(ParameterHandler &prm) {
@@ -301,6 +379,7 @@ void TriaxialParameters::declare_parameters(ParameterHandler &prm) {
   ContactLawParameters::declare_parameters(prm);
   LateralBoundaryParameters::declare_parameters(prm);
   PlatenParameters::declare_parameters(prm);
+  PreparationParameters::declare_parameters(prm);
   LoadingParameters::declare_parameters(prm);
   OutputParameters::declare_parameters(prm);
   NumericsParameters::declare_parameters(prm);
@@ -312,6 +391,7 @@ void TriaxialParameters::parse_parameters(ParameterHandler &prm) {
   contact.parse_parameters(prm);
   lateral.parse_parameters(prm);
   platens.parse_parameters(prm);
+  preparation.parse_parameters(prm);
   loading.parse_parameters(prm);
   output.parse_parameters(prm);
   numerics.parse_parameters(prm);

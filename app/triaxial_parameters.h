@@ -88,16 +88,41 @@ struct PlatenParameters {
   void parse_parameters(dealii::ParameterHandler &prm);
 };
 
+enum class PreparationMethod { none, compaction };
+
+/// Densification of the specimen before the test, as laboratory specimens are densified: the
+/// packing is compacted in the mould (the lateral wall fixed at R, the top platen a stress
+/// servo) with a preparation friction on every contact, to a target porosity or to rest (the
+/// densest state that friction allows); then the test frictions are restored, the tangential
+/// histories cleared, and the consolidation follows.
+struct PreparationParameters {
+  static constexpr const char *section = "Preparation";
+  PreparationMethod method = PreparationMethod::none;
+  double friction = 0.0;        ///< mu of every contact while compacting
+  double target_porosity = 0.0; ///< 0: compact until at rest (the densest state)
+  double stress = 0.0;          ///< compaction stress of the top platen (Pa); 0: Loading/Confining stress
+  double porosity_tolerance = 1e-4; ///< at rest: the porosity changes less than this per window
+  unsigned int max_steps = 1000000;
+
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
 /// Consolidation to sigma_3, then strain-controlled shearing.
 struct LoadingParameters {
   static constexpr const char *section = "Loading";
   double confining_stress = 80e3;        ///< sigma_3 (Pa)
   double servo_gain = 0.2;               ///< fraction of the force error removed per step, (0, 1]
   double servo_speed = 0.05;             ///< speed limit of the servo walls (m/s)
+  double servo_window = 25;              ///< time constant (steps) of the servo's integral (StressServo)
   double consolidation_tolerance = 0.01; ///< |sigma / sigma_3 - 1| to reach, averaged over a window
+  double consolidation_unbalanced = 0.01; ///< unbalanced force ratio to reach at the window's end
+  double consolidation_creep = 0.01;     ///< strain rates to reach, as a fraction of strain_rate
   unsigned int consolidation_window = 2000;       ///< steps averaged per check
   unsigned int consolidation_max_steps = 400000;  ///< an unreached target is an error
   double strain_rate = 1.0;              ///< axial strain rate (1/s)
+  double ramp_strain = 0.002;            ///< axial strain at which the platen reaches full speed
   double final_axial_strain = 0.05;      ///< shearing ends here
 
   void validate() const;
@@ -136,6 +161,7 @@ struct TriaxialParameters {
   ContactLawParameters contact;
   LateralBoundaryParameters lateral;
   PlatenParameters platens;
+  PreparationParameters preparation;
   LoadingParameters loading;
   OutputParameters output;
   NumericsParameters numerics;

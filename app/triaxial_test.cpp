@@ -18,7 +18,27 @@ namespace app {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-const char *stage_name(bool shear) { return shear ? "shear" : "consolidation"; }
+
+// The top platen's speed t seconds into the shear: a half-cosine rise over t_ramp to v, so
+// that speed and acceleration start from zero (no stress wave) and the strain reached at
+// t_ramp is v t_ramp / 2 / H (Loading/Ramp strain).
+double ramp_speed(double t, double t_ramp, double v) {
+  return t < t_ramp ? 0.5 * v * (1.0 - std::cos(M_PI * t / t_ramp)) : v;
+}
+} // namespace
+
+namespace {
+/// A number as a user would write it (%g): 0.3, 80000, 1e-05.
+std::string fmt(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+const char *stage_name(int stage) {
+  static const char *const names[] = {"preparation", "consolidation", "shear"};
+  return names[stage];
+}
 } // namespace
 
 TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const std::string &output_dir)
@@ -57,6 +77,7 @@ void TriaxialTest::make_specimen() {
   const dem::Material solid{"particle", pp.density, pp.youngs_modulus, pp.poisson_ratio};
   // The walls are of the particles' elastic material; only the pair friction differs.
   const int ball = mats.add(solid), cylinder = mats.add(solid), platen = mats.add(solid);
+  ball_ = ball, cylinder_material_ = cylinder, platen_material_ = platen;
   const auto pair = [&](int a, int b, double mu) {
     dem::PairProperties p;
     p.friction = mu;
@@ -84,12 +105,12 @@ void TriaxialTest::make_specimen() {
     solid_volume_ += 4.0 / 3.0 * M_PI * std::pow(packing.radii[i], 3);
   }
 
-  const double R = prm_.geometry.radius, H = prm_.geometry.height, sigma3 = prm_.loading.confining_stress;
-  dem::StressServo servo{sigma3, prm_.loading.servo_gain, prm_.loading.servo_speed};
+  // The walls start as the consolidation wants them; prepare() changes them for its stage.
+  const double R = prm_.geometry.radius, H = mould_height(prm_), sigma3 = prm_.loading.confining_stress;
   bottom_ = sys_->add_wall(dem::PlaneWall::fixed(dem::Vec3::Zero(), dem::Vec3::UnitZ(), platen));
-  top_ = sys_->add_wall(
-      dem::PlaneWall::servo(dem::Vec3(0, 0, H), -dem::Vec3::UnitZ(), platen, 0.5 * sys_->wedge().angle() * R * R, servo));
-  sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::servo ? dem::CylinderWall::servo(R, cylinder, servo)
+  top_ = sys_->add_wall(dem::PlaneWall::servo(dem::Vec3(0, 0, H), -dem::Vec3::UnitZ(), platen,
+                                              0.5 * sys_->wedge().angle() * R * R, servo(sigma3)));
+  sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::servo ? dem::CylinderWall::servo(R, cylinder, servo(sigma3))
                                                                   : dem::CylinderWall::fixed(R, cylinder),
                           bottom_, top_);
   sys_->initialize();
@@ -102,6 +123,30 @@ void TriaxialTest::make_specimen() {
               "dt = %.3g s\n",
               packing.size(), 180.0 / M_PI * sys_->wedge().angle(), 1e3 * R, 1e3 * H, 1.0 - solid_volume_ / v_ref_,
               sys_->time_step());
+}
+
+dem::StressServo TriaxialTest::servo(double stress) const {
+  const LoadingParameters &l = prm_.loading;
+  return dem::StressServo{stress, l.servo_gain, l.servo_speed, l.servo_window};
+}
+
+void TriaxialTest::set_frictions(double particles, double platens, double cylinder) {
+  sys_->set_pair_friction(ball_, ball_, particles);
+  sys_->set_pair_friction(ball_, platen_material_, platens);
+  sys_->set_pair_friction(ball_, cylinder_material_, cylinder);
+}
+
+double TriaxialTest::unbalanced_force_ratio() const {
+  const dem::ParticleStore &ps = sys_->particles();
+  double net = 0.0;
+  for (std::size_t i = 0; i < ps.size(); ++i)
+    net += ps.f[i].norm();
+  net /= static_cast<double>(ps.size());
+  double contact_force = 0.0;
+  for (const dem::RecordedContact &c : sys_->recorded_contacts())
+    contact_force += c.force.norm();
+  const std::size_t contacts = sys_->recorded_contacts().size();
+  return contacts > 0 && contact_force > 0.0 ? net / (contact_force / static_cast<double>(contacts)) : std::nan("");
 }
 
 void TriaxialTest::step(Stage stage, bool closing) {
@@ -118,63 +163,150 @@ void TriaxialTest::step(Stage stage, bool closing) {
 void TriaxialTest::write_row(Stage stage, const StressMean &s) {
   const auto start = Clock::now();
   const double sa = s.mean_axial(), sr = s.mean_radial(), p = (sa + 2.0 * sr) / 3.0, v = volume();
-  const dem::ParticleStore &ps = sys_->particles();
-  double net = 0.0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    net += ps.f[i].norm();
-  net /= static_cast<double>(ps.size());
-  double contact_force = 0.0;
-  for (const dem::RecordedContact &c : sys_->recorded_contacts())
-    contact_force += c.force.norm();
-  const std::size_t contacts = sys_->recorded_contacts().size();
-  const double mean_contact_force = contacts > 0 ? contact_force / static_cast<double>(contacts) : 0.0;
   const double z = sys_->coordination_number();
   const double ratio = sa / sr, eps_a = 1.0 - sys_->specimen_height() / h_ref_;
   std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g\n", sys_->time(),
-               stage_name(stage == Stage::shear), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(),
-               mean_contact_force > 0.0 ? net / mean_contact_force : std::nan(""));
+               stage_name(static_cast<int>(stage)), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), unbalanced_force_ratio());
   std::fflush(history_);
   if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
     std::printf("  shear: axial strain %.2f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, ratio %.3f\n",
                 100.0 * eps_a, sa / 1e3, sr / 1e3, ratio);
-  if (stage == Stage::shear && ratio > peak_ratio_) {
+  // The peak is a property of the material response: rows within the start-up ramp are
+  // tracked apart, so that a start-up transient can be reported but never taken for it.
+  if (stage == Stage::shear && eps_a < prm_.loading.ramp_strain) {
+    ramp_peak_ratio_ = std::max(ramp_peak_ratio_, ratio);
+  } else if (stage == Stage::shear && ratio > peak_ratio_) {
     peak_ratio_ = ratio;
     strain_at_peak_ = eps_a;
   }
   t_output_ += seconds_since(start);
 }
 
+template <class Done>
+bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last) {
+  const unsigned int window = prm_.loading.consolidation_window;
+  const std::uint64_t start = sys_->steps_done();
+  while (sys_->steps_done() - start + window <= max_steps) {
+    StressMean mean;
+    for (unsigned int k = 0; k < window; ++k) {
+      step(stage, k + 1 == window);
+      mean.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
+    }
+    last = Window{mean.mean_axial(), mean.mean_radial(), unbalanced_force_ratio(), porosity()};
+    if (done(last))
+      return true;
+  }
+  return false;
+}
+
+void TriaxialTest::prepare() {
+  const PreparationParameters &p = prm_.preparation;
+  if (p.method == PreparationMethod::none)
+    return;
+  const auto start = Clock::now();
+  const LoadingParameters &l = prm_.loading;
+  const double stress = p.stress > 0.0 ? p.stress : l.confining_stress;
+  // In the mould: the lateral wall fixed at R, the top platen compacting, every contact at the
+  // preparation friction.
+  set_frictions(p.friction, p.friction, p.friction);
+  sys_->cylinder_wall().set_fixed();
+  const double R = sys_->cylinder_wall().radius();
+  sys_->wall(top_).set_servo(platen_area(), servo(stress));
+  Window w;
+  const bool to_target = p.target_porosity > 0.0;
+  // At rest, the densest state of this friction: for three windows in a row the platen at its
+  // stress and the porosity changing by less than Preparation/Porosity tolerance.  (One window
+  // is not enough: a platen bouncing on a loose packing can meet both by chance.  A
+  // frictionless packing creeps for long under a constant stress, its unbalanced force ratio
+  // staying ~0.05: the consolidation that follows brings it to equilibrium.)
+  double previous = porosity();
+  int still_windows = 0;
+  const auto at_rest = [&](const Window &w) {
+    const bool still = std::abs(w.porosity - previous) < p.porosity_tolerance &&
+                       std::abs(w.axial / stress - 1.0) < l.consolidation_tolerance;
+    previous = w.porosity;
+    still_windows = still ? still_windows + 1 : 0;
+    return still_windows >= 3;
+  };
+  const bool done = run_windows(Stage::preparation, p.max_steps, [&](const Window &w) {
+    return at_rest(w) || (to_target && w.porosity <= p.target_porosity);
+  }, w);
+  if (!done)
+    throw std::runtime_error("preparation did not reach " +
+                             (to_target ? "Preparation/Target porosity = " + fmt(p.target_porosity)
+                                        : std::string("rest (Preparation/Target porosity = 0)")) +
+                             " within Preparation/Maximum steps = " + std::to_string(p.max_steps) +
+                             ": porosity " + fmt(w.porosity) + ", sigma_axial " +
+                             fmt(w.axial) + " Pa, unbalanced force ratio " + fmt(w.unbalanced));
+  if (to_target && w.porosity > p.target_porosity)
+    throw dem::InputError("Preparation/Target porosity = " + fmt(p.target_porosity) +
+                          " is denser than this preparation reaches: the packing came to rest at porosity " +
+                          fmt(w.porosity) + " with Preparation/Friction = " + fmt(p.friction) +
+                          " under " + fmt(stress) +
+                          " Pa; lower Preparation/Friction or raise the target porosity");
+  if (std::abs(sys_->cylinder_wall().radius() - R) > 0.0)
+    throw std::logic_error("TriaxialTest::prepare: the mould moved");
+  // The test: its frictions from zero tangential forces, the walls as the consolidation wants.
+  set_frictions(prm_.contact.friction, prm_.platens.friction, prm_.lateral.friction);
+  sys_->clear_tangential_histories();
+  if (prm_.lateral.type == LateralKind::servo)
+    sys_->cylinder_wall().set_servo(servo(l.confining_stress));
+  sys_->wall(top_).set_servo(platen_area(), servo(l.confining_stress));
+  if (row_.n > 0) // the partial interval closes the preparation
+    write_row(Stage::preparation, row_);
+  row_ = StressMean();
+  preparation_steps_ = sys_->steps_done();
+  prepared_porosity_ = w.porosity;
+  prepared_height_ = sys_->specimen_height();
+  t_preparation_ = seconds_since(start);
+  std::printf("prepared after %llu steps (%.2f s): porosity %.4f, H = %.3f mm, sigma_axial = %.2f kPa, unbalanced "
+              "force ratio %.2g\n",
+              static_cast<unsigned long long>(preparation_steps_), t_preparation_, prepared_porosity_,
+              1e3 * sys_->specimen_height(), w.axial / 1e3, w.unbalanced);
+}
+
 void TriaxialTest::consolidate() {
   const auto start = Clock::now();
   const LoadingParameters &l = prm_.loading;
   const bool servo = prm_.lateral.type == LateralKind::servo;
-  bool done = false;
-  double sa = 0.0, sr = 0.0;
-  while (!done && sys_->steps_done() + l.consolidation_window <= l.consolidation_max_steps) {
-    StressMean window;
-    for (unsigned int k = 0; k < l.consolidation_window; ++k) {
-      step(Stage::consolidation, k + 1 == l.consolidation_window);
-      window.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
-    }
-    sa = window.mean_axial();
-    sr = window.mean_radial();
-    const double tol = l.consolidation_tolerance, s3 = l.confining_stress;
-    done = std::abs(sa / s3 - 1.0) < tol && (!servo || std::abs(sr / s3 - 1.0) < tol);
-  }
+  h_ref_ = sys_->specimen_height();
+  v_ref_ = volume();
+  // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
+  // from equilibrium (stress ratio 1 up to the tolerance): the unbalanced force ratio small,
+  // and the specimen no longer creeping, its axial and volumetric strain rates over the window
+  // below Loading/Consolidation creep fraction of the shearing rate.  (A loose specimen can
+  // creep at the shearing rate with balanced forces; the servo platen moving with it carries
+  // viscous forces that vanish when it stops, and the shear would start from 15% below sigma_3.)
+  const double s3 = l.confining_stress, tol = l.consolidation_tolerance;
+  const double window_time = l.consolidation_window * sys_->time_step(), max_rate = l.consolidation_creep * l.strain_rate;
+  double h0 = sys_->specimen_height(), v0 = volume(), rate = 0.0;
+  Window w;
+  const bool done = run_windows(Stage::consolidation, l.consolidation_max_steps, [&](const Window &w) {
+    const double h = sys_->specimen_height(), v = volume();
+    rate = std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time;
+    h0 = h, v0 = v;
+    return std::abs(w.axial / s3 - 1.0) < tol && (!servo || std::abs(w.radial / s3 - 1.0) < tol) &&
+           w.unbalanced < l.consolidation_unbalanced && rate < max_rate;
+  }, w);
   t_consolidation_ = seconds_since(start);
   if (!done)
-    throw std::runtime_error("consolidation did not reach Loading/Confining stress = " +
-                             std::to_string(l.confining_stress) + " Pa within Loading/Consolidation tolerance = " +
-                             std::to_string(l.consolidation_tolerance) + " in " + std::to_string(sys_->steps_done()) +
-                             " steps (Loading/Consolidation maximum steps): last window sigma_axial = " +
-                             std::to_string(sa) + " Pa, sigma_radial = " + std::to_string(sr) + " Pa");
-  consolidation_steps_ = sys_->steps_done();
-  consolidated_porosity_ = 1.0 - solid_volume_ / volume();
+    throw std::runtime_error("consolidation did not reach Loading/Confining stress = " + fmt(s3) +
+                             " Pa within Loading/Consolidation tolerance = " + fmt(tol) +
+                             " and Loading/Consolidation unbalanced force ratio = " +
+                             fmt(l.consolidation_unbalanced) + " and Loading/Consolidation creep fraction = " +
+                             fmt(l.consolidation_creep) + " in Loading/Consolidation maximum steps = " +
+                             std::to_string(l.consolidation_max_steps) + ": last window sigma_axial = " +
+                             fmt(w.axial) + " Pa, sigma_radial = " + fmt(w.radial) +
+                             " Pa, unbalanced force ratio " + fmt(w.unbalanced) + ", creep rate " +
+                             fmt(rate) + " 1/s");
+  consolidation_steps_ = sys_->steps_done() - preparation_steps_;
+  consolidated_porosity_ = porosity();
+  shear_start_ratio_ = w.axial / w.radial;
   std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa, sigma_radial = %.2f kPa, "
-              "H = %.3f mm, porosity %.4f, coordination %.3f\n",
-              static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, sa / 1e3, sr / 1e3,
-              1e3 * sys_->specimen_height(), consolidated_porosity_, sys_->coordination_number());
+              "H = %.3f mm, porosity %.4f, coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
+              static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3, w.radial / 1e3,
+              1e3 * sys_->specimen_height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, rate);
 }
 
 void TriaxialTest::shear() {
@@ -185,16 +317,30 @@ void TriaxialTest::shear() {
   h_ref_ = sys_->specimen_height();
   v_ref_ = volume();
   sys_->set_local_damping(prm_.numerics.shear_damping);
-  sys_->wall(top_).set_velocity(dem::Vec3(0, 0, -prm_.loading.strain_rate * h_ref_));
-  const auto steps = static_cast<std::uint64_t>(
-      std::ceil(prm_.loading.final_axial_strain / prm_.loading.strain_rate / sys_->time_step()));
+  const LoadingParameters &l = prm_.loading;
+  const double v = l.strain_rate * h_ref_, dt = sys_->time_step();
+  if (!(v > 0.0))
+    throw std::logic_error("TriaxialTest::shear: Loading/Strain rate must have been validated > 0");
+  const double t_ramp = 2.0 * l.ramp_strain / l.strain_rate; // ramp_speed: strain v t_ramp / 2 / H_0
+  // The steps to the final strain, counted with the speeds the platen will move at (the wall
+  // moves by speed * dt each step).
+  std::uint64_t steps = 0;
+  for (double travel = 0.0; travel < l.final_axial_strain * h_ref_; ++steps)
+    travel += ramp_speed(static_cast<double>(steps) * dt, t_ramp, v) * dt;
   // About ten progress lines, each with the stresses of a history row (interval averages).
   progress_rows_ = std::max<std::uint64_t>(1, steps / interval_steps_ / 10);
-  for (std::uint64_t k = 1; k <= steps; ++k)
-    step(Stage::shear, k == steps);
+  for (std::uint64_t k = 0; k < steps; ++k) {
+    sys_->wall(top_).set_velocity(dem::Vec3(0, 0, -ramp_speed(static_cast<double>(k) * dt, t_ramp, v)));
+    step(Stage::shear, k + 1 == steps);
+  }
   if (row_.n > 0)
     write_row(Stage::shear, row_);
   t_shear_ = seconds_since(start);
+  if (ramp_peak_ratio_ > peak_ratio_)
+    std::printf("warning: the stress ratio within the start-up ramp (%.3f, Loading/Ramp strain = %g) exceeds the "
+                "peak past it (%.3f): the start-up is not quasi-static; lower Loading/Strain rate or raise "
+                "Loading/Ramp strain\n",
+                ramp_peak_ratio_, l.ramp_strain, peak_ratio_);
 }
 
 void TriaxialTest::write_final_packing() const {
@@ -216,8 +362,10 @@ void TriaxialTest::write_final_packing() const {
 
 void TriaxialTest::write_summary() const {
   const dem::PhaseTimes &t = sys_->phase_times();
-  const double wall = t_setup_ + t_consolidation_ + t_shear_;
+  const double wall = t_setup_ + t_preparation_ + t_consolidation_ + t_shear_;
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
+  const auto number_or_null = [](double x) { return std::isnan(x) ? std::string("null") : std::to_string(x); };
+  const std::string prepared = number_or_null(prepared_porosity_), prepared_h = number_or_null(prepared_height_);
   char text[4096];
   std::snprintf(text, sizeof text,
                 "{\n"
@@ -226,23 +374,31 @@ void TriaxialTest::write_summary() const {
                 "  \"wedge_angle_deg\": %.17g,\n"
                 "  \"time_step\": %.17g,\n"
                 "  \"steps\": %llu,\n"
+                "  \"preparation_steps\": %llu,\n"
                 "  \"consolidation_steps\": %llu,\n"
                 "  \"shear_steps\": %llu,\n"
+                "  \"prepared_porosity\": %s,\n"
+                "  \"prepared_height\": %s,\n"
                 "  \"consolidated_porosity\": %.17g,\n"
+                "  \"shear_start_stress_ratio\": %.17g,\n"
+                "  \"ramp_strain\": %.17g,\n"
+                "  \"ramp_peak_stress_ratio\": %.17g,\n"
                 "  \"final_porosity\": %.17g,\n"
                 "  \"peak_stress_ratio\": %.17g,\n"
                 "  \"axial_strain_at_peak\": %.17g,\n"
                 "  \"wall_seconds\": %.6g,\n"
                 "  \"particle_steps_per_second\": %.6g,\n"
-                "  \"timing\": {\"setup\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
+                "  \"timing\": {\"setup\": %.6g, \"preparation\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
                 "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g}\n"
                 "}\n",
                 version, sys_->particles().size(), 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
-                static_cast<unsigned long long>(sys_->steps_done()),
+                static_cast<unsigned long long>(sys_->steps_done()), static_cast<unsigned long long>(preparation_steps_),
                 static_cast<unsigned long long>(consolidation_steps_),
-                static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_), consolidated_porosity_,
-                1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall, n * steps / t.total(), t_setup_,
-                t_consolidation_, t_shear_, t_output_, t.search, t.forces, t.integration);
+                static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_ - preparation_steps_),
+                prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, prm_.loading.ramp_strain,
+                ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,
+                n * steps / t.total(), t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search,
+                t.forces, t.integration);
   const std::string path = dir_ + "/summary.json";
   dem::write_atomically(path, [&](const std::string &temporary) {
     std::FILE *f = std::fopen(temporary.c_str(), "w");
@@ -254,14 +410,18 @@ void TriaxialTest::write_summary() const {
 void TriaxialTest::print_timing() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
-  std::printf("peak stress ratio %.3f at %.2f%% axial strain\n", peak_ratio_, 100.0 * strain_at_peak_);
-  std::printf("timing (s): setup %.2f, consolidation %.2f, shear %.2f (of which history output %.2f); stepping: "
-              "neighbour search %.2f, forces %.2f, integration %.2f; %.0f steps, %.3g particle-steps/s\n",
-              t_setup_, t_consolidation_, t_shear_, t_output_, t.search, t.forces, t.integration, steps,
-              n * steps / t.total());
+  std::printf("peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
+              "ratio %.4f)\n",
+              peak_ratio_, 100.0 * strain_at_peak_, 100.0 * prm_.loading.ramp_strain, shear_start_ratio_);
+  std::printf("timing (s): setup %.2f, preparation %.2f, consolidation %.2f, shear %.2f (of which history output "
+              "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f; %.0f steps, %.3g "
+              "particle-steps/s\n",
+              t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces, t.integration,
+              steps, n * steps / t.total());
 }
 
 void TriaxialTest::run() {
+  prepare();
   consolidate();
   shear();
   write_final_packing();

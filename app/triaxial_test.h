@@ -1,14 +1,16 @@
 #pragma once
 // The DEM-only triaxial test on the periodic wedge (the rigid cylinder stands in for the
-// membrane): make the specimen, consolidate it to sigma_3, shear it at a constant axial strain
-// rate, and write DIR/history.csv, DIR/summary.json and the final packing.
+// membrane): make the specimen, optionally densify it (Preparation), consolidate it to sigma_3
+// until it is at rest, shear it at a constant axial strain rate reached through a smooth
+// start (Loading/Ramp strain), and write DIR/history.csv, DIR/summary.json and the final
+// packing.
 //
 // Measurements (SI units, compression positive):
 //   sigma_axial  = top platen force / (theta/2 R^2)           (R: current cylinder radius)
 //   sigma_radial = cylinder radial force / (theta R H)         (DemSystem::radial_stress)
 //   axial_strain = 1 - H / H_ref, volumetric_strain = 1 - V / V_ref with V = theta/2 R^2 H;
-//     the reference is the initial specimen during consolidation and the consolidated one
-//     during shear (strains restart at 0 when shearing starts)
+//     the reference is the initial specimen during preparation, the prepared one during
+//     consolidation and the consolidated one during shear (strains restart at 0 each stage)
 //   porosity     = 1 - sum(4/3 pi r^3) / V
 //   unbalanced_force_ratio = mean_i |F_i| / mean_c |f_c|: the mean net force on a particle over
 //     the mean contact force (particle and wall contacts), both of the row's last step (local
@@ -20,6 +22,7 @@
 
 #include "dem/dem_system.h"
 
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <memory>
@@ -38,7 +41,7 @@ public:
   void run();
 
 private:
-  enum class Stage { consolidation, shear };
+  enum class Stage { preparation, consolidation, shear };
   struct StressMean {
     double axial = 0.0, radial = 0.0;
     std::uint64_t n = 0;
@@ -48,8 +51,23 @@ private:
   };
 
   void make_specimen();
+  void prepare();
   void consolidate();
   void shear();
+  /// Runs windows of Loading/Consolidation window steps until `done(window means)` or
+  /// max_steps; returns whether done.  The contacts of each window's last step are recorded.
+  struct Window {
+    double axial = 0.0, radial = 0.0, unbalanced = 0.0, porosity = 0.0;
+  };
+  template <class Done> bool run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last);
+  /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
+  void set_frictions(double particles, double platens, double cylinder);
+  /// Stress servo at `stress` with the Loading entries (gain, speed limit, viscous average).
+  dem::StressServo servo(double stress) const;
+  /// Mean net force on a particle over the mean contact force, of the last force evaluation
+  /// (needs its contacts recorded); nan without contacts.
+  double unbalanced_force_ratio() const;
+  double porosity() const { return 1.0 - solid_volume_ / volume(); }
   /// One step with the measurements: area update, averages, a history row per interval.
   /// closing: the stage may end after this step and write a partial row.
   void step(Stage stage, bool closing);
@@ -65,16 +83,19 @@ private:
   std::string dir_;
   std::unique_ptr<dem::DemSystem> sys_;
   std::size_t bottom_ = 0, top_ = 0;
+  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0;
   double solid_volume_ = 0.0;
   double h_ref_ = 0.0, v_ref_ = 0.0;
-  std::uint64_t interval_steps_ = 1, consolidation_steps_ = 0;
+  std::uint64_t interval_steps_ = 1, preparation_steps_ = 0, consolidation_steps_ = 0;
   StressMean row_;
   std::uint64_t shear_rows_ = 0, progress_rows_ = 1; // history rows written in shear; rows per progress line
   std::FILE *history_ = nullptr;
-  double peak_ratio_ = 0.0, strain_at_peak_ = 0.0;
-  double consolidated_porosity_ = 0.0;
+  double peak_ratio_ = 0.0, strain_at_peak_ = 0.0; // past the ramp
+  double ramp_peak_ratio_ = 0.0;                   // the largest ratio within the ramp
+  double shear_start_ratio_ = 0.0;                 // sigma_a / sigma_r of the last consolidation window
+  double prepared_porosity_ = std::nan(""), prepared_height_ = std::nan(""), consolidated_porosity_ = 0.0;
   // wall-clock seconds per stage
-  double t_setup_ = 0.0, t_consolidation_ = 0.0, t_shear_ = 0.0, t_output_ = 0.0;
+  double t_setup_ = 0.0, t_preparation_ = 0.0, t_consolidation_ = 0.0, t_shear_ = 0.0, t_output_ = 0.0;
 };
 
 } // namespace app

@@ -18,6 +18,7 @@ add_library(wedge_dem
   plane_wall.cpp
   restitution.cpp
   size_distribution.cpp
+  stress_servo.cpp
   time_step.cpp
   wedge_history_carry.cpp
   wedge_images.cpp

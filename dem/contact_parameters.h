@@ -24,6 +24,8 @@ public:
   PairConstantsTable(const MaterialTable &materials, double normal_exponent, bool needs_springs);
 
   const PairConstants &operator()(int a, int b) const { return table_[a * n_ + b]; }
+  /// Changes the friction of the pair (a, b) and (b, a); the other constants stay.
+  void set_friction(int a, int b, double mu) { table_[a * n_ + b].friction = table_[b * n_ + a].friction = mu; }
   int size() const { return n_; }
 
 private:

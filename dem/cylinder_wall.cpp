@@ -17,10 +17,14 @@ CylinderWall CylinderWall::fixed(double radius, int material) { return CylinderW
 
 CylinderWall CylinderWall::servo(double radius, int material, const StressServo &c) {
   CylinderWall w(radius, material);
-  c.validate("cylinder servo");
-  w.servo_ = c;
-  w.motion_ = Motion::servo;
+  w.set_servo(c);
   return w;
+}
+
+void CylinderWall::set_servo(const StressServo &c) {
+  c.validate("cylinder servo");
+  servo_ = ServoController(c);
+  motion_ = Motion::servo;
 }
 
 double CylinderWall::radial_stress(double wedge_angle, double height) const {
@@ -33,8 +37,8 @@ void CylinderWall::advance(double dt, double wedge_angle, double height) {
     return;
   // Too little stress: the wall moves in (dR/dt < 0) to compress the specimen.
   require(height > 0.0, "specimen height for the radial stress (m)", height, "> 0");
-  const double error = servo_.target_stress * wedge_angle * radius_ * height - feedback_.force;
-  speed_ = -servo_.speed(error, feedback_.stiffness, dt);
+  const double target = servo_.control().target_stress * wedge_angle * radius_ * height;
+  speed_ = -servo_.speed(target, radial_force_, feedback_, dt);
   radius_ += dt * speed_;
 }
 

@@ -20,9 +20,13 @@ public:
   enum class Motion { fixed, servo };
 
   static CylinderWall fixed(double radius, int material);
-  /// The servo moves the wall radially at dR/dt = -StressServo::speed(radial force error,
-  /// contact stiffness, dt).
+  /// The servo moves the wall radially at dR/dt = -ServoController::speed(target radial
+  /// force, radial force, its elastic part and stiffness, dt).
   static CylinderWall servo(double radius, int material, const StressServo &control);
+
+  /// Switches between stages: the servo from now on, or fixed at the current radius.
+  void set_servo(const StressServo &control);
+  void set_fixed() { motion_ = Motion::fixed, speed_ = 0.0; }
 
   double radius() const { return radius_; }
   int material() const { return material_; }
@@ -54,7 +58,7 @@ private:
   double radius_, radius_at_build_;
   int material_;
   Motion motion_ = Motion::fixed;
-  StressServo servo_;
+  ServoController servo_;
   double speed_ = 0.0, radial_force_ = 0.0;
   ServoFeedback feedback_;
 };

@@ -65,6 +65,23 @@ void DemSystem::set_local_damping(double alpha) {
   settings_.local_damping = alpha;
 }
 
+void DemSystem::set_pair_friction(int a, int b, double mu) {
+  PairProperties p = materials_.pair(a, b);
+  p.friction = mu;
+  materials_.set_pair(a, b, p); // validates
+  if (initialized_)
+    pair_constants_.set_friction(a, b, mu);
+}
+
+void DemSystem::clear_tangential_histories() {
+  std::fill(list_.history.begin(), list_.history.end(), Vec3::Zero());
+  std::fill(list_.mirror_history.begin(), list_.mirror_history.end(), Vec3::Zero());
+  for (PlaneWall &w : walls_)
+    std::fill(w.history.begin(), w.history.end(), Vec3::Zero());
+  if (cylinder_)
+    std::fill(cylinder_->history.begin(), cylinder_->history.end(), Vec3::Zero());
+}
+
 std::int64_t DemSystem::add_particle(const Vec3 &x, double radius, int material, const Vec3 &v, const Vec3 &w) {
   if (initialized_)
     throw std::logic_error("DemSystem::add_particle: particles are added before the first step");

@@ -74,6 +74,14 @@ public:
 
   /// Switches Cundall local damping (alpha in [0, 1)) between stages, e.g. on for settling.
   void set_local_damping(double alpha);
+  /// Changes the Coulomb friction of the material pair (a, b) between stages (e.g. a specimen
+  /// densified with a preparation friction, then tested with its own); restitution and
+  /// stiffness stay.  Existing tangential forces keep their values until capped at the new
+  /// mu F_n; clear_tangential_histories() starts them from zero.
+  void set_pair_friction(int a, int b, double mu);
+  /// Zeroes every tangential contact history (particle pairs, images, walls): the contacts
+  /// carry on with their normal forces and rebuild their tangential springs from now on.
+  void clear_tangential_histories();
 
   const MaterialTable &materials() const { return materials_; }
   const DemSettings &settings() const { return settings_; }

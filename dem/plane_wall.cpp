@@ -43,21 +43,10 @@ void PlaneWall::set_area(double area) {
   area_ = area;
 }
 
-void StressServo::validate(const std::string &who) const {
-  require(target_stress > 0.0, who + " target stress (Pa)", target_stress, "> 0");
-  require(gain > 0.0 && gain <= 1.0, who + " gain (fraction of the force error per step)", gain, "in (0, 1]");
-  require(max_speed > 0.0, who + " maximum speed (m/s)", max_speed, "> 0");
-}
-
-double StressServo::speed(double force_error, double stiffness, double dt) const {
-  const double v = stiffness > 0.0 ? gain * force_error / (stiffness * dt) : (force_error > 0.0 ? max_speed : -max_speed);
-  return std::clamp(v, -max_speed, max_speed);
-}
-
 void PlaneWall::set_servo(double area, const StressServo &c) {
   set_area(area);
   c.validate("servo");
-  servo_ = c;
+  servo_ = ServoController(c);
   motion_ = Motion::servo;
 }
 
@@ -70,7 +59,9 @@ void PlaneWall::advance(double dt) {
   if (motion_ == Motion::fixed)
     return;
   if (motion_ == Motion::servo) {
-    velocity_ = servo_.speed(servo_.target_stress * area_ - feedback_.force, feedback_.stiffness, dt) * normal_;
+    // The particles push the wall against its normal: -F.n is the compressive force.
+    const double target = servo_.control().target_stress * area_;
+    velocity_ = servo_.speed(target, -force_.dot(normal_), feedback_, dt) * normal_;
   }
   point_ += dt * velocity_;
 }

@@ -2,6 +2,7 @@
 // A rigid, infinite planar wall (a platen or a side of a box) with friction.  It is fixed,
 // moves at a prescribed velocity, or is a stress servo that moves along its normal to bring the
 // normal stress it carries to a target.  The force the particles exert on it is recorded.
+#include "stress_servo.h"
 #include "vec3.h"
 
 #include <cstdint>
@@ -9,31 +10,6 @@
 #include <vector>
 
 namespace dem {
-
-/// What a wall's stress servo acts on, summed over its contacts in a force evaluation: the
-/// elastic normal force (N) and the normal contact stiffness (N/m).
-struct ServoFeedback {
-  double force = 0.0;
-  double stiffness = 0.0;
-};
-
-/// A stress servo scaled by the wall's own contact stiffness (as PFC's servo): each step the
-/// wall moves by gain * (F_target - F_el) / K, F_el and K the elastic normal force and summed
-/// normal stiffness of its contacts, so that the gain is a dimensionless fraction of the force
-/// error removed per step, whatever the stiffness, the contact count or the wall area.  A
-/// fixed gain in m/(s Pa) either chatters (stiff packing) or lags (dilating specimen); the
-/// viscous contact force is left out because it follows the wall's own speed.
-struct StressServo {
-  double target_stress = 0.0; ///< compressive normal stress to reach (Pa), > 0
-  double gain = 0.0;          ///< fraction of the force error removed per step, in (0, 1]
-  double max_speed = 0.0;     ///< speed limit (m/s), > 0
-
-  /// Throws InputError naming `who` unless every field is in range.
-  void validate(const std::string &who) const;
-  /// Speed (m/s) in the direction that raises the stress, for a force error F_target - F (N),
-  /// contact stiffness K (N/m) and step dt (s); without contacts the wall approaches at the limit.
-  double speed(double force_error, double stiffness, double dt) const;
-};
 
 class PlaneWall {
 public:
@@ -67,7 +43,7 @@ public:
   double displacement_since_build() const { return (point_ - point_at_build_).norm(); }
 
   /// Moves the wall over one step; a servo first sets its normal speed from the last recorded
-  /// force and contact stiffness (StressServo::speed).
+  /// force and contact stiffness (ServoController::speed).
   void advance(double dt);
 
   // Candidate particles (distance to the plane < r + skin at the last build) and the tangential
@@ -87,7 +63,7 @@ private:
   Motion motion_ = Motion::fixed;
   double area_ = 0.0;
   ServoFeedback feedback_;
-  StressServo servo_;
+  ServoController servo_;
 };
 
 } // namespace dem

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -89,6 +90,14 @@ std::vector<std::map<std::string, std::string>> read_history(const fs::path &pat
   return rows;
 }
 
+/// The number after "key": in a summary.json text.
+double summary_number(const std::string &json, const std::string &key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  if (at == std::string::npos)
+    return std::nan("");
+  return std::stod(json.substr(at + key.size() + 3));
+}
+
 } // namespace
 
 TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
@@ -118,19 +127,18 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
         EXPECT_GT(ratio, 1.0) << "row " << i;
       }
       max_ratio = std::max(max_ratio, ratio);
+      // The lateral boundary holds the measured stress: sigma_radial within 1% of sigma_3 on
+      // every row (measured 0.1-0.4% over seeds 1, 2, 6 and 2026; holding the elastic force
+      // only gave +2-4%).
+      EXPECT_NEAR(std::stod(rows[i].at("sigma_radial")), 80e3, 0.01 * 80e3) << "row " << i;
     }
   ASSERT_GT(shear_rows, 5u);
-  // Quasi-static shear (strain rate 1/s in a 498-sphere specimen): the mean net force stays a
-  // small fraction of the mean contact force (measured 0.003-0.007; 0.05 is the usual
-  // equilibrium criterion of PFC-like codes), every row has its own contact forces.
-  for (std::size_t i = last_consolidation + 1; i < rows.size(); ++i) {
-    const double unbalanced = std::stod(rows[i].at("unbalanced_force_ratio"));
-    EXPECT_GT(unbalanced, 0.0) << "row " << i;
-    EXPECT_LT(unbalanced, 0.05) << "row " << i;
-  }
-  const auto &c = rows[last_consolidation];
-  EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.05 * 80e3);
-  EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.05 * 80e3);
+  // The shear starts from the consolidated equilibrium without a shock: the platen's speed
+  // ramps up (Loading/Ramp strain = 0.2%), so the first rows stay within 2% of sigma_3
+  // (measured 0.1-0.3%; a sudden start at 1/s read 9-17% high in the first row, and a shear
+  // started from a creeping consolidation 15% low).
+  for (std::size_t i = last_consolidation + 1; i <= last_consolidation + 2; ++i)
+    EXPECT_NEAR(std::stod(rows[i].at("sigma_axial")), 80e3, 0.02 * 80e3) << "row " << i;
   EXPECT_GT(max_ratio, 1.25); // this loose specimen (n = 0.43) peaks at about 1.4
   const double n = std::stod(rows.back().at("porosity"));
   EXPECT_GT(n, 0.33);
@@ -144,6 +152,12 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
   for (const char *key : {"n_particles", "wedge_angle_deg", "steps", "wall_seconds", "particle_steps_per_second",
                           "peak_stress_ratio", "axial_strain_at_peak", "version", "timing"})
     EXPECT_NE(s.str().find(std::string("\"") + key + "\""), std::string::npos) << key;
+  // The shear started at rest at sigma_3 (consolidation tolerance 2%, measured 1.0000-1.0001),
+  // and the peak is the material's, not the start-up's: the ratio within the ramp stays below
+  // the peak past it (1.22 against 1.38-1.47).
+  EXPECT_NEAR(summary_number(s.str(), "shear_start_stress_ratio"), 1.0, 0.04);
+  EXPECT_LT(summary_number(s.str(), "ramp_peak_stress_ratio"), summary_number(s.str(), "peak_stress_ratio"));
+  EXPECT_GE(summary_number(s.str(), "axial_strain_at_peak"), 0.002);
 }
 
 TEST(TriaxialCli, PrintParametersParsesBack) {
@@ -249,4 +263,44 @@ TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
   EXPECT_NE(log.find("crossing.csv: particle 1 (data line 2)"), std::string::npos) << log;
   EXPECT_NE(log.find("crosses the cylinder or a platen"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
+
+// Preparation: a loose generated packing (porosity 0.44) compacted frictionless in a mould
+// made taller by (1 - 0.41) / (1 - 0.44) stops at the target porosity 0.41 (within one
+// consolidation window of compaction: measured 0.4090) at the specimen height (measured
+// 39.90 mm for 40 mm); the test friction is then restored and the consolidation barely moves
+// it (measured 0.4076).  A target below the densest state of the preparation friction (0.30;
+// frictionless rest at 0.4006) is refused naming the entry, exit code 2.
+TEST(TriaxialCli, PreparationCompactsToTheTargetPorosity) {
+  const std::string prm = write_file(
+      "prepared.prm", std::string(tiny_case) + "subsection Preparation\n  set Method = compaction\n  set Friction = 0\n"
+                                               "  set Target porosity = 0.41\nend\n"
+                                               "subsection Loading\n  set Final axial strain = 0.003\nend\n");
+  const fs::path out = work_dir() / "prepared_out";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 0) << log;
+  std::ifstream summary(out / "summary.json");
+  std::stringstream s;
+  s << summary.rdbuf();
+  const double prepared = summary_number(s.str(), "prepared_porosity");
+  EXPECT_LE(prepared, 0.41);
+  EXPECT_GT(prepared, 0.40);
+  EXPECT_NEAR(summary_number(s.str(), "prepared_height"), 0.04, 0.015 * 0.04);
+  EXPECT_NEAR(summary_number(s.str(), "consolidated_porosity"), prepared, 0.005);
+  EXPECT_GT(summary_number(s.str(), "preparation_steps"), 0.0);
+  std::string header;
+  const auto rows = read_history(out / "history.csv", header);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.front().at("stage"), "preparation");
+
+  const fs::path never = work_dir() / "unreachable_out";
+  fs::remove_all(never);
+  EXPECT_EQ(triaxial("run " + prm + " --output " + never.string() + " --set \"Preparation/Target porosity=0.30\"", log),
+            2)
+      << log;
+  EXPECT_NE(log.find("Preparation/Target porosity = 0.3"), std::string::npos) << log;
+  const std::size_t rest = log.find("came to rest at porosity ");
+  ASSERT_NE(rest, std::string::npos) << log;
+  EXPECT_NEAR(std::stod(log.substr(rest + 25)), 0.40, 0.01) << log;
 }
