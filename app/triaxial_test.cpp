@@ -4,6 +4,7 @@
 #include "version.h"
 
 #include "dem/atomic_file.h"
+#include "dem/loading_ramp.h"
 #include "dem/packing_csv.h"
 
 #include <algorithm>
@@ -18,13 +19,6 @@ namespace app {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-
-// The top platen's speed t seconds into the shear: a half-cosine rise over t_ramp to v, so
-// that speed and acceleration start from zero (no stress wave) and the strain reached at
-// t_ramp is v t_ramp / 2 / H (Loading/Ramp strain).
-double ramp_speed(double t, double t_ramp, double v) {
-  return t < t_ramp ? 0.5 * v * (1.0 - std::cos(M_PI * t / t_ramp)) : v;
-}
 } // namespace
 
 namespace {
@@ -321,16 +315,16 @@ void TriaxialTest::shear() {
   const double v = l.strain_rate * h_ref_, dt = sys_->time_step();
   if (!(v > 0.0))
     throw std::logic_error("TriaxialTest::shear: Loading/Strain rate must have been validated > 0");
-  const double t_ramp = 2.0 * l.ramp_strain / l.strain_rate; // ramp_speed: strain v t_ramp / 2 / H_0
+  const double t_ramp = dem::ramp_time(l.ramp_strain, l.strain_rate);
   // The steps to the final strain, counted with the speeds the platen will move at (the wall
   // moves by speed * dt each step).
   std::uint64_t steps = 0;
   for (double travel = 0.0; travel < l.final_axial_strain * h_ref_; ++steps)
-    travel += ramp_speed(static_cast<double>(steps) * dt, t_ramp, v) * dt;
+    travel += dem::ramp_speed(static_cast<double>(steps) * dt, t_ramp, v) * dt;
   // About ten progress lines, each with the stresses of a history row (interval averages).
   progress_rows_ = std::max<std::uint64_t>(1, steps / interval_steps_ / 10);
   for (std::uint64_t k = 0; k < steps; ++k) {
-    sys_->wall(top_).set_velocity(dem::Vec3(0, 0, -ramp_speed(static_cast<double>(k) * dt, t_ramp, v)));
+    sys_->wall(top_).set_velocity(dem::Vec3(0, 0, -dem::ramp_speed(static_cast<double>(k) * dt, t_ramp, v)));
     step(Stage::shear, k + 1 == steps);
   }
   if (row_.n > 0)

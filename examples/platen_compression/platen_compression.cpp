@@ -3,11 +3,13 @@
 //   1. generate a random packing (porosity 0.45) in the box;
 //   2. consolidate it isotropically to sigma_3 = 50 kPa (top platen and two side walls are
 //      stress servos, Cundall damping on);
-//   3. shear it: the top platen moves down at a constant axial strain rate to 5% axial strain
-//      while the side walls keep sigma_3 (strain control), printing stresses, volume change
-//      and coordination as it goes, then the timing report.
+//   3. shear it: the top platen starts from rest, reaches a constant axial strain rate at 0.2%
+//      axial strain (dem/loading_ramp.h) and moves on to 5% while the side walls keep sigma_3
+//      (strain control), printing stresses, volume change and coordination as it goes, then
+//      the timing report.
 // Usage: platen_compression [--particles N] [--csv FILE]
 #include "dem/dem_system.h"
+#include "dem/loading_ramp.h"
 #include "dem/packing_generator.h"
 
 #include <chrono>
@@ -42,10 +44,13 @@ struct Specimen {
 };
 
 // Runs `steps` steps and returns the time-averaged axial and lateral stresses (Pa): single
-// steps see the servo's stress fluctuate with the contacts that make and break.
-std::pair<double, double> run_averaged(Specimen &s, std::uint64_t steps) {
+// steps see the servo's stress fluctuate with the contacts that make and break.  `before`
+// is called before each step (the platen's speed during the shear).
+template <class Before>
+std::pair<double, double> run_averaged(Specimen &s, std::uint64_t steps, Before before) {
   double axial = 0.0, lateral = 0.0;
   for (std::uint64_t k = 0; k < steps; ++k) {
+    before();
     s.sys.step();
     s.update_areas();
     axial += s.sys.wall(s.top).normal_stress() / steps;
@@ -109,11 +114,14 @@ int main(int argc, char **argv) {
     DemSystem sys(mats, settings);
     for (std::size_t i = 0; i < packing.centres.size(); ++i)
       sys.add_particle(packing.centres[i], packing.radii[i], ball);
-    // Each step a servo wall removes a fifth of its force error at its contact stiffness.
+    // Each step a servo wall removes a fifth of its force error at its contact stiffness; a
+    // slow integral (time constant 4 / gain steps, critically damped) makes it hold the
+    // measured stress, viscous contact forces included.
     StressServo servo;
     servo.target_stress = sigma3;
     servo.gain = 0.2;
     servo.max_speed = 0.05;
+    servo.averaging_steps = 4.0 / servo.gain;
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitX(), side));
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitY(), side));
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), platen));
@@ -122,12 +130,19 @@ int main(int argc, char **argv) {
                sys.add_wall(PlaneWall::servo(Vec3(0, L, 0), -Vec3::UnitY(), side, L * H, servo)),
                sys.add_wall(PlaneWall::servo(Vec3(0, 0, H), -Vec3::UnitZ(), platen, L * L, servo))};
 
-    // Consolidation: until the stresses averaged over 2,000 steps are within 1% of sigma_3.
+    // Consolidation: until the stresses averaged over 2,000 steps are within 1% of sigma_3 and
+    // the specimen no longer creeps (strain rates below 1% of the shearing rate: a platen still
+    // moving with the specimen carries viscous forces that vanish when the shear starts).
     sys.initialize();
     bool consolidated = false;
+    const std::uint64_t window = 2000;
     for (int chunk = 0; chunk < 100 && !consolidated; ++chunk) {
-      const auto [axial, lateral] = run_averaged(s, 2000);
-      consolidated = std::abs(axial / sigma3 - 1) < 0.01 && std::abs(lateral / sigma3 - 1) < 0.01;
+      const double h = s.height(), v = s.volume();
+      const auto [axial, lateral] = run_averaged(s, window, [] {});
+      const double creep = std::max(std::abs(s.height() / h - 1), std::abs(s.volume() / v - 1)) /
+                           (window * sys.time_step());
+      consolidated = std::abs(axial / sigma3 - 1) < 0.01 && std::abs(lateral / sigma3 - 1) < 0.01 &&
+                     creep < 0.01 * strain_rate;
     }
     if (!consolidated)
       throw NumericalInstability("consolidation did not reach sigma_3 = 50 kPa within 1% in 200,000 steps");
@@ -139,7 +154,10 @@ int main(int argc, char **argv) {
     // Shearing: the top platen moves down at eps_dot h0; the inertial number
     // I = eps_dot d sqrt(rho / p) = 1 * 5e-3 * sqrt(7800 / 5e4) = 2e-3 keeps it near quasi-static.
     sys.set_local_damping(0.0);
-    sys.wall(s.top).set_velocity(Vec3(0, 0, -strain_rate * h0));
+    const double ramp_strain = 0.002, t_ramp = ramp_time(ramp_strain, strain_rate), t0 = sys.time();
+    const auto platen_speed = [&] {
+      sys.wall(s.top).set_velocity(Vec3(0, 0, -ramp_speed(sys.time() - t0, t_ramp, strain_rate * h0)));
+    };
     std::ofstream out;
     if (!csv.empty()) {
       out.open(csv);
@@ -150,8 +168,10 @@ int main(int argc, char **argv) {
     const int rows = 10;
     double peak_ratio = 0.0, peak_strain = 0.0;
     for (int row = 1; row <= rows; ++row) {
+      // The ramp's half of its strain (ramp_strain / 2 less travel) is added to the first row.
+      const double row_time = final_strain / strain_rate / rows + (row == 1 ? 0.5 * t_ramp : 0.0);
       const auto [axial, lateral] =
-          run_averaged(s, static_cast<std::uint64_t>(std::ceil(final_strain / strain_rate / rows / sys.time_step())));
+          run_averaged(s, static_cast<std::uint64_t>(std::ceil(row_time / sys.time_step())), platen_speed);
       const double eps_a = 1 - s.height() / h0, eps_v = 1 - s.volume() / v0;
       const double z = 2.0 * sys.n_contacts() / static_cast<double>(sys.particles().size());
       if (axial / lateral > peak_ratio) {
