@@ -1,11 +1,12 @@
 #pragma once
-// The per-step contact loops: particle-particle pairs of the Verlet list and particle-wall
-// candidates.  Templated on the contact law and the energy tally so that the inner loop has
+// The per-step contact loops: particle-particle pairs of the Verlet list, the candidates of
+// each surface, and the contacts of external boundaries.  Templated on the contact law and the energy tally so that the inner loop has
 // no virtual call, no branch on the model and no energy work unless asked for.
 #include "contact_law.h"
 #include "contact_parameters.h"
 #include "contact_record.h"
 #include "cylinder_wall.h"
+#include "external_boundary.h"
 #include "neighbour_list.h"
 #include "overlap_watch.h"
 #include "particle_store.h"
@@ -114,89 +115,82 @@ void mirror_pair_forces(ParticleStore &p, const PairConstantsTable &pc, Neighbou
   tally += own;
 }
 
-/// The force on particle i from a rigid wall touching it with unit normal n (from the wall to
-/// i) and overlap delta > 0, the wall surface moving at v_wall; the wall is flat at the
-/// contact (R* = r_i) and infinitely heavy (m* = m_i).  Adds force and torque to i, and the
-/// contact's elastic normal force and stiffness to `servo` (what a stress servo acts on: the
-/// viscous part follows the wall's own speed and would turn its feedback into chatter).
+/// The force on particle row i from a rigid surface touching it (SurfaceContact: normal from
+/// the surface to i, overlap > 0, surface velocity at the contact point); the surface is flat at
+/// the contact (R* = r_i) and infinitely heavy (m* = m_i).  Adds force and torque to row i and
+/// the contact's reaction to `reaction` (the force on the surface, its compressive normal part,
+/// and the elastic part with its stiffness, which a stress servo acts on: the viscous part
+/// follows the wall's own speed and would turn its feedback into chatter).
 template <class Law, class Tally>
-Vec3 wall_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t i, const Vec3 &n, double overlap,
-                  const Vec3 &v_wall, int wall_material, double dt, Vec3 &history, Tally &tally,
-                  ServoFeedback &servo) {
+Vec3 surface_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t i, const SurfaceContact &sc,
+                     int surface_material, double dt, Vec3 &history, Tally &tally, SurfaceReaction &reaction) {
   const double ri = p.r[i];
+  const Vec3 &n = sc.normal;
   ContactKinematics kin;
   kin.normal = n;
-  kin.overlap = overlap;
+  kin.overlap = sc.overlap;
   kin.R_eff = ri;
   kin.m_eff = p.m[i];
-  kin.v_rel = p.v[i] - ri * p.w[i].cross(n) - v_wall;
+  kin.v_rel = p.v[i] - ri * p.w[i].cross(n) - sc.velocity;
   rotate_tangential_history(history, n, 0.5 * dt * p.w[i].dot(n));
-  const PairConstants &c = pc(p.material[i], wall_material);
+  const PairConstants &c = pc(p.material[i], surface_material);
   const Vec3 force = Law::force(c, kin, dt, history, tally);
-  const NormalResponse elastic = Law::elastic_normal(c, overlap, ri);
-  servo.force += elastic.force;
-  servo.stiffness += elastic.stiffness;
+  const NormalResponse elastic = Law::elastic_normal(c, sc.overlap, ri);
+  reaction.force -= force;
+  reaction.normal_force += force.dot(n);
+  reaction.elastic_force += elastic.force;
+  reaction.stiffness += elastic.stiffness;
   p.f[i] += force;
   p.t[i] -= ri * n.cross(force);
   return force;
 }
 
-/// Forces between the particles and one wall; records the force on the wall (and each contact
-/// in `record` unless it is null).
-template <class Law, class Tally>
-void wall_forces(ParticleStore &p, const PairConstantsTable &pc, PlaneWall &wall, std::size_t wall_index,
-                 double dt, Tally &tally, OverlapWatch &watch, ContactRecord *record) {
-  const Vec3 n = wall.normal(), o = wall.point(), vw = wall.velocity();
-  const int matw = wall.material();
-  Vec3 on_wall = Vec3::Zero();
-  ServoFeedback servo;
-  for (std::size_t q = 0; q < wall.candidates.size(); ++q) {
-    const std::uint32_t i = wall.candidates[q];
-    const double ri = p.r[i];
-    const double overlap = ri - (p.x[i] - o).dot(n);
-    if (overlap <= 0.0) {
-      if (!wall.history[q].isZero(0.0))
-        wall.history[q].setZero();
-      continue;
-    }
-    const Vec3 force = wall_contact<Law>(p, pc, i, n, overlap, vw, matw, dt, wall.history[q], tally, servo);
-    on_wall -= force;
-    tally.wall(force.dot(vw) * dt);
-    watch.see(overlap, ri, i, wall_index, true);
-    if (record)
-      record->push_back({i, static_cast<std::uint32_t>(wall_index), true, force, n, ri - 0.5 * overlap, 0.0});
-  }
-  wall.set_force(on_wall, servo);
+/// The bookkeeping of one surface contact: the moving surface's work, the overlap watch, the
+/// record (surface `index`: see RecordedContact).
+template <class Tally>
+void see_surface_contact(std::uint32_t i, double ri, const SurfaceContact &sc, const Vec3 &force, std::size_t index,
+                         double dt, Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+  tally.wall(force.dot(sc.velocity) * dt);
+  watch.see(sc.overlap, ri, i, index, true);
+  if (record)
+    record->push_back({i, static_cast<std::uint32_t>(index), true, force, sc.normal, ri - 0.5 * sc.overlap, 0.0});
 }
 
-/// Forces between the particles and the cylindrical lateral wall; records its radial force
-/// (and each contact in `record` unless it is null).
-template <class Law, class Tally>
-void cylinder_wall_forces(ParticleStore &p, const PairConstantsTable &pc, CylinderWall &wall, double dt,
-                          Tally &tally, OverlapWatch &watch, std::size_t wall_index, ContactRecord *record) {
-  const double R = wall.radius(), speed = wall.radial_speed();
-  double radial = 0.0;
-  ServoFeedback servo;
-  for (std::size_t q = 0; q < wall.candidates.size(); ++q) {
-    const std::uint32_t i = wall.candidates[q];
-    const double rho = std::hypot(p.x[i].x(), p.x[i].y()), overlap = rho + p.r[i] - R;
-    if (overlap <= 0.0) {
-      if (!wall.history[q].isZero(0.0))
-        wall.history[q].setZero();
+/// Forces between the particles and one built-in surface (a PlaneWall, the CylinderWall: any
+/// class with material(), contact(x, r), candidates, history and set_reaction(), see
+/// surface.h); records its reaction, and each contact in `record` unless it is null.
+template <class Law, class Surface, class Tally>
+void surface_forces(ParticleStore &p, const PairConstantsTable &pc, Surface &surface, std::size_t index, double dt,
+                    Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+  const int material = surface.material();
+  SurfaceReaction reaction;
+  for (std::size_t q = 0; q < surface.candidates.size(); ++q) {
+    const std::uint32_t i = surface.candidates[q];
+    const SurfaceContact sc = surface.contact(p.x[i], p.r[i]);
+    if (sc.overlap <= 0.0) {
+      if (!surface.history[q].isZero(0.0))
+        surface.history[q].setZero();
       continue;
     }
-    const Vec3 n(-p.x[i].x() / rho, -p.x[i].y() / rho, 0.0);
-    const Vec3 v_wall = -speed * n; // the surface moves radially at dR/dt
-    const Vec3 force =
-        wall_contact<Law>(p, pc, i, n, overlap, v_wall, wall.material(), dt, wall.history[q], tally, servo);
-    radial += force.dot(n);
-    tally.wall(force.dot(v_wall) * dt);
-    watch.see(overlap, p.r[i], i, wall_index, true);
-    if (record)
-      record->push_back(
-          {i, static_cast<std::uint32_t>(wall_index), true, force, n, p.r[i] - 0.5 * overlap, 0.0});
+    const Vec3 force = surface_contact<Law>(p, pc, i, sc, material, dt, surface.history[q], tally, reaction);
+    see_surface_contact(i, p.r[i], sc, force, index, dt, tally, watch, record);
   }
-  wall.set_radial_force(radial, servo);
+  surface.set_reaction(reaction);
+}
+
+/// Forces of the contacts an external boundary found (ExternalBoundary::find_contacts), on
+/// owned or image rows; the force on the particle of each contact goes to `forces`.
+template <class Law, class Tally>
+void external_forces(ParticleStore &p, const PairConstantsTable &pc, const std::vector<ExternalContact> &contacts,
+                     int material, std::size_t index, double dt, std::vector<Vec3> &forces, Tally &tally,
+                     OverlapWatch &watch, ContactRecord *record) {
+  forces.resize(contacts.size());
+  SurfaceReaction unused;
+  for (std::size_t q = 0; q < contacts.size(); ++q) {
+    const ExternalContact &c = contacts[q];
+    forces[q] = surface_contact<Law>(p, pc, c.row, c.contact, material, dt, *c.history, tally, unused);
+    see_surface_contact(c.row, p.r[c.row], c.contact, forces[q], index, dt, tally, watch, record);
+  }
 }
 
 } // namespace dem

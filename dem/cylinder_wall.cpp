@@ -29,7 +29,7 @@ void CylinderWall::set_servo(const StressServo &c) {
 
 double CylinderWall::radial_stress(double wedge_angle, double height) const {
   require(height > 0.0, "specimen height for the radial stress (m)", height, "> 0");
-  return radial_force_ / (wedge_angle * radius_ * height);
+  return reaction_.normal_force / (wedge_angle * radius_ * height);
 }
 
 void CylinderWall::advance(double dt, double wedge_angle, double height) {
@@ -38,7 +38,7 @@ void CylinderWall::advance(double dt, double wedge_angle, double height) {
   // Too little stress: the wall moves in (dR/dt < 0) to compress the specimen.
   require(height > 0.0, "specimen height for the radial stress (m)", height, "> 0");
   const double target = servo_.control().target_stress * wedge_angle * radius_ * height;
-  speed_ = -servo_.speed(target, radial_force_, feedback_, dt);
+  speed_ = -servo_.speed(target, reaction_, dt);
   radius_ += dt * speed_;
 }
 

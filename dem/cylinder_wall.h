@@ -10,6 +10,7 @@
 #include "plane_wall.h"
 #include "vec3.h"
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -34,7 +35,8 @@ public:
   double radial_speed() const { return speed_; } ///< dR/dt (m/s)
 
   /// Sum over the contacts of the outward radial force on the wall (N), last evaluation.
-  double radial_force() const { return radial_force_; }
+  double radial_force() const { return reaction_.normal_force; }
+  const SurfaceReaction &reaction() const { return reaction_; }
   /// Radial stress over the lateral area of the wedge of angle theta (rad) and height H (m):
   /// sigma_r = F_r / (theta R H) (Pa).
   double radial_stress(double wedge_angle, double height) const;
@@ -43,15 +45,26 @@ public:
   void advance(double dt, double wedge_angle, double height);
   double displacement_since_build() const { return std::abs(radius_ - radius_at_build_); }
 
-  // Candidate particles (gap to the wall < skin at the last build) and their tangential
-  // histories; maintained by DemSystem.
+  // The surface (surface.h).
+  /// Distance from the sphere (centre x, radius r) to the wall (m), < 0 in contact.
+  double gap(const Vec3 &x, double r) const { return radius_ - std::hypot(x.x(), x.y()) - r; }
+  /// The normal -rho_hat and the surface velocity -dR/dt n are formed only in contact.
+  SurfaceContact contact(const Vec3 &x, double r) const {
+    const double rho = std::hypot(x.x(), x.y());
+    SurfaceContact c;
+    c.overlap = rho + r - radius_;
+    if (c.overlap > 0.0) {
+      c.normal = Vec3(-x.x() / rho, -x.y() / rho, 0.0);
+      c.velocity = -speed_ * c.normal;
+    }
+    return c;
+  }
+  void set_reaction(const SurfaceReaction &r) { reaction_ = r; }
+  // Candidate particles (gap < skin at the last build) and their tangential histories;
+  // maintained by DemSystem.
   std::vector<std::uint32_t> candidates;
   std::vector<Vec3> history;
   void mark_built() { radius_at_build_ = radius_; }
-  void set_radial_force(double f, const ServoFeedback &feedback) {
-    radial_force_ = f;
-    feedback_ = feedback;
-  }
 
 private:
   CylinderWall(double radius, int material);
@@ -59,8 +72,8 @@ private:
   int material_;
   Motion motion_ = Motion::fixed;
   ServoController servo_;
-  double speed_ = 0.0, radial_force_ = 0.0;
-  ServoFeedback feedback_;
+  double speed_ = 0.0;
+  SurfaceReaction reaction_;
 };
 
 } // namespace dem

@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -172,18 +173,13 @@ void DemSystem::check_input_packing() const {
     if (overlap > 0.0)
       fail("particle " + std::to_string(p_.id[i]) + " and its image across the axis", overlap / p_.r[i]);
   }
-  for (std::size_t wi = 0; wi < walls_.size(); ++wi)
-    for (std::uint32_t i : walls_[wi].candidates) {
-      const double overlap = p_.r[i] - (p_.x[i] - walls_[wi].point()).dot(walls_[wi].normal());
+  for_each_surface([&](const auto &surface, std::size_t index) {
+    for (std::uint32_t i : surface.candidates) {
+      const double overlap = -surface.gap(p_.x[i], p_.r[i]);
       if (overlap > 0.0)
-        fail("particle " + std::to_string(p_.id[i]) + " and wall " + std::to_string(wi), overlap / p_.r[i]);
+        fail("particle " + std::to_string(p_.id[i]) + " and " + surface_name(index), overlap / p_.r[i]);
     }
-  if (cylinder_)
-    for (std::uint32_t i : cylinder_->candidates) {
-      const double overlap = std::hypot(p_.x[i].x(), p_.x[i].y()) + p_.r[i] - cylinder_->radius();
-      if (overlap > 0.0)
-        fail("particle " + std::to_string(p_.id[i]) + " and the cylinder wall", overlap / p_.r[i]);
-    }
+  });
 }
 
 void DemSystem::rebuild() {
@@ -214,21 +210,18 @@ void DemSystem::rebuild() {
     list_.build(grid_, p_.x, p_.r, skin_, first ? std::vector<std::uint32_t>() : new_index_);
   }
 
-  // Wall candidates: particles whose gap to the plane is below the skin; histories follow
+  // Surface candidates: particles whose gap to the surface is below the skin; histories follow
   // their particles through the re-ordering.
   std::vector<Vec3> carried(n, Vec3::Zero());
-  for (PlaneWall &w : walls_) {
-    select_candidates(w.candidates, w.history, new_index_, carried, skin_,
-                      [&](std::size_t i) { return (p_.x[i] - w.point()).dot(w.normal()) - p_.r[i]; });
-    w.mark_built();
-  }
-  if (cylinder_) {
-    CylinderWall &c = *cylinder_;
-    select_candidates(c.candidates, c.history, new_index_, carried, skin_, [&](std::size_t i) {
-      return c.radius() - std::hypot(p_.x[i].x(), p_.x[i].y()) - p_.r[i];
-    });
-    c.mark_built();
-  }
+  for_each_surface([&](auto &surface, std::size_t) {
+    select_candidates(surface.candidates, surface.history, new_index_, carried, skin_,
+                      [&](std::size_t i) { return surface.gap(p_.x[i], p_.r[i]); });
+    surface.mark_built();
+  });
+  partition_threads();
+  const RebuildMap map{new_index_, turn_of_id_, p_, wedge_};
+  for (const auto &b : externals_)
+    b->on_rebuild(map);
   x_ref_ = p_.x;
   rebuild_pending_ = false;
   ++rebuilds_;
@@ -255,10 +248,7 @@ void DemSystem::turn_into_wedge() {
     for (std::size_t q = 0; q < candidates.size(); ++q)
       history[q] = wedge_.rotation(turn_of_row[candidates[q]]) * history[q];
   };
-  for (PlaneWall &w : walls_)
-    turn_histories(w.candidates, w.history);
-  if (cylinder_)
-    turn_histories(cylinder_->candidates, cylinder_->history);
+  for_each_surface([&](auto &surface, std::size_t) { turn_histories(surface.candidates, surface.history); });
 }
 
 void DemSystem::set_cylinder_wall(const CylinderWall &wall, std::size_t bottom_wall, std::size_t top_wall) {
@@ -302,12 +292,41 @@ template <class Law> void DemSystem::compute_forces_with() {
   }
 }
 
+// The force evaluation, phase by phase: reset, pair forces (threaded), mirror pairs, built-in
+// surfaces, external boundaries, fold images, local damping, overlap check.  Images take part
+// in every contact phase before they are folded, so that a force on an image row, whoever
+// computed it, reaches its owner turned back.
 template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tally) {
+  OverlapWatch watch;
+  ContactRecord *record = reset_forces();
+  pair_phase<Law>(tally, watch, record);
+  const bool periodic = p_.n_rows() > p_.size();
+  if (periodic)
+    mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch, record);
+  for_each_surface([&](auto &surface, std::size_t index) {
+    surface_forces<Law>(p_, pair_constants_, surface, index, dt_, tally, watch, record);
+  });
+  for (std::size_t k = 0; k < externals_.size(); ++k) {
+    ExternalBoundary &b = *externals_[k];
+    const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_};
+    external_contacts_.clear();
+    b.find_contacts(view, external_contacts_);
+    external_forces<Law>(p_, pair_constants_, external_contacts_, b.material(), n_builtin_surfaces() + k, dt_,
+                         external_forces_, tally, watch, record);
+    b.receive_reactions(external_contacts_, external_forces_);
+  }
+  if (periodic)
+    images_.fold_forces(p_, wedge_);
+  if (settings_.local_damping > 0.0)
+    apply_local_damping();
+  check_overlaps(watch);
+}
+
+ContactRecord *DemSystem::reset_forces() {
   const std::size_t n = p_.size(), rows = p_.n_rows();
-  const int threads = settings_.threads;
-  const Vec3 g = settings_.gravity;
   if (rows > n)
     images_.refresh(p_, wedge_);
+  const Vec3 g = settings_.gravity;
   for (std::size_t i = 0; i < n; ++i) {
     p_.f[i] = p_.m[i] * g;
     p_.t[i].setZero();
@@ -316,85 +335,118 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
     p_.f[i].setZero();
     p_.t[i].setZero();
   }
-  OverlapWatch watch;
   ContactRecord *record = record_contacts_ ? &record_ : nullptr;
   if (record)
     record->clear();
+  return record;
+}
+
+void DemSystem::partition_threads() {
+  // Each thread takes a contiguous block of particles with about the same number of pairs: the
+  // blocks change with the list only, so they are cut at the rebuilds.
+  const int threads = settings_.threads;
+  const std::size_t n = p_.size();
+  thread_bounds_.assign(threads + 1, n);
+  thread_bounds_[0] = 0;
+  const double pairs = static_cast<double>(list_.n_pairs());
+  for (int k = 1; k < threads; ++k)
+    thread_bounds_[k] = static_cast<std::size_t>(
+        std::lower_bound(list_.offsets.begin(), list_.offsets.end() - 1,
+                         static_cast<std::uint32_t>(pairs * k / threads)) -
+        list_.offsets.begin());
+}
+
+template <class Law, class Tally>
+void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+  const std::size_t n = p_.size(), rows = p_.n_rows();
+  const int threads = settings_.threads;
   if (threads == 1) {
     pair_forces<Law>(p_, pair_constants_, list_, 0, n, dt_, p_.f.data(), p_.t.data(), tally, watch, record);
-  } else {
-    // Each thread takes a contiguous block of particles with about the same number of pairs
-    // and adds into its own buffers (thread 0 into the particle arrays); the buffers are then
-    // summed in thread order, so the result depends on the thread count only.
-    thread_f_.resize(threads);
-    thread_t_.resize(threads);
-    if (record)
-      thread_records_.resize(threads);
-    std::vector<Tally> tallies(threads);
-    watches_.assign(threads, OverlapWatch());
-    std::vector<std::size_t> &bounds = thread_bounds_;
-    bounds.assign(threads + 1, n);
-    bounds[0] = 0;
-    const double pairs = static_cast<double>(list_.n_pairs());
-    for (int k = 1; k < threads; ++k)
-      bounds[k] = static_cast<std::size_t>(
-          std::lower_bound(list_.offsets.begin(), list_.offsets.end() - 1,
-                           static_cast<std::uint32_t>(pairs * k / threads)) -
-          list_.offsets.begin());
+    return;
+  }
+  // Each thread adds into its own buffers (thread 0 into the particle arrays); the buffers are
+  // then summed in thread order, so the result depends on the thread count only.  Buffers,
+  // watches, records and tallies are members: nothing is allocated once their sizes settle.
+  thread_f_.resize(threads);
+  thread_t_.resize(threads);
+  watches_.assign(threads, OverlapWatch());
+  if (record)
+    thread_records_.resize(threads);
+  constexpr bool energy = std::is_same_v<Tally, EnergyTally>;
+  if constexpr (energy)
+    thread_energy_.assign(threads, EnergyTally());
 #pragma omp parallel num_threads(threads)
-    {
-      const int k = omp_get_thread_num();
-      Vec3 *F = p_.f.data(), *T = p_.t.data();
-      if (k > 0) {
-        thread_f_[k].assign(rows, Vec3::Zero());
-        thread_t_[k].assign(rows, Vec3::Zero());
-        F = thread_f_[k].data();
-        T = thread_t_[k].data();
-      }
-      ContactRecord *own_record = nullptr;
-      if (record) {
-        own_record = &thread_records_[k];
-        own_record->clear();
-      }
-      pair_forces<Law>(p_, pair_constants_, list_, bounds[k], bounds[k + 1], dt_, F, T, tallies[k], watches_[k],
-                       own_record);
+  {
+    const int k = omp_get_thread_num();
+    Vec3 *F = p_.f.data(), *T = p_.t.data();
+    if (k > 0) {
+      thread_f_[k].assign(rows, Vec3::Zero());
+      thread_t_[k].assign(rows, Vec3::Zero());
+      F = thread_f_[k].data();
+      T = thread_t_[k].data();
+    }
+    ContactRecord *own_record = nullptr;
+    if (record) {
+      own_record = &thread_records_[k];
+      own_record->clear();
+    }
+    Tally none; // NoEnergyTally: empty
+    Tally &own_tally = [&]() -> Tally & {
+      if constexpr (energy)
+        return thread_energy_[k];
+      else
+        return none;
+    }();
+    pair_forces<Law>(p_, pair_constants_, list_, thread_bounds_[k], thread_bounds_[k + 1], dt_, F, T, own_tally,
+                     watches_[k], own_record);
 #pragma omp barrier
 #pragma omp for schedule(static)
-      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(rows); ++i)
-        for (int q = 1; q < threads; ++q) {
-          p_.f[i] += thread_f_[q][i];
-          p_.t[i] += thread_t_[q][i];
-        }
-    }
-    for (int k = 0; k < threads; ++k) {
-      tally += tallies[k];
-      if (watches_[k].worst > watch.worst)
-        watch = watches_[k];
-      if (record) // in thread order: the record, like the forces, depends on the thread count only
-        record->insert(record->end(), thread_records_[k].begin(), thread_records_[k].end());
-    }
+    for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(rows); ++i)
+      for (int q = 1; q < threads; ++q) {
+        p_.f[i] += thread_f_[q][i];
+        p_.t[i] += thread_t_[q][i];
+      }
   }
-  if (rows > n) {
-    mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch, record);
-    images_.fold_forces(p_, wedge_);
+  for (int k = 0; k < threads; ++k) {
+    if constexpr (energy)
+      tally += thread_energy_[k];
+    if (watches_[k].worst > watch.worst)
+      watch = watches_[k];
+    if (record) // in thread order: the record, like the forces, depends on the thread count only
+      record->insert(record->end(), thread_records_[k].begin(), thread_records_[k].end());
   }
-  for (std::size_t wi = 0; wi < walls_.size(); ++wi)
-    wall_forces<Law>(p_, pair_constants_, walls_[wi], wi, dt_, tally, watch, record);
-  if (cylinder_)
-    cylinder_wall_forces<Law>(p_, pair_constants_, *cylinder_, dt_, tally, watch, walls_.size(), record);
-  if (settings_.local_damping > 0.0)
-    apply_local_damping();
+}
 
-  if (watch.worst > settings_.overlap_limit) {
-    std::ostringstream s;
-    s.precision(4);
-    s << "numerical instability at step " << steps_ << " (t = " << time_ << " s): the overlap of particle "
-      << p_.id[watch.i] << " with " << (watch.wall ? "wall " : "particle ")
-      << (watch.wall ? static_cast<std::int64_t>(watch.j) : p_.id[watch.j]) << " is " << 100.0 * watch.worst
-      << "% of the radius, above the limit of " << 100.0 * settings_.overlap_limit
-      << "%; reduce the time step (now " << dt_ << " s) or the loading rate";
-    throw NumericalInstability(s.str());
-  }
+void DemSystem::check_overlaps(const OverlapWatch &watch) const {
+  if (watch.worst <= settings_.overlap_limit)
+    return;
+  std::ostringstream s;
+  s.precision(4);
+  s << "numerical instability at step " << steps_ << " (t = " << time_ << " s): the overlap of particle "
+    << p_.id[watch.i] << " with "
+    << (watch.wall ? surface_name(watch.j) : "particle " + std::to_string(p_.id[watch.j])) << " is "
+    << 100.0 * watch.worst << "% of the radius, above the limit of " << 100.0 * settings_.overlap_limit
+    << "%; reduce the time step (now " << dt_ << " s) or the loading rate";
+  throw NumericalInstability(s.str());
+}
+
+std::string DemSystem::surface_name(std::size_t index) const {
+  if (index < walls_.size())
+    return "wall " + std::to_string(index);
+  if (cylinder_ && index == walls_.size())
+    return "the cylinder wall (wall " + std::to_string(index) + ")";
+  return "external boundary " + std::to_string(index - n_builtin_surfaces()) + " (surface " + std::to_string(index) +
+         ")";
+}
+
+std::size_t DemSystem::add_external_boundary(std::shared_ptr<ExternalBoundary> boundary) {
+  if (!boundary)
+    throw std::logic_error("DemSystem::add_external_boundary: null boundary");
+  require(boundary->material() >= 0 && boundary->material() < materials_.size(), "external boundary material id",
+          boundary->material(), "in [0, " + std::to_string(materials_.size() - 1) + "]");
+  externals_.push_back(std::move(boundary));
+  rebuild_pending_ = true;
+  return n_builtin_surfaces() + externals_.size() - 1;
 }
 
 void DemSystem::apply_local_damping() {
@@ -421,15 +473,16 @@ void DemSystem::step() {
   const int threads = settings_.threads;
   kick(p_, 0.5 * dt_, threads);
   const DriftResult moved = drift(p_, dt_, x_ref_, threads);
-  double wall_moved = 0.0;
-  for (PlaneWall &w : walls_) {
+  for (PlaneWall &w : walls_)
     w.advance(dt_);
-    wall_moved = std::max(wall_moved, w.displacement_since_build());
-  }
-  if (cylinder_) {
+  if (cylinder_)
     cylinder_->advance(dt_, wedge_.angle(), specimen_height());
-    wall_moved = std::max(wall_moved, cylinder_->displacement_since_build());
-  }
+  double wall_moved = 0.0;
+  for_each_surface([&](const auto &surface, std::size_t) {
+    wall_moved = std::max(wall_moved, surface.displacement_since_build());
+  });
+  for (const auto &b : externals_)
+    wall_moved = std::max(wall_moved, b->displacement_since_build());
   clock.lap(times_.integration);
   if (!std::isfinite(moved.sum_d2)) {
     std::ostringstream s;
@@ -524,30 +577,31 @@ std::vector<Mat3> DemSystem::particle_stress_moments() const {
   std::vector<Mat3> moments(n, Mat3::Zero());
   // Both sides of a contact add arm n (x) f: i sees -arm_i n to the contact point and the force
   // f, j sees +arm_j n and -f.  An image's share is turned back into its owner's frame.
+  // A surface contact may be on an image row too (an external boundary's).
+  const auto add = [&](std::size_t row, const Mat3 &m) {
+    if (row < n) {
+      moments[row] += m;
+    } else {
+      const std::size_t g = row - n;
+      const Mat3 &R = wedge_.rotation(images_.turn()[g]);
+      moments[images_.owner()[g]] += R.transpose() * m * R;
+    }
+  };
   for (const RecordedContact &c : record_) {
     const Mat3 nf = c.normal * c.force.transpose();
-    moments[c.i] += c.arm_i * nf;
-    if (c.wall)
-      continue;
-    if (c.j < n) {
-      moments[c.j] += c.arm_j * nf;
-    } else {
-      const std::size_t g = c.j - n;
-      const Mat3 &R = wedge_.rotation(images_.turn()[g]);
-      moments[images_.owner()[g]] += c.arm_j * (R.transpose() * nf * R);
-    }
+    add(c.i, c.arm_i * nf);
+    if (!c.wall)
+      add(c.j, c.arm_j * nf);
   }
   return moments;
 }
 
 std::size_t DemSystem::n_wall_contacts() const {
   std::size_t c = 0;
-  for (const PlaneWall &w : walls_)
-    for (std::uint32_t i : w.candidates)
-      c += (p_.x[i] - w.point()).dot(w.normal()) < p_.r[i];
-  if (cylinder_)
-    for (std::uint32_t i : cylinder_->candidates)
-      c += std::hypot(p_.x[i].x(), p_.x[i].y()) + p_.r[i] > cylinder_->radius();
+  for_each_surface([&](const auto &surface, std::size_t) {
+    for (std::uint32_t i : surface.candidates)
+      c += surface.gap(p_.x[i], p_.r[i]) < 0.0;
+  });
   return c;
 }
 

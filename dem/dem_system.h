@@ -19,6 +19,8 @@
 #include "cylinder_wall.h"
 #include "dem_settings.h"
 #include "energy_book.h"
+#include "energy_tally.h"
+#include "external_boundary.h"
 #include "error.h"
 #include "material.h"
 #include "neighbour_list.h"
@@ -31,7 +33,9 @@
 #include "wedge_images.h"
 
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -46,6 +50,10 @@ public:
                             const Vec3 &w = Vec3::Zero());
   /// Adds a wall; returns its index.
   std::size_t add_wall(const PlaneWall &wall);
+  /// Adds a body owned outside dem/ (the membrane): see external_boundary.h for the protocol.
+  /// Returns its surface index, the j of its recorded contacts: after the walls and the
+  /// cylinder wall, n_walls() + has_cylinder_wall() + k for the k-th external boundary.
+  std::size_t add_external_boundary(std::shared_ptr<ExternalBoundary> boundary);
 
   void step();
   void run(std::uint64_t steps);
@@ -148,10 +156,34 @@ private:
   void check_input_packing() const;
   void rebuild();
   void turn_into_wedge();
+  /// The thread blocks of the pair phase, cut at each rebuild.
+  void partition_threads();
   void compute_forces();
   template <class Law> void compute_forces_with();
   template <class Law, class Tally> void compute_forces_impl(Tally &tally);
+  // The phases of a force evaluation (compute_forces_impl).
+  ContactRecord *reset_forces();
+  template <class Law, class Tally> void pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record);
   void apply_local_damping();
+  void check_overlaps(const OverlapWatch &watch) const;
+
+  /// Calls f(surface, index) for every built-in surface: the plane walls (index 0 ..
+  /// n_walls() - 1), then the cylinder wall (n_walls()).
+  template <class F> void for_each_surface(F f) {
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      f(walls_[w], w);
+    if (cylinder_)
+      f(*cylinder_, walls_.size());
+  }
+  template <class F> void for_each_surface(F f) const {
+    for (std::size_t w = 0; w < walls_.size(); ++w)
+      f(walls_[w], w);
+    if (cylinder_)
+      f(*cylinder_, walls_.size());
+  }
+  std::size_t n_builtin_surfaces() const { return walls_.size() + (cylinder_ ? 1 : 0); }
+  /// "wall 2", "the cylinder wall (wall 3)", "external boundary 0 (surface 4)".
+  std::string surface_name(std::size_t index) const;
 
   MaterialTable materials_;
   DemSettings settings_;
@@ -166,7 +198,11 @@ private:
   std::vector<std::uint32_t> new_index_; // old index -> index after the last re-ordering
   std::vector<std::vector<Vec3>> thread_f_, thread_t_; // per-thread force buffers (threads > 1)
   std::vector<OverlapWatch> watches_;
-  std::vector<std::size_t> thread_bounds_;
+  std::vector<EnergyTally> thread_energy_;
+  std::vector<std::size_t> thread_bounds_; // particle blocks of the threads, cut at rebuilds
+  std::vector<std::shared_ptr<ExternalBoundary>> externals_;
+  std::vector<ExternalContact> external_contacts_; // of the boundary being evaluated
+  std::vector<Vec3> external_forces_;
   bool record_contacts_ = false;
   ContactRecord record_;
   std::vector<ContactRecord> thread_records_;

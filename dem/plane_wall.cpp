@@ -52,16 +52,14 @@ void PlaneWall::set_servo(double area, const StressServo &c) {
 
 double PlaneWall::normal_stress() const {
   require(area_ > 0.0, "wall area (m^2) for a stress", area_, "> 0");
-  return -force_.dot(normal_) / area_;
+  return -reaction_.force.dot(normal_) / area_;
 }
 
 void PlaneWall::advance(double dt) {
   if (motion_ == Motion::fixed)
     return;
   if (motion_ == Motion::servo) {
-    // The particles push the wall against its normal: -F.n is the compressive force.
-    const double target = servo_.control().target_stress * area_;
-    velocity_ = servo_.speed(target, -force_.dot(normal_), feedback_, dt) * normal_;
+    velocity_ = servo_.speed(servo_.control().target_stress * area_, reaction_, dt) * normal_;
   }
   point_ += dt * velocity_;
 }

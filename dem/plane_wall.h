@@ -1,7 +1,8 @@
 #pragma once
-// A rigid, infinite planar wall (a platen or a side of a box) with friction.  It is fixed,
-// moves at a prescribed velocity, or is a stress servo that moves along its normal to bring the
-// normal stress it carries to a target.  The force the particles exert on it is recorded.
+// A rigid, infinite planar wall (a platen or a side of a box) with friction, one of the
+// surfaces particles touch (surface.h).  It is fixed, moves at a prescribed velocity, or is a
+// stress servo that moves along its normal to bring the normal stress it carries to a target.
+// The force the particles exert on it is recorded.
 #include "stress_servo.h"
 #include "vec3.h"
 
@@ -34,9 +35,9 @@ public:
   void set_servo(double area, const StressServo &control);
 
   /// Force exerted on the wall by the particles in the last force evaluation (N).
-  const Vec3 &force() const { return force_; }
-  /// Elastic normal force and stiffness of the wall's contacts in the last force evaluation.
-  const ServoFeedback &servo_feedback() const { return feedback_; }
+  const Vec3 &force() const { return reaction_.force; }
+  /// The reaction of the wall's contacts in the last force evaluation.
+  const SurfaceReaction &reaction() const { return reaction_; }
   /// Compressive normal stress -F.n / area (Pa); requires an area.
   double normal_stress() const;
   /// Distance the wall has moved since the last neighbour build (m).
@@ -46,23 +47,24 @@ public:
   /// force and contact stiffness (ServoController::speed).
   void advance(double dt);
 
-  // Candidate particles (distance to the plane < r + skin at the last build) and the tangential
-  // force history of their contact; maintained by DemSystem.
+  // The surface (surface.h).
+  /// Distance from the sphere (centre x, radius r) to the plane (m), < 0 in contact.
+  double gap(const Vec3 &x, double r) const { return (x - point_).dot(normal_) - r; }
+  SurfaceContact contact(const Vec3 &x, double r) const { return {normal_, -gap(x, r), velocity_, 0}; }
+  void set_reaction(const SurfaceReaction &r) { reaction_ = r; }
+  // Candidate particles (gap < skin at the last build) and the tangential force history of
+  // their contact; maintained by DemSystem.
   std::vector<std::uint32_t> candidates;
   std::vector<Vec3> history;
   void mark_built() { point_at_build_ = point_; }
-  void set_force(const Vec3 &f, const ServoFeedback &feedback) {
-    force_ = f;
-    feedback_ = feedback;
-  }
 
 private:
   PlaneWall(const Vec3 &point, const Vec3 &normal, int material);
-  Vec3 point_, normal_, velocity_ = Vec3::Zero(), point_at_build_, force_ = Vec3::Zero();
+  Vec3 point_, normal_, velocity_ = Vec3::Zero(), point_at_build_;
   int material_ = 0;
   Motion motion_ = Motion::fixed;
   double area_ = 0.0;
-  ServoFeedback feedback_;
+  SurfaceReaction reaction_;
   ServoController servo_;
 };
 

@@ -14,13 +14,13 @@ void StressServo::validate(const std::string &who) const {
           "0 (hold the elastic force) or >= 1");
 }
 
-double ServoController::speed(double target_force, double total_force, const ServoFeedback &feedback, double dt) {
-  if (control_.averaging_steps > 0.0 && feedback.stiffness > 0.0)
-    integral_ = std::clamp(integral_ + (target_force - total_force) / control_.averaging_steps, -0.5 * target_force,
-                           0.5 * target_force);
-  const double error = target_force + integral_ - feedback.force, vmax = control_.max_speed;
-  const double v = feedback.stiffness > 0.0 ? control_.gain * error / (feedback.stiffness * dt)
-                                            : (error > 0.0 ? vmax : -vmax);
+double ServoController::speed(double target_force, const SurfaceReaction &reaction, double dt) {
+  const double k = reaction.stiffness;
+  if (control_.averaging_steps > 0.0 && k > 0.0)
+    integral_ = std::clamp(integral_ + (target_force - reaction.normal_force) / control_.averaging_steps,
+                           -0.5 * target_force, 0.5 * target_force);
+  const double error = target_force + integral_ - reaction.elastic_force, vmax = control_.max_speed;
+  const double v = k > 0.0 ? control_.gain * error / (k * dt) : (error > 0.0 ? vmax : -vmax);
   return std::clamp(v, -vmax, vmax);
 }
 

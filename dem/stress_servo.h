@@ -1,16 +1,12 @@
 #pragma once
 // The stress servo of a wall (a platen, the lateral cylinder): each step the wall moves along
 // its normal to bring the compressive force it carries to a target.
+#include "surface.h"
+
 #include <string>
 
 namespace dem {
 
-/// What a wall's stress servo acts on, summed over its contacts in a force evaluation: the
-/// elastic normal force (N) and the normal contact stiffness (N/m).
-struct ServoFeedback {
-  double force = 0.0;
-  double stiffness = 0.0;
-};
 
 /// A stress servo scaled by the wall's own contact stiffness (as PFC's servo): each step the
 /// wall moves by gain * (F_target + I - F_el) / K, F_el and K the elastic normal force and
@@ -48,10 +44,10 @@ public:
 
   const StressServo &control() const { return control_; }
   /// Speed (m/s) in the direction that raises the stress, for the target force F_target (N),
-  /// the total normal force of the last force evaluation (N), its elastic part and stiffness,
-  /// and the step dt (s); without contacts the wall approaches at the limit.  Called once per
-  /// step: it advances the integral.
-  double speed(double target_force, double total_force, const ServoFeedback &feedback, double dt);
+  /// the reaction of the wall's contacts in the last force evaluation (its normal force, the
+  /// elastic part and the stiffness) and the step dt (s); without contacts the wall approaches
+  /// at the limit.  Called once per step: it advances the integral.
+  double speed(double target_force, const SurfaceReaction &reaction, double dt);
 
 private:
   StressServo control_;

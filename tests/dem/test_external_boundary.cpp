@@ -1,0 +1,279 @@
+// The external-boundary hook (external_boundary.h): bodies written outside the engine take
+// part in the force evaluation like the built-in surfaces.
+//  1. A top platen written in the test through the hook against the same platen as a built-in
+//     PlaneWall, in a 90 degree wedge: identical trajectories, platen forces, recorded contacts
+//     and energy books, bit for bit, through neighbour rebuilds and boundary crossings.
+//  2. A spherical indenter straddling the periodic plane phi = 0, seen by the owned particles
+//     and by their images (the particles near phi = theta touch it as image rows), against the
+//     full cylinder with the indenter's n turned copies: the same indenter force and particle
+//     positions, at the round-off floor of a control (the full cylinder turned by 0.3 rad).
+#include "dem/dem_system.h"
+#include "dem/packing_generator.h"
+#include "dem/wedge_region.h"
+#include "scenes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+
+using namespace dem;
+
+namespace {
+
+constexpr double r = 0.5e-3; // m
+
+/// A horizontal plane z = z0 - u t with its normal down, as PlaneWall::moving computes it:
+/// the same arithmetic, the contacts of every owned row in row order.  Its owner moves it
+/// between steps (advance), as a coupling moves the membrane.
+class HookPlaten : public ExternalBoundary {
+public:
+  HookPlaten(double z0, double u, int material) : point_(0, 0, z0), velocity_(0, 0, -u), material_(material) {}
+  int material() const override { return material_; }
+  double displacement_since_build() const override { return (point_ - point_at_build_).norm(); }
+  void on_rebuild(const RebuildMap &map) override {
+    std::vector<Vec3> carried(map.particles.size(), Vec3::Zero());
+    for (std::size_t old = 0; old < history_.size(); ++old) {
+      const std::uint32_t now = map.new_index[old];
+      const int m = map.turn_of_id.empty() ? 0 : map.turn_of_id[map.particles.id[now]];
+      carried[now] = map.wedge.rotation(m) * history_[old];
+    }
+    history_.swap(carried);
+    point_at_build_ = point_;
+  }
+  void advance(double dt) { point_ += dt * velocity_; } // as PlaneWall::advance
+  void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+    const ParticleStore &p = view.particles;
+    for (std::uint32_t i = 0; i < p.size(); ++i) { // a plane z = const is its own turned copy: owned rows only
+      const double overlap = -((p.x[i] - point_).dot(normal_) - p.r[i]);
+      if (overlap > 0.0)
+        out.push_back({i, {normal_, overlap, velocity_, 0}, &history_[i]});
+      else
+        history_[i].setZero();
+    }
+  }
+  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<Vec3> &forces) override {
+    force_.setZero();
+    for (const Vec3 &f : forces)
+      force_ -= f;
+  }
+  const Vec3 &force() const { return force_; }
+
+private:
+  Vec3 point_, velocity_, point_at_build_ = Vec3::Zero(), force_ = Vec3::Zero();
+  const Vec3 normal_ = -Vec3::UnitZ();
+  int material_;
+  std::vector<Vec3> history_;
+};
+
+/// A sphere of radius a moving at velocity u, touched by every row the view shows (owned and
+/// image rows): each row is a distinct physical contact, the particle's copy in the wedge or in
+/// a neighbouring one against this one indenter.  Histories are keyed by (particle id, turn of
+/// the row), so that they survive the re-ordering of rows; a particle turned by m at a rebuild
+/// meets the indenter as turn k - m.
+class HookIndenter : public ExternalBoundary {
+public:
+  HookIndenter(const Vec3 &centre, double radius, const Vec3 &u, int material)
+      : centre_(centre), velocity_(u), radius_(radius), material_(material) {}
+  int material() const override { return material_; }
+  double displacement_since_build() const override { return (centre_ - centre_at_build_).norm(); }
+  void advance(double dt) { centre_ += dt * velocity_; }
+  void on_rebuild(const RebuildMap &map) override {
+    std::map<std::pair<std::int64_t, int>, Vec3> carried;
+    for (const auto &[key, h] : history_) {
+      const int m = map.turn_of_id.empty() ? 0 : map.turn_of_id[key.first];
+      carried[{key.first, map.wedge.wrap_turn(key.second - m)}] = h;
+    }
+    history_.swap(carried);
+    centre_at_build_ = centre_;
+  }
+  void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+    const ParticleStore &p = view.particles;
+    for (std::uint32_t i = 0; i < p.n_rows(); ++i) {
+      const Vec3 d = p.x[i] - centre_;
+      const double dist = d.norm(), overlap = radius_ + p.r[i] - dist;
+      const int k = i < p.size() ? 0 : view.image_turn[i - p.size()];
+      const auto key = std::make_pair(p.id[i], k);
+      if (overlap > 0.0)
+        out.push_back({i, {d / dist, overlap, velocity_, 0}, &history_[key]});
+      else
+        history_.erase(key);
+    }
+  }
+  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<Vec3> &forces) override {
+    force_.setZero();
+    for (const Vec3 &f : forces)
+      force_ -= f;
+  }
+  const Vec3 &force() const { return force_; }
+
+private:
+  Vec3 centre_, velocity_, centre_at_build_ = Vec3::Zero(), force_ = Vec3::Zero();
+  double radius_;
+  int material_;
+  std::map<std::pair<std::int64_t, int>, Vec3> history_;
+};
+
+/// A packing in the 90 degree wedge of radius 6 mm, height 6 mm.
+Packing wedge_packing(int n, unsigned seed) {
+  PackingSpec spec;
+  spec.region = std::make_shared<WedgeRegion>(12 * r, 0.0, 12 * r, n);
+  spec.sizes = SizeDistribution::uniform(1.6 * r, 2.0 * r);
+  spec.target_porosity = 0.45;
+  spec.seed = seed;
+  return PackingGenerator(spec).run();
+}
+
+} // namespace
+
+TEST(ExternalBoundary, HookPlatenEqualsTheBuiltInPlaten) {
+  const Packing pack = wedge_packing(4, 11);
+  DemSettings s;
+  s.wedge_sectors = 4;
+  s.track_energy = true;
+  const double H = 12 * r, u = 2.0; // the platen presses the packing at 2 m/s
+  DemSystem built_in(scenes::one_material(scenes::steel(), 0.3, 0.5), s), hooked(built_in.materials(), s);
+  for (DemSystem *sys : {&built_in, &hooked}) {
+    for (std::size_t i = 0; i < pack.radii.size(); ++i)
+      sys->add_particle(pack.centres[i], pack.radii[i], 0);
+    sys->add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+    sys->set_record_contacts(true);
+  }
+  built_in.add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -u)));
+  auto platen = std::make_shared<HookPlaten>(H, u, 0);
+  EXPECT_EQ(hooked.add_external_boundary(platen), 1u); // surface 1, like the built-in top wall
+  std::size_t contacts = 0;
+  hooked.initialize(); // the time step
+  for (int step = 0; step < 3000; ++step) {
+    built_in.step();
+    platen->advance(hooked.time_step()); // the wall moves inside step(), before the forces
+    hooked.step();
+    ASSERT_EQ(built_in.wall(1).force(), platen->force()) << "step " << step;
+    contacts += built_in.wall(1).reaction().stiffness > 0.0;
+  }
+  const ParticleStore &a = built_in.particles(), &b = hooked.particles();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.id[i], b.id[i]);
+    EXPECT_EQ(a.x[i], b.x[i]) << "particle " << a.id[i];
+    EXPECT_EQ(a.v[i], b.v[i]) << "particle " << a.id[i];
+    EXPECT_EQ(a.w[i], b.w[i]) << "particle " << a.id[i];
+  }
+  // The same contacts recorded (stress moments), the same energy books.
+  ASSERT_EQ(built_in.recorded_contacts().size(), hooked.recorded_contacts().size());
+  const auto ma = built_in.particle_stress_moments(), mb = hooked.particle_stress_moments();
+  for (std::size_t i = 0; i < ma.size(); ++i)
+    EXPECT_EQ(ma[i], mb[i]) << "row " << i;
+  const EnergyBook ea = built_in.energy(), eb = hooked.energy();
+  EXPECT_EQ(ea.wall_work, eb.wall_work);
+  EXPECT_EQ(ea.friction_dissipated, eb.friction_dissipated);
+  EXPECT_EQ(ea.damping_dissipated, eb.damping_dissipated);
+  EXPECT_NE(ea.wall_work, 0.0);
+  // The scene exercised what it is meant to: platen contacts, rebuilds, crossings.
+  EXPECT_GT(contacts, 1000u);
+  EXPECT_GT(built_in.neighbour_rebuilds(), 3u);
+  EXPECT_GT(built_in.n_images(), 0u);
+}
+
+TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
+  const int n = 4;
+  const double R = 12 * r, H = 12 * r, a = r, alpha = 0.3;
+  const PeriodicWedge wedge(n);
+  // The indenter, fixed, straddles the plane phi = 0 at mid-height: the particles near
+  // phi = theta reach it only through their images.  Spheres it overlaps (in any copy) are left
+  // out of the packing; the top platen pressing at 2 m/s inside a fixed cylinder wall pushes
+  // the others onto it.
+  const Vec3 c0(0.5 * R, 0.0, 0.5 * H), u = Vec3::Zero();
+  const Packing generated = wedge_packing(n, 5);
+  std::vector<Vec3> x;
+  std::vector<double> radii;
+  for (std::size_t i = 0; i < generated.radii.size(); ++i) {
+    bool clear = true;
+    for (int k = 0; k < n; ++k)
+      clear = clear && (wedge.rotation(k) * generated.centres[i] - c0).norm() > a + generated.radii[i];
+    if (clear) {
+      x.push_back(generated.centres[i]);
+      radii.push_back(generated.radii[i]);
+    }
+  }
+  const std::size_t N = x.size();
+  const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
+  DemSettings ws;
+  ws.wedge_sectors = n;
+  DemSystem in_wedge(mats, ws), full(mats, DemSettings()), turned(mats, DemSettings());
+  const Mat3 turn = Eigen::AngleAxisd(alpha, Vec3::UnitZ()).toRotationMatrix();
+  for (std::size_t i = 0; i < N; ++i)
+    in_wedge.add_particle(x[i], radii[i], 0);
+  std::vector<std::shared_ptr<HookIndenter>> bodies{std::make_shared<HookIndenter>(c0, a, u, 0)};
+  in_wedge.add_external_boundary(bodies[0]);
+  std::shared_ptr<HookIndenter> full_0, turned_0;
+  for (int k = 0; k < n; ++k) {
+    for (std::size_t i = 0; i < N; ++i) {
+      full.add_particle(wedge.rotation(k) * x[i], radii[i], 0);
+      turned.add_particle(turn * wedge.rotation(k) * x[i], radii[i], 0);
+    }
+    bodies.push_back(std::make_shared<HookIndenter>(wedge.rotation(k) * c0, a, u, 0));
+    full.add_external_boundary(bodies.back());
+    bodies.push_back(std::make_shared<HookIndenter>(turn * wedge.rotation(k) * c0, a, u, 0));
+    turned.add_external_boundary(bodies.back());
+    if (k == 0)
+      full_0 = bodies[1], turned_0 = bodies[2];
+  }
+  for (DemSystem *s : {&in_wedge, &full, &turned}) {
+    const std::size_t bottom = s->add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+    const std::size_t top = s->add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
+    s->set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
+    s->initialize();
+  }
+  // Positions of the wedge's particles against the copy of each that lies where it is, and of
+  // the turned cylinder's, turned back, against the full cylinder's.
+  const auto position_difference = [&](const DemSystem &a_sys, bool wedge_side) {
+    const ParticleStore &pa = a_sys.particles(), &pf = full.particles();
+    double d = 0.0;
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      const std::size_t j = static_cast<std::size_t>(pf.index_of(pa.id[i]));
+      if (wedge_side) {
+        double best = 1e300;
+        for (int k = 0; k < n; ++k)
+          best = std::min(best, (wedge.rotation(k) * pf.x[j] - pa.x[i]).norm());
+        d = std::max(d, best / R);
+      } else {
+        d = std::max(d, (turn.transpose() * pa.x[i] - pf.x[j]).norm() / R);
+      }
+    }
+    return d;
+  };
+  double worst_control_x = 0.0, worst_control_f = 0.0, images_touching = 0.0;
+  int blocks_in_contact = 0;
+  for (int block = 0; block < 8; ++block) {
+    for (int step = 0; step < 250; ++step) {
+      for (const auto &b : bodies)
+        b->advance(in_wedge.time_step());
+      for (DemSystem *s : {&in_wedge, &full, &turned})
+        s->step();
+      for (const RecordedContact &c : in_wedge.recorded_contacts())
+        images_touching += c.wall && c.i >= in_wedge.particles().size();
+      in_wedge.set_record_contacts(true);
+    }
+    const Vec3 f_full = full_0->force();
+    if (f_full.norm() == 0.0) { // not yet reached the packing (or between contacts)
+      EXPECT_EQ(bodies[0]->force().norm(), 0.0) << "step " << 250 * (block + 1);
+      continue;
+    }
+    ++blocks_in_contact;
+    const double df = (bodies[0]->force() - f_full).norm() / f_full.norm();
+    const double dx = position_difference(in_wedge, true);
+    worst_control_f = std::max(worst_control_f, (turn.transpose() * turned_0->force() - f_full).norm() / f_full.norm());
+    worst_control_x = std::max(worst_control_x, position_difference(turned, false));
+    std::printf("step %d: wedge / control: indenter force %.1e / %.1e, position %.1e / %.1e\n", 250 * (block + 1), df,
+                worst_control_f, dx, worst_control_x);
+    // At the control's floor, as in the replication test (factor 10); a lost or doubled image
+    // contact changes the indenter force by a whole contact force, O(1e-1) of it.
+    EXPECT_LE(df, 10.0 * std::max(worst_control_f, 1e-15)) << "step " << 250 * (block + 1);
+    EXPECT_LE(dx, 10.0 * std::max(worst_control_x, 1e-15)) << "step " << 250 * (block + 1);
+  }
+  EXPECT_GE(blocks_in_contact, 4);
+  EXPECT_GT(images_touching, 0.0); // image rows did touch the indenter
+  EXPECT_GT(in_wedge.neighbour_rebuilds(), 1u);
+}
