@@ -13,7 +13,12 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(MPI REQUIRED COMPONENTS C)
 
 add_library(wedge_app
+  entry_checks.cpp
+  packing_file.cpp
   packing_hdf5.cpp
+  packing_overlaps.cpp
+  parameter_file.cpp
+  specimen_capacity.cpp
   specimen_packing.cpp
   triaxial_parameters.cpp
   triaxial_test.cpp

@@ -1,36 +1,46 @@
 #include "specimen_packing.h"
 
-#include "packing_hdf5.h"
+#include "packing_file.h"
+#include "packing_overlaps.h"
 
 #include "dem/dem_settings.h"
 #include "dem/error.h"
 #include "dem/fcc_lattice.h"
-#include "dem/packing_csv.h"
 #include "dem/packing_generator.h"
 #include "dem/wedge_region.h"
 
 #include <cmath>
 #include <memory>
+#include <sstream>
 
 namespace app {
 
-namespace {
-
-dem::SizeDistribution sizes(const ParticleParameters &p) {
+dem::SizeDistribution size_distribution(const ParticleParameters &p) {
   if (p.size_kind == SizeKind::uniform)
     return dem::SizeDistribution::uniform(p.min_diameter, p.max_diameter);
   return p.basis == FractionBasis::mass ? dem::SizeDistribution::by_mass(p.diameters, p.fractions)
                                         : dem::SizeDistribution::by_number(p.diameters, p.fractions);
 }
 
+namespace {
+
 dem::PackingData generated(const TriaxialParameters &prm, const std::shared_ptr<const dem::WedgeRegion> &region) {
   dem::PackingSpec spec;
   spec.region = region;
-  spec.sizes = sizes(prm.particles);
+  spec.sizes = size_distribution(prm.particles);
   spec.target_porosity = prm.particles.porosity;
   spec.seed = prm.numerics.seed;
   spec.threads = static_cast<int>(prm.numerics.threads);
-  const dem::Packing packing = dem::PackingGenerator(spec).run();
+  dem::Packing packing;
+  try {
+    packing = dem::PackingGenerator(spec).run();
+  } catch (const dem::InputError &e) {
+    // The generator speaks of its own spec ("target porosity"); the user set Particles entries.
+    std::ostringstream s;
+    s << "Particles/Source = generation at Particles/Porosity = " << prm.particles.porosity
+      << " in the Geometry wedge failed: " << e.what();
+    throw dem::InputError(s.str());
+  }
   dem::PackingData p;
   p.positions = packing.centres;
   p.radii = packing.radii;
@@ -65,16 +75,7 @@ dem::PackingData lattice(const TriaxialParameters &prm, const dem::WedgeRegion &
 }
 
 dem::PackingData from_file(const std::string &path, const GeometryParameters &geometry) {
-  const auto ends_with = [&](const std::string &s) {
-    return path.size() >= s.size() && path.compare(path.size() - s.size(), s.size(), s) == 0;
-  };
-  dem::PackingData p;
-  if (ends_with(".csv"))
-    p = dem::read_packing_csv(path);
-  else if (ends_with(".h5") || ends_with(".hdf5"))
-    p = read_packing_hdf5(path);
-  else
-    throw dem::InputError("Particles/File = '" + path + "': must end in .csv, .h5 or .hdf5");
+  const dem::PackingData p = read_packing_file(path);
   // A sphere may straddle the periodic planes (its image covers the other side), not a wall:
   // rho + r <= R and r <= z <= H - r, up to the overlap the DEM accepts in an input packing (a
   // packing saved under stress touches its walls with the contact overlaps; the DEM then checks
@@ -85,10 +86,10 @@ dem::PackingData from_file(const std::string &path, const GeometryParameters &ge
     const dem::Vec3 &x = p.positions[i];
     const double r = p.radii[i], eps = allowance * r;
     if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
-      throw dem::InputError(path + ": particle " + std::to_string(i) + " (data line " + std::to_string(i + 1) +
-                            ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+      throw dem::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) + ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
                             std::to_string(x.z()) + ") m crosses the cylinder or a platen of the specimen (Geometry)");
   }
+  check_packing_overlaps(path, p, allowance);
   return p;
 }
 

@@ -4,8 +4,12 @@
 #include "triaxial_parameters.h"
 
 #include "dem/packing_data.h"
+#include "dem/size_distribution.h"
 
 namespace app {
+
+/// The size distribution of Particles (classes by number or mass, or a uniform range).
+dem::SizeDistribution size_distribution(const ParticleParameters &p);
 
 /// Throws dem::InputError naming the entry (or the file and the particle) when the packing
 /// cannot be made or does not fit the specimen.

@@ -1,5 +1,10 @@
 #include "triaxial_parameters.h"
 
+#include "entry_checks.h"
+#include "entry_error.h"
+#include "parameter_file.h"
+#include "specimen_capacity.h"
+
 #include "dem/error.h"
 #include "dem/size_distribution.h"
 
@@ -16,7 +21,6 @@ namespace app {
 
 using dealii::ParameterHandler;
 using dem::InputError;
-using dem::require;
 namespace Patterns = dealii::Patterns;
 
 namespace {
@@ -40,20 +44,22 @@ double GeometryParameters::wedge_angle() const { return 2.0 * pi / n_sectors(); 
 
 void GeometryParameters::validate() const {
   if (wedge_angle_deg > 0.0)
-    require(std::abs(360.0 / wedge_angle_deg - n_sectors()) < 1e-9 * n_sectors(), "Geometry/Wedge angle",
+    require_entry(std::abs(360.0 / wedge_angle_deg - n_sectors()) < 1e-9 * n_sectors(), "Geometry/Wedge angle",
             wedge_angle_deg, "0 or 360/n degrees for an integer n (the wedge must tile the cylinder)");
 }
 
 void GeometryParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Radius", "0.0505", Patterns::Double(0, max_double), "Specimen radius R (m).");
+  prm.declare_entry("Radius", "0.0505", Patterns::Double(0, max_double), "Specimen radius R (m), > 0.");
   prm.declare_entry("Height", "0.1", Patterns::Double(0, max_double),
-                    "Initial specimen height H (m), the distance between the platens.");
+                    "Initial specimen height H (m), > 0, the distance between the platens.");
   prm.declare_entry("Number of sectors", "4", Patterns::Integer(1, 360),
-                    "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.");
+                    "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.  "
+                    "Set this or Wedge angle, not both.  A sphere of radius r clear of its own periodic images "
+                    "needs R >= r (1 + 1/sin(180/n degrees)).");
   prm.declare_entry("Wedge angle", "0", Patterns::Double(0, 360),
                     "theta (degrees); 0 uses the number of sectors, otherwise it replaces it and 360/theta "
-                    "must be an integer.");
+                    "must be an integer.  Set this or Number of sectors, not both.");
   prm.leave_subsection();
 }
 
@@ -68,42 +74,43 @@ void GeometryParameters::parse_parameters(ParameterHandler &prm) {
 
 // ----------------------------------------------------------------------------- Particles
 void ParticleParameters::validate() const {
-  require(poisson_ratio > -1.0 && poisson_ratio < 0.5, "Particles/Poisson's ratio", poisson_ratio, "in (-1, 0.5)");
+  require_entry(poisson_ratio > -1.0 && poisson_ratio < 0.5, "Particles/Poisson's ratio", poisson_ratio, "in (-1, 0.5)");
   if (size_kind == SizeKind::uniform) {
-    require(max_diameter >= min_diameter, "Particles/Maximum diameter", max_diameter,
+    require_entry(max_diameter >= min_diameter, "Particles/Maximum diameter", max_diameter,
             ">= Particles/Minimum diameter = " + std::to_string(min_diameter) + " (m)");
   } else {
-    require(fractions.size() == diameters.size(), "Particles/Fractions: number of values",
-            static_cast<double>(fractions.size()),
-            "equal to the number of Particles/Diameters (" + std::to_string(diameters.size()) + ")");
+    require_entry(fractions.size() == diameters.size(), "Particles/Fractions", static_cast<double>(fractions.size()),
+                  "equal to the number of Particles/Diameters (" + std::to_string(diameters.size()) + ")",
+                  "Particles/Fractions: number of values");
     double sum = 0.0;
     for (const double f : fractions)
       sum += f;
-    require(std::abs(sum - 1.0) <= 1e-9, "Particles/Fractions: sum", sum, "1 (within 1e-9)");
+    require_entry(std::abs(sum - 1.0) <= 1e-9, "Particles/Fractions", sum, "1 (within 1e-9)", "Particles/Fractions: sum");
   }
   if (source == PackingSource::lattice)
-    require(size_kind == SizeKind::classes && diameters.size() == 1, "Particles/Diameters: number of classes",
-            static_cast<double>(diameters.size()), "1 for Source = lattice (an FCC lattice of equal spheres)");
+    require_entry(size_kind == SizeKind::classes && diameters.size() == 1, "Particles/Diameters",
+                  static_cast<double>(diameters.size()), "1 for Source = lattice (an FCC lattice of equal spheres)",
+                  "Particles/Diameters: number of classes");
   if (source == PackingSource::file && file.empty())
-    throw InputError("Particles/File is empty: Source = file needs a .csv or .h5 packing");
+    throw EntryError("Particles/File", "Particles/File is empty: Source = file needs a .csv or .h5 packing");
 }
 
 void ParticleParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Density", "7800", Patterns::Double(0, max_double), "Particle density rho (kg/m^3).");
-  prm.declare_entry("Young's modulus", "210e9", Patterns::Double(0, max_double), "Particle E (Pa).");
+  prm.declare_entry("Density", "7800", Patterns::Double(0, max_double), "Particle density rho (kg/m^3), > 0.");
+  prm.declare_entry("Young's modulus", "210e9", Patterns::Double(0, max_double), "Particle E (Pa), > 0.");
   prm.declare_entry("Poisson's ratio", "0.28", Patterns::Double(-1, 0.5), "Particle nu, in (-1, 0.5).");
   prm.declare_entry("Size distribution", "classes", Patterns::Selection("classes|uniform"),
                     "classes: Diameters with Fractions; uniform: diameters uniform by number in "
                     "[Minimum diameter, Maximum diameter].");
   prm.declare_entry("Diameters", "5e-3", Patterns::List(Patterns::Double(0, max_double), 1),
-                    "Class diameters (m), comma separated.");
+                    "Class diameters (m), each > 0, comma separated.");
   prm.declare_entry("Fractions", "1", Patterns::List(Patterns::Double(0, 1), 1),
                     "Fraction of each class (summing to 1), by Fraction basis.");
   prm.declare_entry("Fraction basis", "number", Patterns::Selection("number|mass"),
                     "Whether Fractions count particles or mass (equal densities: n_k ~ w_k / d_k^3).");
-  prm.declare_entry("Minimum diameter", "4e-3", Patterns::Double(0, max_double), "Uniform range: d_min (m).");
-  prm.declare_entry("Maximum diameter", "6e-3", Patterns::Double(0, max_double), "Uniform range: d_max (m).");
+  prm.declare_entry("Minimum diameter", "4e-3", Patterns::Double(0, max_double), "Uniform range: d_min (m), > 0.");
+  prm.declare_entry("Maximum diameter", "6e-3", Patterns::Double(0, max_double), "Uniform range: d_max (m), >= d_min.");
   prm.declare_entry("Source", "generation", Patterns::Selection("generation|lattice|file"),
                     "generation: a seeded random packing at Porosity (Numerics/Seed); lattice: FCC with "
                     "the cube axis vertical and a site on the axis (one diameter class; the spheres that "
@@ -145,8 +152,8 @@ void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
                     "Particle-particle Coulomb coefficient mu (|F_t| <= mu F_n).");
   prm.declare_entry("Restitution", "0.5", Patterns::Double(0, 1),
                     "Normal coefficient of restitution e in (0, 1] (viscous normal damping), every contact.");
-  prm.declare_entry("Normal stiffness", "1e6", Patterns::Double(0, max_double), "Linear model: k_n (N/m).");
-  prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double), "Linear model: k_t (N/m).");
+  prm.declare_entry("Normal stiffness", "1e6", Patterns::Double(0, max_double), "Linear model: k_n (N/m), > 0.");
+  prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double), "Linear model: k_t (N/m), > 0.");
   prm.leave_subsection();
 }
 
@@ -193,20 +200,20 @@ void PlatenParameters::parse_parameters(ParameterHandler &prm) {
 
 // ------------------------------------------------------------------------------- Loading
 void LoadingParameters::validate() const {
-  require(consolidation_max_steps >= consolidation_window, "Loading/Consolidation maximum steps",
+  require_entry(consolidation_max_steps >= consolidation_window, "Loading/Consolidation maximum steps",
           consolidation_max_steps, ">= Loading/Consolidation window = " + std::to_string(consolidation_window));
 }
 
 void LoadingParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   prm.declare_entry("Confining stress", "80e3", Patterns::Double(0, max_double),
-                    "sigma_3 (Pa): consolidation brings the axial and radial stresses to it; shearing "
+                    "sigma_3 (Pa), > 0: consolidation brings the axial and radial stresses to it; shearing "
                     "keeps the radial stress at it (servo lateral boundary).");
   prm.declare_entry("Servo gain", "0.2", Patterns::Double(0, 1),
                     "Fraction of its force error a stress-servo wall (top platen, cylinder) removes per "
                     "step at the summed normal stiffness of its contacts, in (0, 1].");
   prm.declare_entry("Servo speed", "0.05", Patterns::Double(0, max_double),
-                    "Speed limit (m/s) of the stress-servo walls.");
+                    "Speed limit (m/s) of the stress-servo walls, > 0.");
   prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
                     "Consolidated when |sigma / sigma_3 - 1| is below this for the axial and (servo) "
                     "radial stress, both averaged over a window.");
@@ -215,10 +222,10 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Consolidation maximum steps", "400000", Patterns::Integer(1),
                     "Reaching it unconsolidated stops the run with an error.");
   prm.declare_entry("Strain rate", "1", Patterns::Double(0, max_double),
-                    "Axial strain rate of the shearing (1/s): the top platen moves at -rate H_0.  "
+                    "Axial strain rate of the shearing (1/s), > 0: the top platen moves at -rate H_0.  "
                     "Quasi-static needs the inertial number rate d sqrt(rho / sigma_3) below ~1e-3.");
   prm.declare_entry("Final axial strain", "0.05", Patterns::Double(0, 1),
-                    "Shearing ends at this axial strain (measured from the consolidated height).");
+                    "Shearing ends at this axial strain, in (0, 1] (measured from the consolidated height).");
   prm.leave_subsection();
 }
 
@@ -238,19 +245,21 @@ void LoadingParameters::parse_parameters(ParameterHandler &prm) {
 // -------------------------------------------------------------------------------- Output
 void OutputParameters::validate() const {
   if (unit == IntervalUnit::steps)
-    require(interval >= 1.0 && interval == std::floor(interval), "Output/Interval", interval,
+    require_entry(interval >= 1.0 && interval == std::floor(interval), "Output/Interval", interval,
             "a whole number of steps >= 1 (Interval unit = steps)");
 }
 
 void OutputParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   prm.declare_entry("Interval", "1000", Patterns::Double(0, max_double),
-                    "Between rows of history.csv, in Interval unit; the stresses of a row are averaged "
+                    "Between rows of history.csv, in Interval unit, > 0; the stresses of a row are averaged "
                     "over the interval.");
   prm.declare_entry("Interval unit", "steps", Patterns::Selection("steps|seconds"),
                     "steps or seconds of simulated time (rounded to whole steps, at least 1).");
   prm.declare_entry("Final packing", "final_packing.csv", Patterns::FileName(Patterns::FileName::output),
-                    "The final packing (positions wrapped into the wedge), in the output directory.");
+                    "The final packing (positions wrapped into the wedge), a file name in the output directory: "
+                    ".csv (CSV text) or .h5 / .hdf5 (HDF5), not history.csv or summary.json.  An interrupted run "
+                    "(SIGINT, SIGTERM) writes the packing it reached.");
   prm.leave_subsection();
 }
 
@@ -266,14 +275,18 @@ void OutputParameters::parse_parameters(ParameterHandler &prm) {
 void NumericsParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   prm.declare_entry("Time step factor", "0.2", Patterns::Double(0, 1),
-                    "dt = factor * critical step (Rayleigh T_R for Hertz, 2 sqrt(m/k) for linear).");
+                    "dt = factor * critical step, factor in (0, 1] (Rayleigh T_R for Hertz, 2 sqrt(m/k) for linear).");
   prm.declare_entry("Consolidation damping", "0.3", Patterns::Double(0, 0.999),
                     "Cundall local damping alpha in [0, 1) during consolidation (dF = -alpha |F| sgn v).");
   prm.declare_entry("Shear damping", "0", Patterns::Double(0, 0.999),
                     "Cundall local damping alpha in [0, 1) during shearing.");
   prm.declare_entry("Seed", "2026", Patterns::Integer(0), "Seed of the random packing generation.");
   prm.declare_entry("Threads", "1", Patterns::Integer(1, 1024),
-                    "OpenMP threads; results are deterministic for a given count.");
+                    "OpenMP threads; results are deterministic for a given count.  Capped, with a warning on "
+                    "stderr, at the cores this process may run on (sched_getaffinity): more threads than "
+                    "cores only slow the run down.  Waiting threads sleep (OMP_WAIT_POLICY=PASSIVE unless "
+                    "OMP_WAIT_POLICY or GOMP_SPINCOUNT is set), so that a core shared with another process is "
+                    "not burnt spinning.");
   prm.leave_subsection();
 }
 
@@ -289,10 +302,12 @@ void NumericsParameters::parse_parameters(ParameterHandler &prm) {
 
 // ---------------------------------------------------------------------------- All of it
 void TriaxialParameters::validate() const {
+  check_entries(*this);
   geometry.validate();
   particles.validate();
   loading.validate();
   output.validate();
+  check_specimen_capacity(*this);
 }
 
 void TriaxialParameters::declare_parameters(ParameterHandler &prm) {
@@ -401,15 +416,32 @@ void print_tree(std::ostream &out, const boost::property_tree::ptree &tree, cons
 TriaxialParameters read_parameters(const std::string &file, const std::vector<std::string> &overrides) {
   ParameterHandler prm;
   TriaxialParameters::declare_parameters(prm);
+  ParameterFile source(file);
   try {
-    prm.parse_input(file);
+    if (source.is_prm()) { // the text without a byte order mark, lines unchanged
+      std::istringstream text(source.text());
+      prm.parse_input(text, file);
+    } else {
+      prm.parse_input(file);
+    }
   } catch (const dealii::ExceptionBase &e) {
     throw InputError("parameter file '" + file + "': " + information(e));
   }
-  for (const std::string &o : overrides)
+  for (const std::string &o : overrides) {
     apply_override(prm, o);
+    source.add_override(o);
+  }
+  // Either entry defines the wedge; given both, one would silently win.
+  const char *const sectors = "Geometry/Number of sectors", *const angle = "Geometry/Wedge angle";
+  if (source.is_set(sectors) && source.is_set(angle))
+    throw InputError(source.origin(sectors) + " and " + source.origin(angle) + ": " + sectors + " and " + angle +
+                     " are both set; set one of them (the wedge angle is 360 / the number of sectors)");
   TriaxialParameters p;
-  p.parse_parameters(prm);
+  try {
+    p.parse_parameters(prm);
+  } catch (const EntryError &e) {
+    throw InputError(source.origin(e.entry()) + ": " + e.what());
+  }
   return p;
 }
 

@@ -299,8 +299,8 @@ void PackingGenerator::throw_too_dense(double densest_scale, double failed_scale
     << "distribution: the densest state reached within the overlap tolerance has porosity "
     << porosity_at(densest_scale) << " (at porosity " << porosity_at(failed_scale)
     << " the largest overlap stayed at " << last_overlap_ << " > tolerance " << spec_.overlap_tolerance
-    << " when all max_iterations = " << spec_.max_iterations
-    << " relaxation sweeps were spent); choose a higher porosity or raise max_iterations";
+    << " after all " << spec_.max_iterations
+    << " relaxation sweeps allowed were spent); choose a higher target porosity";
   throw InputError(s.str());
 }
 

@@ -277,7 +277,7 @@ TEST(PackingGenerator, TooDenseTargetIsAnError) {
   spec.max_iterations = 300;
   expect_input_error(
       [&] { PackingGenerator(spec).run(); },
-      {"target porosity = 0.3", "too low (too dense)", "densest state reached", "max_iterations = 300"});
+      {"target porosity = 0.3", "too low (too dense)", "densest state reached", "after all 300 relaxation sweeps"});
 }
 
 TEST(PackingGenerator, InvalidInput) {

@@ -1,0 +1,62 @@
+#include "entry_checks.h"
+
+#include "entry_error.h"
+#include "packing_file.h"
+
+namespace app {
+
+namespace {
+void positive(double value, const char *entry, const char *unit) {
+  require_entry(value > 0.0, entry, value, std::string("> 0 (") + unit + ")");
+}
+void fraction(double value, const char *entry) { require_entry(value > 0.0 && value <= 1.0, entry, value, "in (0, 1]"); }
+} // namespace
+
+void check_entries(const TriaxialParameters &prm) {
+  const GeometryParameters &g = prm.geometry;
+  positive(g.radius, "Geometry/Radius", "m");
+  positive(g.height, "Geometry/Height", "m");
+
+  const ParticleParameters &p = prm.particles;
+  positive(p.density, "Particles/Density", "kg/m^3");
+  positive(p.youngs_modulus, "Particles/Young's modulus", "Pa");
+  for (const double d : p.diameters)
+    positive(d, "Particles/Diameters", "m, every class");
+  positive(p.min_diameter, "Particles/Minimum diameter", "m");
+  positive(p.max_diameter, "Particles/Maximum diameter", "m");
+
+  const ContactLawParameters &c = prm.contact;
+  fraction(c.restitution, "Contact law/Restitution");
+  if (c.model == ContactLawKind::linear) {
+    positive(c.normal_stiffness, "Contact law/Normal stiffness", "N/m, Model = linear");
+    positive(c.tangential_stiffness, "Contact law/Tangential stiffness", "N/m, Model = linear");
+  }
+
+  const LoadingParameters &l = prm.loading;
+  positive(l.confining_stress, "Loading/Confining stress", "Pa");
+  fraction(l.servo_gain, "Loading/Servo gain");
+  positive(l.servo_speed, "Loading/Servo speed", "m/s");
+  positive(l.consolidation_tolerance, "Loading/Consolidation tolerance", "a relative stress error");
+  positive(l.strain_rate, "Loading/Strain rate", "1/s");
+  positive(l.final_axial_strain, "Loading/Final axial strain", "a fraction of the consolidated height");
+
+  positive(prm.output.interval, "Output/Interval", prm.output.unit == IntervalUnit::seconds ? "s" : "steps");
+  fraction(prm.numerics.time_step_factor, "Numerics/Time step factor");
+
+  if (p.source == PackingSource::file && !p.file.empty() && packing_format(p.file) == PackingFormat::unknown)
+    throw EntryError("Particles/File", "Particles/File = '" + p.file + "': must end in .csv, .h5 or .hdf5");
+  // A plain name: a path could leave the output folder (or name a folder that does not exist),
+  // and the output folder is what --overwrite clears.
+  const std::string &f = prm.output.final_packing;
+  const auto refuse = [&](const std::string &why) {
+    throw EntryError("Output/Final packing", "Output/Final packing = '" + f + "': " + why);
+  };
+  if (f.find('/') != std::string::npos || f == "." || f == "..")
+    refuse("must be a file name in the output folder (--output), without '/'");
+  if (packing_format(f) == PackingFormat::unknown)
+    refuse("must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)");
+  if (f == history_file || f == summary_file)
+    refuse("is the name of another output of the program (" + std::string(history_file) + ", " + summary_file + ")");
+}
+
+} // namespace app
