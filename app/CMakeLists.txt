@@ -13,15 +13,20 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(MPI REQUIRED COMPONENTS C)
 
 add_library(wedge_app
+  consolidation_progress.cpp
   entry_checks.cpp
+  interrupt.cpp
+  output_folder.cpp
   packing_file.cpp
   packing_hdf5.cpp
   packing_overlaps.cpp
   parameter_file.cpp
   specimen_capacity.cpp
   specimen_packing.cpp
+  thread_limit.cpp
   triaxial_parameters.cpp
   triaxial_test.cpp
+  unbalanced_force.cpp
 )
 target_include_directories(wedge_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_include_directories(wedge_app SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})

@@ -1,8 +1,18 @@
 // triaxial: the command line of the DEM triaxial test on the periodic wedge.
-//   triaxial run CASE.prm [--output DIR] [--set "Section/Entry=value"]...
+//   triaxial run CASE.prm [--output DIR] [--overwrite] [--set "Section/Entry=value"]...
 //   triaxial print-parameters | --help | --version
 // Exit codes: 0 success, 1 other failure (I/O, consolidation not reached), 2 bad input
-// (command line, parameter file, packing file), 3 numerical instability.
+// (command line, parameter file, packing file, output folder), 3 numerical instability,
+// 130 / 143 interrupted by SIGINT / SIGTERM (128 + the signal; the state reached is written,
+// summary.json marked "interrupted": true).
+// Every input is checked before any work: the parameters, the output folder, a packing file.
+// stdout is line buffered, so that progress reaches a log file (or a pipe) line by line and
+// survives a killed run.  `run` re-executes itself once with OMP_WAIT_POLICY=PASSIVE unless the
+// OpenMP wait is set by the user (thread_limit.h).
+#include "entry_checks.h"
+#include "interrupt.h"
+#include "output_folder.h"
+#include "thread_limit.h"
 #include "triaxial_parameters.h"
 #include "triaxial_test.h"
 #include "version.h"
@@ -18,11 +28,16 @@
 namespace {
 
 const char *const usage = "usage:\n"
-                          "  triaxial run CASE.prm [--output DIR] [--set \"Section/Entry=value\"]...\n"
+                          "  triaxial run CASE.prm [--output DIR] [--overwrite] [--set \"Section/Entry=value\"]...\n"
                           "  triaxial print-parameters   every parameter with its default, range and documentation\n"
                           "  triaxial --help | --version\n"
-                          "Outputs in DIR (default ./output): history.csv, summary.json, the final packing.\n"
-                          "Exit codes: 0 success, 1 failure, 2 bad input, 3 numerical instability.\n";
+                          "Outputs in DIR (default ./output): history.csv, summary.json, the final packing.  A DIR\n"
+                          "that is not empty is refused unless --overwrite is given, which first removes exactly\n"
+                          "those files of an earlier run.\n"
+                          "SIGINT / SIGTERM stop the run after the current history row and write the state reached\n"
+                          "(summary.json \"interrupted\": true).\n"
+                          "Exit codes: 0 success, 1 failure, 2 bad input (parameters, packing file, output folder),\n"
+                          "3 numerical instability, 130 interrupted by SIGINT, 143 by SIGTERM.\n";
 
 int run(int argc, char **argv) {
   if (argc < 3) {
@@ -32,9 +47,12 @@ int run(int argc, char **argv) {
   const std::string file = argv[2];
   std::string output = "output";
   std::vector<std::string> overrides;
+  bool overwrite = false;
   for (int a = 3; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
       output = argv[++a];
+    } else if (!std::strcmp(argv[a], "--overwrite")) {
+      overwrite = true;
     } else if (!std::strcmp(argv[a], "--set") && a + 1 < argc) {
       overrides.emplace_back(argv[++a]);
     } else {
@@ -43,15 +61,22 @@ int run(int argc, char **argv) {
     }
   }
   // Everything is parsed and validated before any work starts.
-  const app::TriaxialParameters prm = app::read_parameters(file, overrides);
-  app::TriaxialTest(prm, output).run();
-  return 0;
+  app::TriaxialParameters prm = app::read_parameters(file, overrides);
+  prm.numerics.threads = app::capped_threads(prm.numerics.threads, app::available_cores(), std::cerr);
+  const app::OutputFolder folder(output, {app::history_file, app::summary_file, prm.output.final_packing},
+                                 overwrite);
+  app::TriaxialTest(prm, folder).run();
+  const int signal = app::interrupt_signal();
+  return signal != 0 ? app::interrupted_exit_code(signal) : 0;
 }
 
 } // namespace
 
 int main(int argc, char **argv) {
   const std::string command = argc > 1 ? argv[1] : "";
+  if (command == "run")
+    app::reexec_with_passive_wait(argv);
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   try {
     if (command == "--help" || command == "-h") {
       std::fputs(usage, stdout);

@@ -1,15 +1,18 @@
 #include "triaxial_test.h"
 
+#include "consolidation_progress.h"
+#include "entry_checks.h"
+#include "interrupt.h"
+#include "packing_file.h"
 #include "specimen_packing.h"
+#include "unbalanced_force.h"
 #include "version.h"
 
 #include "dem/atomic_file.h"
-#include "dem/packing_csv.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <numeric>
 #include <stdexcept>
 
@@ -21,12 +24,12 @@ double seconds_since(Clock::time_point t) { return std::chrono::duration<double>
 const char *stage_name(bool shear) { return shear ? "shear" : "consolidation"; }
 } // namespace
 
-TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const std::string &output_dir)
-    : prm_(prm), dir_(output_dir) {
+TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const OutputFolder &output)
+    : prm_(prm), dir_(output.path()) {
   const auto start = Clock::now();
   make_specimen();
-  std::filesystem::create_directories(dir_);
-  const std::string path = dir_ + "/history.csv";
+  output.prepare();
+  const std::string path = output.file(history_file);
   history_ = std::fopen(path.c_str(), "w");
   if (!history_)
     throw std::runtime_error("cannot create '" + path + "'");
@@ -106,34 +109,33 @@ void TriaxialTest::make_specimen() {
 
 void TriaxialTest::step(Stage stage, bool closing) {
   sys_->wall(top_).set_area(platen_area());
-  sys_->set_record_contacts(closing || row_.n + 1 == interval_steps_); // for the row's contact forces
+  // A signal noticed now makes this step the last (interrupt.h); it records the contacts for
+  // the row's contact forces, as the last step of every row does.
+  const bool last = interrupt_signal() != 0;
+  sys_->set_record_contacts(closing || last || row_.n + 1 == interval_steps_);
   sys_->step();
   row_.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
   if (row_.n == interval_steps_) {
     write_row(stage, row_);
     row_ = StressMean();
   }
+  if (last) { // finish the current row, then stop
+    if (row_.n > 0)
+      write_row(stage, row_);
+    if (stage == Stage::consolidation)
+      consolidation_steps_ = sys_->steps_done();
+    throw RunInterrupted();
+  }
 }
 
 void TriaxialTest::write_row(Stage stage, const StressMean &s) {
   const auto start = Clock::now();
   const double sa = s.mean_axial(), sr = s.mean_radial(), p = (sa + 2.0 * sr) / 3.0, v = volume();
-  const dem::ParticleStore &ps = sys_->particles();
-  double net = 0.0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    net += ps.f[i].norm();
-  net /= static_cast<double>(ps.size());
-  double contact_force = 0.0;
-  for (const dem::RecordedContact &c : sys_->recorded_contacts())
-    contact_force += c.force.norm();
-  const std::size_t contacts = sys_->recorded_contacts().size();
-  const double mean_contact_force = contacts > 0 ? contact_force / static_cast<double>(contacts) : 0.0;
   const double z = sys_->coordination_number();
   const double ratio = sa / sr, eps_a = 1.0 - sys_->specimen_height() / h_ref_;
   std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g\n", sys_->time(),
                stage_name(stage == Stage::shear), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(),
-               mean_contact_force > 0.0 ? net / mean_contact_force : std::nan(""));
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), unbalanced_force_ratio(*sys_));
   std::fflush(history_);
   if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
     std::printf("  shear: axial strain %.2f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, ratio %.3f\n",
@@ -151,6 +153,7 @@ void TriaxialTest::consolidate() {
   const bool servo = prm_.lateral.type == LateralKind::servo;
   bool done = false;
   double sa = 0.0, sr = 0.0;
+  ConsolidationProgress progress;
   while (!done && sys_->steps_done() + l.consolidation_window <= l.consolidation_max_steps) {
     StressMean window;
     for (unsigned int k = 0; k < l.consolidation_window; ++k) {
@@ -160,6 +163,7 @@ void TriaxialTest::consolidate() {
     sa = window.mean_axial();
     sr = window.mean_radial();
     const double tol = l.consolidation_tolerance, s3 = l.confining_stress;
+    progress.window(sys_->steps_done(), sa / s3 - 1.0, sr / s3 - 1.0, unbalanced_force_ratio(*sys_));
     done = std::abs(sa / s3 - 1.0) < tol && (!servo || std::abs(sr / s3 - 1.0) < tol);
   }
   t_consolidation_ = seconds_since(start);
@@ -211,7 +215,7 @@ void TriaxialTest::write_final_packing() const {
     out.velocities.push_back(q * ps.v[i]);
     out.spins.push_back(q * ps.w[i]);
   }
-  dem::write_packing_csv(dir_ + "/" + prm_.output.final_packing, out);
+  write_packing_file(dir_ + "/" + prm_.output.final_packing, out);
 }
 
 void TriaxialTest::write_summary() const {
@@ -222,6 +226,8 @@ void TriaxialTest::write_summary() const {
   std::snprintf(text, sizeof text,
                 "{\n"
                 "  \"version\": \"%s\",\n"
+                "  \"completed\": %s,\n"
+                "  \"interrupted\": %s,\n"
                 "  \"n_particles\": %zu,\n"
                 "  \"wedge_angle_deg\": %.17g,\n"
                 "  \"time_step\": %.17g,\n"
@@ -237,13 +243,13 @@ void TriaxialTest::write_summary() const {
                 "  \"timing\": {\"setup\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
                 "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g}\n"
                 "}\n",
-                version, sys_->particles().size(), 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
+                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(), 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
                 static_cast<unsigned long long>(sys_->steps_done()),
                 static_cast<unsigned long long>(consolidation_steps_),
                 static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_), consolidated_porosity_,
                 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall, n * steps / t.total(), t_setup_,
                 t_consolidation_, t_shear_, t_output_, t.search, t.forces, t.integration);
-  const std::string path = dir_ + "/summary.json";
+  const std::string path = dir_ + "/" + summary_file;
   dem::write_atomically(path, [&](const std::string &temporary) {
     std::FILE *f = std::fopen(temporary.c_str(), "w");
     if (!f || std::fputs(text, f) < 0 || std::fclose(f) != 0)
@@ -262,8 +268,15 @@ void TriaxialTest::print_timing() const {
 }
 
 void TriaxialTest::run() {
-  consolidate();
-  shear();
+  catch_interrupts(); // from here on a signal leaves the state reached (interrupt.h)
+  try {
+    consolidate();
+    shear();
+  } catch (const RunInterrupted &) {
+    interrupted_ = true;
+    std::printf("interrupted by signal %d after %llu steps: writing the state reached\n", interrupt_signal(),
+                static_cast<unsigned long long>(sys_->steps_done()));
+  }
   write_final_packing();
   write_summary();
   print_timing();

@@ -16,6 +16,7 @@
 //     recorded (DemSystem::set_record_contacts) on that step only.
 // The stress columns of a history row are averages over the output interval (single steps see
 // the stresses fluctuate as contacts make and break); the others are the state at its end.
+#include "output_folder.h"
 #include "triaxial_parameters.h"
 
 #include "dem/dem_system.h"
@@ -29,12 +30,14 @@ namespace app {
 
 class TriaxialTest {
 public:
-  /// Builds the specimen (throws dem::InputError for a bad packing) and creates the output
-  /// directory.
-  TriaxialTest(const TriaxialParameters &prm, const std::string &output_dir);
+  /// Builds the specimen (throws dem::InputError for a bad packing), then prepares the output
+  /// folder (checked already: OutputFolder).
+  TriaxialTest(const TriaxialParameters &prm, const OutputFolder &output);
   ~TriaxialTest();
   /// Consolidates, shears and writes the outputs; prints progress and the timing report.
-  /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.
+  /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.  SIGINT
+  /// or SIGTERM stops the stepping after the current history row; the outputs are then those
+  /// of the state reached, summary.json marked "interrupted" (interrupt.h).
   void run();
 
 private:
@@ -73,6 +76,7 @@ private:
   std::FILE *history_ = nullptr;
   double peak_ratio_ = 0.0, strain_at_peak_ = 0.0;
   double consolidated_porosity_ = 0.0;
+  bool interrupted_ = false; // by SIGINT / SIGTERM
   // wall-clock seconds per stage
   double t_setup_ = 0.0, t_consolidation_ = 0.0, t_shear_ = 0.0, t_output_ = 0.0;
 };

@@ -1,0 +1,34 @@
+#pragma once
+// The output folder of a run (--output), checked before any work.  A folder that already holds
+// results is refused unless --overwrite is given: results were silently overwritten, and a
+// failed rerun left a new history.csv beside the old summary.json.  A folder that cannot be
+// created or written (under a regular file, in /proc, read-only) used to fail only after the
+// packing generation.
+#include <string>
+#include <vector>
+
+namespace app {
+
+class OutputFolder {
+public:
+  /// Checks, leaving no trace: the folder is empty or absent (or `overwrite`), and it can be
+  /// created and written (the missing folders are created, a temporary file is written and
+  /// removed, then the folders created are removed again, so that an input error found later
+  /// leaves nothing behind).  `outputs`: the file names the program writes in it.  Throws
+  /// dem::InputError naming the folder.
+  OutputFolder(std::string path, std::vector<std::string> outputs, bool overwrite);
+
+  const std::string &path() const { return path_; }
+  /// Joins a file name of the folder.
+  std::string file(const std::string &name) const { return path_ + "/" + name; }
+  /// Creates the folder and, with overwrite, removes the program's outputs of an earlier run
+  /// (exactly the files `outputs`, nothing else) before any new one is written.
+  void prepare() const;
+
+private:
+  std::string path_;
+  std::vector<std::string> outputs_;
+  bool overwrite_;
+};
+
+} // namespace app
