@@ -53,10 +53,10 @@ void check_entries(const TriaxialParameters &prm) {
   };
   if (f.find('/') != std::string::npos || f == "." || f == "..")
     refuse("must be a file name in the output folder (--output), without '/'");
-  if (packing_format(f) == PackingFormat::unknown)
-    refuse("must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)");
   if (f == history_file || f == summary_file)
     refuse("is the name of another output of the program (" + std::string(history_file) + ", " + summary_file + ")");
+  if (packing_format(f) == PackingFormat::unknown)
+    refuse("must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)");
 }
 
 } // namespace app

@@ -55,11 +55,11 @@ void GeometryParameters::declare_parameters(ParameterHandler &prm) {
                     "Initial specimen height H (m), > 0, the distance between the platens.");
   prm.declare_entry("Number of sectors", "4", Patterns::Integer(1, 360),
                     "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.  "
-                    "Set this or Wedge angle, not both.  A sphere of radius r clear of its own periodic images "
+                    "Set this or Wedge angle: both set are refused unless Wedge angle is 0 or 360/n.  A sphere of radius r clear of its own periodic images "
                     "needs R >= r (1 + 1/sin(180/n degrees)).");
   prm.declare_entry("Wedge angle", "0", Patterns::Double(0, 360),
                     "theta (degrees); 0 uses the number of sectors, otherwise it replaces it and 360/theta "
-                    "must be an integer.  Set this or Number of sectors, not both.");
+                    "must be an integer.  Set this or Number of sectors (both set: they must agree).");
   prm.leave_subsection();
 }
 
@@ -431,11 +431,18 @@ TriaxialParameters read_parameters(const std::string &file, const std::vector<st
     apply_override(prm, o);
     source.add_override(o);
   }
-  // Either entry defines the wedge; given both, one would silently win.
+  // Either entry defines the wedge; given both and different, one would silently win.
   const char *const sectors = "Geometry/Number of sectors", *const angle = "Geometry/Wedge angle";
-  if (source.is_set(sectors) && source.is_set(angle))
-    throw InputError(source.origin(sectors) + " and " + source.origin(angle) + ": " + sectors + " and " + angle +
-                     " are both set; set one of them (the wedge angle is 360 / the number of sectors)");
+  prm.enter_subsection(GeometryParameters::section);
+  const double theta = prm.get_double("Wedge angle"), n = static_cast<double>(prm.get_integer("Number of sectors"));
+  prm.leave_subsection();
+  if (source.is_set(sectors) && source.is_set(angle) && theta > 0.0 && std::abs(360.0 / theta - n) > 1e-9 * n) {
+    std::ostringstream s;
+    s << source.origin(sectors) << " and " << source.origin(angle) << ": " << sectors << " = " << n << " and "
+      << angle << " = " << theta << " contradict each other (360 / " << n << " = " << 360.0 / n
+      << " degrees); set one of them, or Wedge angle = 0 to use the number of sectors";
+    throw InputError(s.str());
+  }
   TriaxialParameters p;
   try {
     p.parse_parameters(prm);

@@ -7,10 +7,11 @@ if(WEDGE_BUILD_TESTS)
 endif()
 if(WEDGE_BUILD_TESTS)
   # The wedge triaxial example through the command line, shortened to 0.5% axial strain on one
-  # thread; the program fails (non-zero exit) if consolidation does not reach sigma_3.
+  # thread; the program fails (non-zero exit) if consolidation does not reach sigma_3.  Each
+  # run replaces the previous one's results (--overwrite).
   add_test(NAME example_wedge_triaxial
     COMMAND triaxial run ${CMAKE_CURRENT_SOURCE_DIR}/wedge_triaxial/wedge_triaxial.prm
-            --output ${CMAKE_CURRENT_BINARY_DIR}/wedge_triaxial_out
+            --output ${CMAKE_CURRENT_BINARY_DIR}/wedge_triaxial_out --overwrite
             --set "Loading/Final axial strain=0.005" --set "Numerics/Threads=1")
   set_tests_properties(example_wedge_triaxial PROPERTIES LABELS "regression;app" TIMEOUT 300)
 endif()

@@ -1,5 +1,6 @@
 // The `triaxial` program end to end: a tiny wedge run, print-parameters round trip, bad input
 // (exit code 2 naming file, line and entry) and --set overrides.
+#include "triaxial_cli.h"
 #include "triaxial_parameters.h"
 
 #include "dem/error.h"
@@ -15,60 +16,7 @@
 
 namespace {
 
-namespace fs = std::filesystem;
-
-// One directory per test: CTest runs the tests of this file in parallel processes, which must
-// not share a log or an output directory.
-fs::path work_dir() {
-  const fs::path d = fs::temp_directory_path() / "wedge_triaxial_cli" /
-                     ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(d);
-  return d;
-}
-
-// Runs the program with `args`; returns its exit code and puts stdout + stderr in `output`.
-int triaxial(const std::string &args, std::string &output) {
-  const fs::path log = work_dir() / "log.txt";
-  const std::string command = std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  std::ifstream in(log);
-  std::stringstream s;
-  s << in.rdbuf();
-  output = s.str();
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string write_file(const std::string &name, const std::string &text) {
-  const fs::path p = work_dir() / name;
-  std::ofstream(p) << text;
-  return p.string();
-}
-
-// A 90 degree wedge of ~500 spheres of d = 3 mm, soft (E = 5 GPa: a 12x longer time step than
-// steel) so that the run takes seconds.
-const char *const tiny_case = R"(subsection Geometry
-  set Radius = 0.02
-  set Height = 0.04
-  set Number of sectors = 4
-end
-subsection Particles
-  set Young's modulus = 5e9
-  set Diameters = 3e-3
-  set Porosity = 0.44
-end
-subsection Loading
-  set Confining stress = 80e3
-  set Consolidation tolerance = 0.02
-  set Consolidation window = 1000
-  set Consolidation maximum steps = 200000
-  set Servo speed = 0.05
-  set Strain rate = 1
-  set Final axial strain = 0.02
-end
-subsection Output
-  set Interval = 200
-end
-)";
+using namespace triaxial_cli;
 
 std::vector<std::map<std::string, std::string>> read_history(const fs::path &path, std::string &header) {
   std::ifstream in(path);
@@ -210,8 +158,8 @@ TEST(TriaxialCli, HelpAndVersion) {
 // The other two packing sources end to end: an FCC lattice run, then a run from the lattice
 // run's final packing (CSV) — the same spheres, inside the wedge, with no overlap refused.
 TEST(TriaxialCli, LatticeAndFileSourcesRun) {
-  const std::string base = std::string(tiny_case) + "subsection Loading\n  set Final axial strain = 0.002\nend\n";
-  const std::string prm = write_file("sources.prm", base);
+  // (An entry set twice in one file is refused: the shorter shear is an override.)
+  const std::string prm = write_file("sources.prm", tiny_case) + " --set \"Loading/Final axial strain=0.002\"";
   const fs::path lattice_out = work_dir() / "lattice_out", file_out = work_dir() / "file_out";
   fs::remove_all(lattice_out);
   fs::remove_all(file_out);

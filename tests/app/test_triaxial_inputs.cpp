@@ -1,0 +1,412 @@
+// The inputs and outputs of `triaxial run` checked before any work (issue 8): every bad input
+// stops with exit code 2 naming the file and line (or the --set override) and "Section/Entry"
+// with its range; the output folder and file names; threads; progress; SIGINT / SIGTERM.
+#include "triaxial_cli.h"
+
+#include "entry_checks.h"
+#include "output_folder.h"
+#include "packing_hdf5.h"
+#include "packing_overlaps.h"
+#include "thread_limit.h"
+#include "triaxial_parameters.h"
+
+#include "dem/error.h"
+#include "dem/packing_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <thread>
+#include <unistd.h>
+
+namespace {
+
+using namespace triaxial_cli;
+
+// The message of the InputError that read_parameters throws ("" and a failure if none).
+std::string input_error(const std::string &path, const std::vector<std::string> &overrides = {}) {
+  try {
+    app::read_parameters(path, overrides);
+  } catch (const dem::InputError &e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error for " << path;
+  return "";
+}
+
+bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
+
+// The tiny case, shortened to a run of about a second (an entry set twice in a file is refused,
+// so the shortening is an override).
+std::string short_case() {
+  return write_file("short.prm", tiny_case) + " --set \"Loading/Final axial strain=0.001\"";
+}
+
+} // namespace
+
+// Patterns::Double(0, ...) accepts 0; these entries refuse it after parsing, naming file:line.
+TEST(TriaxialInputs, ZeroWhereZeroIsMeaninglessNamesFileLineAndEntry) {
+  struct Case {
+    const char *section, *entry, *value, *range;
+  };
+  const Case cases[] = {
+      {"Geometry", "Radius", "0", "> 0 (m)"},
+      {"Geometry", "Height", "0", "> 0 (m)"},
+      {"Particles", "Density", "0", "> 0 (kg/m^3)"},
+      {"Particles", "Young's modulus", "0", "> 0 (Pa)"},
+      {"Particles", "Minimum diameter", "0", "> 0 (m)"},
+      {"Particles", "Maximum diameter", "0", "> 0 (m)"},
+      {"Contact law", "Restitution", "0", "in (0, 1]"},
+      {"Loading", "Confining stress", "0", "> 0 (Pa)"},
+      {"Loading", "Servo gain", "0", "in (0, 1]"},
+      {"Loading", "Servo speed", "0", "> 0 (m/s)"},
+      {"Loading", "Consolidation tolerance", "0", "> 0 (a relative stress error)"},
+      {"Loading", "Strain rate", "0", "> 0 (1/s)"},
+      {"Loading", "Final axial strain", "0", "> 0 (a fraction of the consolidated height)"},
+      {"Output", "Interval", "0", "> 0 (steps)"},
+      {"Numerics", "Time step factor", "0", "in (0, 1]"},
+  };
+  for (const Case &c : cases) {
+    const std::string path = write_file("zero.prm", std::string("subsection ") + c.section + "\n  set " + c.entry +
+                                                        " = " + c.value + "\nend\n");
+    EXPECT_EQ(input_error(path), path + ":2: " + c.section + "/" + c.entry + " = 0 is out of range: must be " + c.range);
+  }
+  const std::string diameters = write_file("diameters.prm", "subsection Particles\n  set Diameters = 5e-3, 0\n"
+                                                            "  set Fractions = 0.5, 0.5\nend\n");
+  EXPECT_EQ(input_error(diameters), diameters + ":2: Particles/Diameters = 0 is out of range: must be > 0 (m, every class)");
+  // The stiffnesses matter for the linear law only.
+  const std::string stiff = "subsection Contact law\n  set Model = linear\n  set Tangential stiffness = 0\nend\n";
+  const std::string linear = write_file("linear.prm", stiff);
+  EXPECT_EQ(input_error(linear),
+            linear + ":3: Contact law/Tangential stiffness = 0 is out of range: must be > 0 (N/m, Model = linear)");
+  const std::string hertz = write_file("hertz.prm", "subsection Contact law\n  set Tangential stiffness = 0\nend\n");
+  EXPECT_NO_THROW(app::read_parameters(hertz, {}));
+
+  // The program stops before any work: exit code 2, no output folder.
+  const std::string rate = write_file("rate.prm", "subsection Loading\n  set Strain rate = 0\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + rate + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_TRUE(contains(log, "triaxial: input error: " + rate +
+                                ":2: Loading/Strain rate = 0 is out of range: must be > 0 (1/s)"))
+      << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
+
+TEST(TriaxialInputs, OverridesAndDefaultsAreNamedAsSuch) {
+  const std::string path = write_file("origins.prm", "subsection Loading\n  set Strain rate = 0\nend\n");
+  EXPECT_EQ(input_error(path, {"Loading/Strain rate = 0.5", "Loading / Servo gain=0"}),
+            "--set 'Loading / Servo gain=0': Loading/Servo gain = 0 is out of range: must be in (0, 1]");
+  // The last value wins, so the file's 0 is no error once overridden.
+  EXPECT_NO_THROW(app::read_parameters(path, {"Loading/Strain rate=0.5"}));
+  // A check between entries names the one that is out of range; here it kept its default.
+  const std::string uniform = write_file("uniform.prm", "subsection Particles\n  set Size distribution = uniform\n"
+                                                        "  set Minimum diameter = 8e-3\nend\n");
+  EXPECT_EQ(input_error(uniform), uniform + " (default): Particles/Maximum diameter = 0.006 is out of range: must be "
+                                            ">= Particles/Minimum diameter = 0.008000 (m)");
+  // deal.II's own pattern errors keep their form.
+  EXPECT_TRUE(contains(input_error(path, {"Loading/Strain rate=-1"}), "--set 'Loading/Strain rate=-1'"));
+}
+
+TEST(TriaxialInputs, ByteOrderMarkIsStrippedAndLinesStayRight) {
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string good = write_file("bom.prm", bom + "subsection Geometry\n  set Radius = 0.03\nend\n");
+  EXPECT_EQ(app::read_parameters(good, {}).geometry.radius, 0.03);
+  const std::string bad = write_file("bom_bad.prm", bom + "# a comment\nsubsection Geometry\n  set Radius = 0\nend\n");
+  EXPECT_EQ(input_error(bad), bad + ":3: Geometry/Radius = 0 is out of range: must be > 0 (m)");
+  const std::string pattern = write_file("bom_pattern.prm", bom + "subsection Geometry\n  set Radius = -1\nend\n");
+  EXPECT_TRUE(contains(input_error(pattern), "Line <2>")) << input_error(pattern);
+}
+
+TEST(TriaxialInputs, DuplicatedEntryNamesBothLines) {
+  const std::string path = write_file("dup.prm", "# Geometry first\n"
+                                                 "subsection Geometry\n"
+                                                 "  set Height = \\\n"
+                                                 "      0.05\n"
+                                                 "  set Radius = 0.02   # m\n"
+                                                 "end\n"
+                                                 "subsection Platens\n"
+                                                 "  set Friction = 0.2\n" // not the same entry as below
+                                                 "end\n"
+                                                 "subsection Contact law\n"
+                                                 "  set Friction = 0.1\n"
+                                                 "end\n"
+                                                 "subsection Geometry\n"
+                                                 "  set Radius = 0.03\n"
+                                                 "end\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + path, log), 2);
+  EXPECT_TRUE(contains(log, path + ":14: Geometry/Radius is set a second time (first on line 5): keep one of them"))
+      << log;
+  // A continued line is reported where its `set` is.
+  const std::string continued = write_file("continued.prm", "subsection Geometry\n  set Height = \\\n  0\nend\n");
+  EXPECT_EQ(input_error(continued), continued + ":2: Geometry/Height = 0 is out of range: must be > 0 (m)");
+}
+
+TEST(TriaxialInputs, WedgeAngleAndNumberOfSectorsTogetherAreRefused) {
+  const std::string both =
+      write_file("both.prm", "subsection Geometry\n  set Number of sectors = 8\n  set Wedge angle = 90\nend\n");
+  EXPECT_EQ(input_error(both), both + ":2 and " + both +
+                                   ":3: Geometry/Number of sectors = 8 and Geometry/Wedge angle = 90 contradict each "
+                                   "other (360 / 8 = 45 degrees); set one of them, or Wedge angle = 0 to use the "
+                                   "number of sectors");
+  const std::string one = write_file("one.prm", "subsection Geometry\n  set Number of sectors = 8\nend\n");
+  EXPECT_TRUE(contains(input_error(one, {"Geometry/Wedge angle=90"}), one + ":2 and --set 'Geometry/Wedge angle=90'"));
+  // Agreeing values (and Wedge angle = 0, "use the sectors", as print-parameters writes) are no contradiction.
+  EXPECT_EQ(app::read_parameters(one, {"Geometry/Wedge angle=45"}).geometry.n_sectors(), 8u);
+  EXPECT_EQ(app::read_parameters(one, {"Geometry/Wedge angle=0"}).geometry.n_sectors(), 8u);
+  EXPECT_EQ(app::read_parameters(one, {"Geometry/Number of sectors=6"}).geometry.n_sectors(), 6u);
+}
+
+// Formerly: the packing generator blamed the porosity and suggested raising "max_iterations".
+TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
+  const std::string sectors = write_file("sectors.prm", "subsection Geometry\n  set Number of sectors = 360\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + sectors + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_TRUE(contains(log, sectors + ":2: Geometry/Number of sectors = 360: a 1 degree wedge of Geometry/Radius = "
+                                      "0.0505 m cannot hold a sphere of diameter 0.005 m (the largest of "
+                                      "Particles/Diameters)"))
+      << log;
+  EXPECT_TRUE(contains(log, "this radius allows at most Geometry/Number of sectors = 60")) << log;
+  EXPECT_FALSE(contains(log, "max_iterations")) << log;
+  EXPECT_FALSE(contains(log, "porosity")) << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+
+  const std::string angle = write_file("angle.prm", "subsection Geometry\n  set Wedge angle = 0.5\nend\n");
+  EXPECT_TRUE(contains(input_error(angle), angle + ":2: Geometry/Wedge angle = 0.5: a 0.5 degree wedge"));
+  // The bound R >= r (1 + 1/sin(theta/2)) itself: 60 sectors hold d = 5 mm in R = 50.5 mm, 61 do not.
+  EXPECT_NO_THROW(app::read_parameters(sectors, {"Geometry/Number of sectors=60"}));
+  EXPECT_TRUE(contains(input_error(sectors, {"Geometry/Number of sectors=61"}), "cannot hold a sphere"));
+  EXPECT_TRUE(contains(input_error(sectors, {"Geometry/Number of sectors=1", "Geometry/Height=0.004"}),
+                       "Geometry/Height = 0.004 is out of range: must be >= the largest diameter 0.005 m"));
+}
+
+TEST(TriaxialInputs, HugeSpecimenSaysHowManySpheresBeforeAnyWork) {
+  const std::string path = write_file("huge.prm", "subsection Geometry\n  set Radius = 10\n  set Height = 10\nend\n");
+  std::string log;
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_EQ(triaxial("run " + path + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
+  // (1 - 0.42) (pi/4) 10^2 10 m^3 / (pi/6 (5 mm)^3) = 6.96e9
+  EXPECT_TRUE(contains(log, path + ":2: Geometry/Radius = 10 m, Geometry/Height = 10 m: the 90 degree wedge would "
+                                   "take about 6.96e+09 spheres"))
+      << log;
+  EXPECT_TRUE(contains(log, "above the limit of 1e+07 spheres per run")) << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
+
+TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
+  const std::string csv = write_file("dup.csv", "x,y,z,r\n0.01,0.005,0.003,0.0015\n0.012,0.009,0.01,0.0015\n"
+                                                "0.01,0.005,0.003,0.0015\n");
+  const std::string prm = write_file("dup_particle.prm", std::string(tiny_case) +
+                                                             "subsection Particles\n  set Source = file\n  set File = " +
+                                                             csv + "\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_TRUE(contains(log, csv + ": particles 0 (data line 1) and 2 (data line 3) at (0.01, 0.005, 0.003) m have "
+                                  "the same centre: overlap 200% of the smaller radius, above the 2% an input packing "
+                                  "may have"))
+      << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+
+  // HDF5 rows; an overlap above the limit, one below.
+  dem::PackingData p;
+  p.positions = {dem::Vec3(0.01, 0.005, 0.003), dem::Vec3(0.0129, 0.005, 0.003), dem::Vec3(0.01, 0.01, 0.003)};
+  p.radii = {0.0015, 0.0015, 0.0015};
+  const std::string h5 = (work_dir() / "overlap.h5").string();
+  try {
+    app::check_packing_overlaps(h5, p, 0.02);
+    ADD_FAILURE() << "no error";
+  } catch (const dem::InputError &e) {
+    EXPECT_TRUE(contains(e.what(), h5 + ": particles 0 (row 0 of /positions) and 1 (row 1 of /positions)")) << e.what();
+    EXPECT_TRUE(contains(e.what(), "overlap 6.667% of the smaller radius")) << e.what();
+  }
+  p.positions[1].x() = 0.01298; // 0.67%: within the limit
+  EXPECT_NO_THROW(app::check_packing_overlaps(h5, p, 0.02));
+}
+
+TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
+  const std::string path = write_file("names.prm", "subsection Output\n  set Final packing = packing.csv\nend\n");
+  const std::pair<const char *, const char *> cases[] = {
+      {"", "must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)"},
+      {"packing.txt", "must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)"},
+      {"sub/packing.csv", "must be a file name in the output folder (--output), without '/'"},
+      {"../packing.csv", "must be a file name in the output folder (--output), without '/'"},
+      {"history.csv", "is the name of another output of the program (history.csv, summary.json)"},
+      {"summary.json", "is the name of another output of the program (history.csv, summary.json)"},
+  };
+  for (const auto &[name, why] : cases) {
+    const std::string set = std::string("Output/Final packing=") + name;
+    EXPECT_EQ(input_error(path, {set}), "--set '" + set + "': Output/Final packing = '" + name + "': " + why);
+  }
+  const std::string in_file = write_file("in_file.prm", "subsection Output\n  set Final packing = history.csv\nend\n");
+  std::string log;
+  EXPECT_EQ(triaxial("run " + in_file + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_TRUE(contains(log, in_file + ":2: Output/Final packing = 'history.csv'")) << log;
+  EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
+
+TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
+  std::ostringstream warnings;
+  EXPECT_EQ(app::capped_threads(2, 2, warnings), 2u);
+  EXPECT_EQ(warnings.str(), "");
+  EXPECT_EQ(app::capped_threads(1024, 2, warnings), 2u);
+  EXPECT_EQ(warnings.str(),
+            "triaxial: warning: Numerics/Threads = 1024 is more than the 2 cores this run may use; using 2 threads\n");
+  const unsigned int cores = app::available_cores();
+  EXPECT_GE(cores, 1u);
+  EXPECT_LE(cores, std::thread::hardware_concurrency());
+  // The program warns before any work (here: a refused output folder).
+  const fs::path full = work_dir() / "full";
+  fs::create_directories(full);
+  std::ofstream(full / "notes.txt") << "mine\n";
+  std::string log;
+  EXPECT_EQ(triaxial("run " + short_case() + " --output " + full.string() + " --set \"Numerics/Threads=1024\"", log), 2);
+  EXPECT_TRUE(contains(log, "triaxial: warning: Numerics/Threads = 1024 is more than the " + std::to_string(cores) +
+                                " cores this run may use; using " + std::to_string(cores) + " threads"))
+      << log;
+}
+
+TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
+  const fs::path out = work_dir() / "out";
+  fs::remove_all(out);
+  fs::create_directories(out);
+  for (const char *name : {"history.csv", "summary.json", "final_packing.csv", "notes.txt"})
+    std::ofstream(out / name) << "old\n";
+  const std::string prm = short_case();
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 2);
+  EXPECT_TRUE(contains(log, "output folder '" + out.string() + "' (--output) is not empty")) << log;
+  EXPECT_TRUE(contains(log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
+                            "final_packing.csv)"))
+      << log;
+  EXPECT_EQ(read_text(out / "summary.json"), "old\n");
+
+  // A rerun that fails (consolidation not reached: exit 1) leaves no old summary beside its
+  // new history: --overwrite removed the program's files first, and nothing else.
+  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() +
+                         " --overwrite --set \"Loading/Consolidation maximum steps=1000\"",
+                     log),
+            1)
+      << log;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_FALSE(fs::exists(out / "final_packing.csv"));
+  EXPECT_NE(read_text(out / "history.csv"), "old\n");
+  EXPECT_EQ(read_text(out / "notes.txt"), "old\n");
+
+  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() + " --overwrite", log), 0) << log;
+  EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"completed\": true")) << read_text(out / "summary.json");
+  EXPECT_EQ(read_text(out / "notes.txt"), "old\n");
+}
+
+TEST(TriaxialInputs, OutputFolderThatCannotBeWrittenIsRefusedBeforeAnyWork) {
+  const std::string file = write_file("a_file", "not a folder\n");
+  const std::string prm = short_case();
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + file + "/out", log), 2);
+  EXPECT_TRUE(contains(log, "output folder '" + file + "/out' (--output) cannot be created")) << log;
+  EXPECT_FALSE(contains(log, "specimen:")) << log; // no packing was made
+  EXPECT_EQ(triaxial("run " + prm + " --output " + file, log), 2);
+  EXPECT_TRUE(contains(log, "output folder '" + file + "' (--output) exists and is not a folder")) << log;
+  EXPECT_EQ(triaxial("run " + prm + " --output /proc/triaxial_out", log), 2);
+  EXPECT_TRUE(contains(log, "output folder '/proc/triaxial_out' (--output) cannot be")) << log;
+  // The check leaves nothing behind: a missing folder is created for the test and removed.
+  const fs::path nested = work_dir() / "a" / "b";
+  fs::remove_all(work_dir() / "a");
+  EXPECT_NO_THROW(app::OutputFolder(nested.string(), {"history.csv"}, false));
+  EXPECT_FALSE(fs::exists(work_dir() / "a"));
+}
+
+TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
+  const fs::path out = work_dir() / "h5_out";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(triaxial("run " + short_case() + " --output " + out.string() + " --set \"Output/Final packing=final.h5\"",
+                     log),
+            0)
+      << log;
+  const std::string summary = read_text(out / "summary.json");
+  EXPECT_TRUE(contains(summary, "\"completed\": true,\n  \"interrupted\": false,")) << summary;
+  const dem::PackingData p = app::read_packing_hdf5((out / "final.h5").string());
+  EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
+  EXPECT_TRUE(p.has_motion());
+  EXPECT_TRUE(contains(log, "  consolidation: step 1000, sigma_axial/sigma_3 - 1 = ")) << log;
+  EXPECT_TRUE(contains(log, ", unbalanced force ratio ")) << log;
+}
+
+namespace {
+// Starts the program in the background with stdout + stderr to `log`; returns its pid.
+pid_t start(const std::string &args, const fs::path &log) {
+  const std::string command = "exec " + std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char *>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Sends `signal` once the history has `rows` rows and the log shows progress; returns the exit
+// code (-1 if the run did not stop within a minute).
+int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log, std::size_t rows, int signal) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  auto lines = [&] {
+    const std::string text = read_text(history);
+    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+  };
+  // Line-buffered stdout: the progress lines are in the log while the run goes on (fully
+  // buffered, these few hundred bytes would wait in the buffer until exit).
+  while ((lines() < rows + 1 || !contains(read_text(log), "  consolidation: step")) &&
+         std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, signal);
+  int status = 0;
+  while (waitpid(pid, &status, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() > deadline) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+} // namespace
+
+TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
+  const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
+  fs::remove_all(out);
+  // A slow shear (strain rate 0.02/s: ~1e6 steps) that the signal stops in its first rows.
+  const pid_t pid = start("run " + write_file("slow.prm", tiny_case) + " --output " + out.string() +
+                              " --set \"Loading/Strain rate=0.02\"",
+                          log);
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(interrupt_after_rows(pid, out / "history.csv", log, 20, SIGINT), 130) << read_text(log);
+  EXPECT_TRUE(contains(read_text(log), "interrupted by signal 2 after ")) << read_text(log);
+  const std::string summary = read_text(out / "summary.json");
+  EXPECT_TRUE(contains(summary, "\"completed\": false,\n  \"interrupted\": true,")) << summary;
+  const dem::PackingData p = dem::read_packing_csv((out / "final_packing.csv").string());
+  EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
+  EXPECT_GT(p.size(), 400u);
+  // Complete rows only: every line ends with a newline and has all 13 columns.
+  const std::string history = read_text(out / "history.csv");
+  ASSERT_FALSE(history.empty());
+  EXPECT_EQ(history.back(), '\n');
+  std::istringstream lines(history);
+  std::size_t n = 0;
+  for (std::string line; std::getline(lines, line); ++n)
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 12) << "line " << n + 1 << ": " << line;
+  EXPECT_GE(n, 21u);
+}
+
+TEST(TriaxialInputs, SigtermExits143) {
+  const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
+  fs::remove_all(out);
+  const pid_t pid = start("run " + write_file("slow.prm", tiny_case) + " --output " + out.string() +
+                              " --set \"Loading/Strain rate=0.02\"",
+                          log);
+  ASSERT_GT(pid, 0);
+  EXPECT_EQ(interrupt_after_rows(pid, out / "history.csv", log, 5, SIGTERM), 143) << read_text(log);
+  EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"interrupted\": true")) << read_text(log);
+  EXPECT_TRUE(fs::exists(out / "final_packing.csv"));
+}

@@ -1,0 +1,74 @@
+#pragma once
+// Running the `triaxial` program from a test (TRIAXIAL_EXE): per-test work directories, the
+// program's exit code and output, input files, and the tiny wedge case the runs share.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace triaxial_cli {
+
+namespace fs = std::filesystem;
+
+// One directory per test: CTest runs the tests in parallel processes, which must not share a
+// log or an output directory.
+inline fs::path work_dir() {
+  const ::testing::TestInfo *t = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / "wedge_triaxial_cli" / t->test_suite_name() / t->name();
+  fs::create_directories(d);
+  return d;
+}
+
+inline std::string read_text(const fs::path &path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Runs the program with `args`; returns its exit code and puts stdout + stderr in `output`.
+inline int triaxial(const std::string &args, std::string &output) {
+  const fs::path log = work_dir() / "log.txt";
+  const std::string command = std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
+  const int status = std::system(command.c_str());
+  output = read_text(log);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+inline std::string write_file(const std::string &name, const std::string &text) {
+  const fs::path p = work_dir() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+// A 90 degree wedge of ~500 spheres of d = 3 mm, soft (E = 5 GPa: a 12x longer time step than
+// steel) so that the run takes seconds.
+inline const char *const tiny_case = R"(subsection Geometry
+  set Radius = 0.02
+  set Height = 0.04
+  set Number of sectors = 4
+end
+subsection Particles
+  set Young's modulus = 5e9
+  set Diameters = 3e-3
+  set Porosity = 0.44
+end
+subsection Loading
+  set Confining stress = 80e3
+  set Consolidation tolerance = 0.02
+  set Consolidation window = 1000
+  set Consolidation maximum steps = 200000
+  set Servo speed = 0.05
+  set Strain rate = 1
+  set Final axial strain = 0.02
+end
+subsection Output
+  set Interval = 200
+end
+)";
+
+} // namespace triaxial_cli
