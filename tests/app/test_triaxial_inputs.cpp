@@ -37,6 +37,16 @@ std::string input_error(const std::string &path, const std::vector<std::string> 
 
 bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
 
+// Runs `triaxial run CASE`, which must stop before any work: exit code 2, no output folder.
+// Returns the program's output.
+std::string refused_before_any_work(const std::string &prm) {
+  const fs::path never = work_dir() / "never";
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + never.string(), log), 2) << log;
+  EXPECT_FALSE(fs::exists(never)) << log;
+  return log;
+}
+
 // The tiny case, shortened to a run of about a second (an entry set twice in a file is refused,
 // so the shortening is an override).
 std::string short_case() {
@@ -85,12 +95,10 @@ TEST(TriaxialInputs, ZeroWhereZeroIsMeaninglessNamesFileLineAndEntry) {
 
   // The program stops before any work: exit code 2, no output folder.
   const std::string rate = write_file("rate.prm", "subsection Loading\n  set Strain rate = 0\nend\n");
-  std::string log;
-  EXPECT_EQ(triaxial("run " + rate + " --output " + (work_dir() / "never").string(), log), 2);
+  const std::string log = refused_before_any_work(rate);
   EXPECT_TRUE(contains(log, "triaxial: input error: " + rate +
                                 ":2: Loading/Strain rate = 0 is out of range: must be > 0 (1/s)"))
       << log;
-  EXPECT_FALSE(fs::exists(work_dir() / "never"));
 }
 
 TEST(TriaxialInputs, OverridesAndDefaultsAreNamedAsSuch) {
@@ -161,8 +169,7 @@ TEST(TriaxialInputs, WedgeAngleAndNumberOfSectorsTogetherAreRefused) {
 // Formerly: the packing generator blamed the porosity and suggested raising "max_iterations".
 TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
   const std::string sectors = write_file("sectors.prm", "subsection Geometry\n  set Number of sectors = 360\nend\n");
-  std::string log;
-  EXPECT_EQ(triaxial("run " + sectors + " --output " + (work_dir() / "never").string(), log), 2);
+  const std::string log = refused_before_any_work(sectors);
   EXPECT_TRUE(contains(log, sectors + ":2: Geometry/Number of sectors = 360: a 1 degree wedge of Geometry/Radius = "
                                       "0.0505 m cannot hold a sphere of diameter 0.005 m (the largest of "
                                       "Particles/Diameters)"))
@@ -170,7 +177,6 @@ TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
   EXPECT_TRUE(contains(log, "this radius allows at most Geometry/Number of sectors = 60")) << log;
   EXPECT_FALSE(contains(log, "max_iterations")) << log;
   EXPECT_FALSE(contains(log, "porosity")) << log;
-  EXPECT_FALSE(fs::exists(work_dir() / "never"));
 
   const std::string angle = write_file("angle.prm", "subsection Geometry\n  set Wedge angle = 0.5\nend\n");
   EXPECT_TRUE(contains(input_error(angle), angle + ":2: Geometry/Wedge angle = 0.5: a 0.5 degree wedge"));
@@ -183,16 +189,14 @@ TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
 
 TEST(TriaxialInputs, HugeSpecimenSaysHowManySpheresBeforeAnyWork) {
   const std::string path = write_file("huge.prm", "subsection Geometry\n  set Radius = 10\n  set Height = 10\nend\n");
-  std::string log;
   const auto start = std::chrono::steady_clock::now();
-  EXPECT_EQ(triaxial("run " + path + " --output " + (work_dir() / "never").string(), log), 2);
+  const std::string log = refused_before_any_work(path);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
   // (1 - 0.42) (pi/4) 10^2 10 m^3 / (pi/6 (5 mm)^3) = 6.96e9
   EXPECT_TRUE(contains(log, path + ":2: Geometry/Radius = 10 m, Geometry/Height = 10 m: the 90 degree wedge would "
                                    "take about 6.96e+09 spheres"))
       << log;
   EXPECT_TRUE(contains(log, "above the limit of 1e+07 spheres per run")) << log;
-  EXPECT_FALSE(fs::exists(work_dir() / "never"));
 }
 
 TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
@@ -201,13 +205,11 @@ TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
   const std::string prm = write_file("dup_particle.prm", std::string(tiny_case) +
                                                              "subsection Particles\n  set Source = file\n  set File = " +
                                                              csv + "\nend\n");
-  std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + (work_dir() / "never").string(), log), 2);
+  const std::string log = refused_before_any_work(prm);
   EXPECT_TRUE(contains(log, csv + ": particles 0 (data line 1) and 2 (data line 3) at (0.01, 0.005, 0.003) m have "
                                   "the same centre: overlap 200% of the smaller radius, above the 2% an input packing "
                                   "may have"))
       << log;
-  EXPECT_FALSE(fs::exists(work_dir() / "never"));
 
   // HDF5 rows; an overlap above the limit, one below.
   dem::PackingData p;
@@ -240,10 +242,8 @@ TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
     EXPECT_EQ(input_error(path, {set}), "--set '" + set + "': Output/Final packing = '" + name + "': " + why);
   }
   const std::string in_file = write_file("in_file.prm", "subsection Output\n  set Final packing = history.csv\nend\n");
-  std::string log;
-  EXPECT_EQ(triaxial("run " + in_file + " --output " + (work_dir() / "never").string(), log), 2);
+  const std::string log = refused_before_any_work(in_file);
   EXPECT_TRUE(contains(log, in_file + ":2: Output/Final packing = 'history.csv'")) << log;
-  EXPECT_FALSE(fs::exists(work_dir() / "never"));
 }
 
 TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
@@ -371,17 +371,21 @@ int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+// A slow shear (strain rate 0.02/s: ~1e6 steps) into `out`, stopped by `signal` in its first
+// `rows` rows; returns the exit code.
+int interrupted_run(int signal, std::size_t rows, const fs::path &out, const fs::path &log) {
+  fs::remove_all(out);
+  const pid_t pid = start("run " + write_file("slow.prm", tiny_case) + " --output " + out.string() +
+                              " --set \"Loading/Strain rate=0.02\"",
+                          log);
+  return pid > 0 ? interrupt_after_rows(pid, out / "history.csv", log, rows, signal) : -1;
+}
 } // namespace
 
 TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
-  fs::remove_all(out);
-  // A slow shear (strain rate 0.02/s: ~1e6 steps) that the signal stops in its first rows.
-  const pid_t pid = start("run " + write_file("slow.prm", tiny_case) + " --output " + out.string() +
-                              " --set \"Loading/Strain rate=0.02\"",
-                          log);
-  ASSERT_GT(pid, 0);
-  EXPECT_EQ(interrupt_after_rows(pid, out / "history.csv", log, 20, SIGINT), 130) << read_text(log);
+  EXPECT_EQ(interrupted_run(SIGINT, 20, out, log), 130) << read_text(log);
   EXPECT_TRUE(contains(read_text(log), "interrupted by signal 2 after ")) << read_text(log);
   const std::string summary = read_text(out / "summary.json");
   EXPECT_TRUE(contains(summary, "\"completed\": false,\n  \"interrupted\": true,")) << summary;
@@ -401,12 +405,7 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
 
 TEST(TriaxialInputs, SigtermExits143) {
   const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
-  fs::remove_all(out);
-  const pid_t pid = start("run " + write_file("slow.prm", tiny_case) + " --output " + out.string() +
-                              " --set \"Loading/Strain rate=0.02\"",
-                          log);
-  ASSERT_GT(pid, 0);
-  EXPECT_EQ(interrupt_after_rows(pid, out / "history.csv", log, 5, SIGTERM), 143) << read_text(log);
+  EXPECT_EQ(interrupted_run(SIGTERM, 5, out, log), 143) << read_text(log);
   EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"interrupted\": true")) << read_text(log);
   EXPECT_TRUE(fs::exists(out / "final_packing.csv"));
 }
