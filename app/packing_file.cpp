@@ -49,6 +49,10 @@ void write_packing_file(const std::string &path, const dem::PackingData &packing
   refuse(path);
 }
 
+std::string packing_row_rule(const std::string &path) {
+  return packing_format(path) == PackingFormat::hdf5 ? "row i of /positions" : "data line i+1";
+}
+
 std::string packing_row(const std::string &path, std::size_t i) {
   return packing_format(path) == PackingFormat::hdf5 ? "row " + std::to_string(i) + " of /positions"
                                                      : "data line " + std::to_string(i + 1);

@@ -16,5 +16,8 @@ void write_packing_file(const std::string &path, const dem::PackingData &packing
 /// Where particle i (0-based) is stored, for messages: "data line i+1" of a CSV file (the
 /// header not counted), "row i of /positions" of an HDF5 file.
 std::string packing_row(const std::string &path, std::size_t i);
+/// The same as a rule, for messages that number the particles from 0: "data line i+1",
+/// "row i of /positions".
+std::string packing_row_rule(const std::string &path);
 
 } // namespace app

@@ -95,7 +95,16 @@ void TriaxialTest::make_specimen() {
   sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::servo ? dem::CylinderWall::servo(R, cylinder, servo)
                                                                   : dem::CylinderWall::fixed(R, cylinder),
                           bottom_, top_);
-  sys_->initialize();
+  try {
+    sys_->initialize();
+  } catch (const dem::InputError &e) {
+    // Overlaps across the periodic planes (packing_overlaps.h): the DEM numbers the particles in
+    // file order.
+    if (prm_.particles.source != PackingSource::file)
+      throw;
+    throw dem::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
+                          packing_row_rule(prm_.particles.file) + ")");
+  }
   interval_steps_ = prm_.output.unit == IntervalUnit::steps
                         ? static_cast<std::uint64_t>(prm_.output.interval)
                         : std::max<std::uint64_t>(1, std::llround(prm_.output.interval / sys_->time_step()));

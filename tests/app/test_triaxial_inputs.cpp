@@ -211,6 +211,16 @@ TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
                                   "may have"))
       << log;
 
+  // Across the periodic planes (90 degree wedge): particle 1 turned by -90 degrees lands 1 mm
+  // from particle 0; the DEM's check finds it, the message names the file.
+  const std::string across = write_file("across.csv", "x,y,z,r\n0.01,0.0005,0.003,0.0015\n0.0005,0.01,0.003,0.0015\n");
+  const std::string across_prm = write_file("across.prm", std::string(tiny_case) +
+                                                              "subsection Particles\n  set Source = file\n  set File = " +
+                                                              across + "\nend\n");
+  const std::string across_log = refused_before_any_work(across_prm);
+  EXPECT_TRUE(contains(across_log, across + ": input packing: overlap of particles 0 and 1")) << across_log;
+  EXPECT_TRUE(contains(across_log, "(particle i is data line i+1)")) << across_log;
+
   // HDF5 rows; an overlap above the limit, one below.
   dem::PackingData p;
   p.positions = {dem::Vec3(0.01, 0.005, 0.003), dem::Vec3(0.0129, 0.005, 0.003), dem::Vec3(0.01, 0.01, 0.003)};
