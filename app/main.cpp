@@ -7,8 +7,8 @@
 // summary.json marked "interrupted": true).
 // Every input is checked before any work: the parameters, the output folder, a packing file.
 // stdout is line buffered, so that progress reaches a log file (or a pipe) line by line and
-// survives a killed run.  `run` re-executes itself once with OMP_WAIT_POLICY=PASSIVE unless the
-// OpenMP wait is set by the user (thread_limit.h).
+// survives a killed run.  `run` re-executes itself once with a bounded OpenMP spin
+// (GOMP_SPINCOUNT) unless the user set the OpenMP wait (thread_limit.h).
 #include "entry_checks.h"
 #include "interrupt.h"
 #include "output_folder.h"
@@ -75,7 +75,7 @@ int run(int argc, char **argv) {
 int main(int argc, char **argv) {
   const std::string command = argc > 1 ? argv[1] : "";
   if (command == "run")
-    app::reexec_with_passive_wait(argv);
+    app::reexec_with_bounded_spin(argv);
   std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   try {
     if (command == "--help" || command == "-h") {

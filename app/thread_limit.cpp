@@ -26,11 +26,11 @@ unsigned int capped_threads(unsigned int requested, unsigned int cores, std::ost
   return cores;
 }
 
-void reexec_with_passive_wait(char **argv) {
+void reexec_with_bounded_spin(char **argv) {
   if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT"))
     return;
   // The variable also marks the re-executed program, which then returns above: no loop.
-  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 1) != 0)
+  if (setenv("GOMP_SPINCOUNT", wait_spin_count, 1) != 0)
     return;
   execv("/proc/self/exe", argv);
 }

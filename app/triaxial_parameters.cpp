@@ -284,9 +284,10 @@ void NumericsParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Threads", "1", Patterns::Integer(1, 1024),
                     "OpenMP threads; results are deterministic for a given count.  Capped, with a warning on "
                     "stderr, at the cores this process may run on (sched_getaffinity): more threads than "
-                    "cores only slow the run down.  Waiting threads sleep (OMP_WAIT_POLICY=PASSIVE unless "
-                    "OMP_WAIT_POLICY or GOMP_SPINCOUNT is set), so that a core shared with another process is "
-                    "not burnt spinning.");
+                    "cores only slow the run down.  A waiting thread spins 1500 iterations, then sleeps "
+                    "(GOMP_SPINCOUNT=1500 unless OMP_WAIT_POLICY or GOMP_SPINCOUNT is set), so that a core "
+                    "shared with another process is not burnt spinning; beside a busy process 1 thread is "
+                    "faster than 2 (README).");
   prm.leave_subsection();
 }
 

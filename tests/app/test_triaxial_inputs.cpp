@@ -346,8 +346,10 @@ TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
 
 namespace {
 // Starts the program in the background with stdout + stderr to `log`; returns its pid.
-pid_t start(const std::string &args, const fs::path &log) {
-  const std::string command = "exec " + std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
+// `env`: arguments of env(1) before the program (the pid stays the program's: sh and env exec).
+pid_t start(const std::string &args, const fs::path &log, const std::string &env) {
+  const std::string command =
+      "exec env " + env + " " + std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
   const pid_t pid = fork();
   if (pid == 0) {
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char *>(nullptr));
@@ -357,8 +359,10 @@ pid_t start(const std::string &args, const fs::path &log) {
 }
 
 // Sends `signal` once the history has `rows` rows and the log shows progress; returns the exit
-// code (-1 if the run did not stop within a minute).
-int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log, std::size_t rows, int signal) {
+// code (-1 if the run did not stop within a minute).  `environment`: the running program's,
+// NUL-separated (/proc/PID/environ).
+int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log, std::size_t rows, int signal,
+                         std::string &environment) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   auto lines = [&] {
     const std::string text = read_text(history);
@@ -369,6 +373,7 @@ int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log
   while ((lines() < rows + 1 || !contains(read_text(log), "  consolidation: step")) &&
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  environment = read_text("/proc/" + std::to_string(pid) + "/environ");
   kill(pid, signal);
   int status = 0;
   while (waitpid(pid, &status, WNOHANG) == 0) {
@@ -383,19 +388,23 @@ int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log
 }
 
 // A slow shear (strain rate 0.02/s: ~1e6 steps) into `out`, stopped by `signal` in its first
-// `rows` rows; returns the exit code.
-int interrupted_run(int signal, std::size_t rows, const fs::path &out, const fs::path &log) {
+// `rows` rows; returns the exit code.  `environment`: as interrupt_after_rows.
+int interrupted_run(int signal, std::size_t rows, const fs::path &out, const fs::path &log,
+                    std::string &environment, const std::string &env) {
   fs::remove_all(out);
   const pid_t pid = start("run " + write_file("slow.prm", tiny_case) + " --output " + out.string() +
                               " --set \"Loading/Strain rate=0.02\"",
-                          log);
-  return pid > 0 ? interrupt_after_rows(pid, out / "history.csv", log, rows, signal) : -1;
+                          log, env);
+  return pid > 0 ? interrupt_after_rows(pid, out / "history.csv", log, rows, signal, environment) : -1;
 }
 } // namespace
 
 TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
-  EXPECT_EQ(interrupted_run(SIGINT, 20, out, log), 130) << read_text(log);
+  std::string environment;
+  EXPECT_EQ(interrupted_run(SIGINT, 20, out, log, environment, "-u OMP_WAIT_POLICY -u GOMP_SPINCOUNT"), 130) << read_text(log);
+  // The program re-executed itself with a bounded OpenMP spin (thread_limit.h).
+  EXPECT_TRUE(contains(environment, std::string("GOMP_SPINCOUNT=") + app::wait_spin_count + '\0')) << environment;
   EXPECT_TRUE(contains(read_text(log), "interrupted by signal 2 after ")) << read_text(log);
   const std::string summary = read_text(out / "summary.json");
   EXPECT_TRUE(contains(summary, "\"completed\": false,\n  \"interrupted\": true,")) << summary;
@@ -415,7 +424,11 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
 
 TEST(TriaxialInputs, SigtermExits143) {
   const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
-  EXPECT_EQ(interrupted_run(SIGTERM, 5, out, log), 143) << read_text(log);
+  std::string environment;
+  EXPECT_EQ(interrupted_run(SIGTERM, 5, out, log, environment, "-u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE"), 143) << read_text(log);
+  // The user's own OpenMP wait is kept: no spin count added.
+  EXPECT_TRUE(contains(environment, std::string("OMP_WAIT_POLICY=ACTIVE") + '\0')) << environment;
+  EXPECT_FALSE(contains(environment, "GOMP_SPINCOUNT=")) << environment;
   EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"interrupted\": true")) << read_text(log);
   EXPECT_TRUE(fs::exists(out / "final_packing.csv"));
 }
