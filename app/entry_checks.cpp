@@ -9,7 +9,9 @@ namespace {
 void positive(double value, const char *entry, const char *unit) {
   require_entry(value > 0.0, entry, value, std::string("> 0 (") + unit + ")");
 }
-void fraction(double value, const char *entry) { require_entry(value > 0.0 && value <= 1.0, entry, value, "in (0, 1]"); }
+void fraction(double value, const char *entry) {
+  require_entry(value > 0.0 && value <= 1.0, entry, value, "in (0, 1]");
+}
 } // namespace
 
 void check_entries(const TriaxialParameters &prm) {
@@ -54,7 +56,8 @@ void check_entries(const TriaxialParameters &prm) {
   if (f.find('/') != std::string::npos || f == "." || f == "..")
     refuse("must be a file name in the output folder (--output), without '/'");
   if (f == history_file || f == summary_file)
-    refuse("is the name of another output of the program (" + std::string(history_file) + ", " + summary_file + ")");
+    refuse("is the name of another output of the program (" + std::string(history_file) + ", " +
+           summary_file + ")");
   if (packing_format(f) == PackingFormat::unknown)
     refuse("must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)");
 }

@@ -10,7 +10,8 @@ namespace app {
 
 class EntryError : public dem::InputError {
 public:
-  EntryError(std::string entry, const std::string &message) : dem::InputError(message), entry_(std::move(entry)) {}
+  EntryError(std::string entry, const std::string &message)
+      : dem::InputError(message), entry_(std::move(entry)) {}
   /// "Section/Entry", as ParameterFile::origin() takes it.
   const std::string &entry() const { return entry_; }
 

@@ -27,17 +27,18 @@
 
 namespace {
 
-const char *const usage = "usage:\n"
-                          "  triaxial run CASE.prm [--output DIR] [--overwrite] [--set \"Section/Entry=value\"]...\n"
-                          "  triaxial print-parameters   every parameter with its default, range and documentation\n"
-                          "  triaxial --help | --version\n"
-                          "Outputs in DIR (default ./output): history.csv, summary.json, the final packing.  A DIR\n"
-                          "that is not empty is refused unless --overwrite is given, which first removes exactly\n"
-                          "those files of an earlier run.\n"
-                          "SIGINT / SIGTERM stop the run after the current history row and write the state reached\n"
-                          "(summary.json \"interrupted\": true).\n"
-                          "Exit codes: 0 success, 1 failure, 2 bad input (parameters, packing file, output folder),\n"
-                          "3 numerical instability, 130 interrupted by SIGINT, 143 by SIGTERM.\n";
+const char *const usage =
+    "usage:\n"
+    "  triaxial run CASE.prm [--output DIR] [--overwrite] [--set \"Section/Entry=value\"]...\n"
+    "  triaxial print-parameters   every parameter with its default, range and documentation\n"
+    "  triaxial --help | --version\n"
+    "Outputs in DIR (default ./output): history.csv, summary.json, the final packing.  A DIR\n"
+    "that is not empty is refused unless --overwrite is given, which first removes exactly\n"
+    "those files of an earlier run.\n"
+    "SIGINT / SIGTERM stop the run after the current history row and write the state reached\n"
+    "(summary.json \"interrupted\": true).\n"
+    "Exit codes: 0 success, 1 failure, 2 bad input (parameters, packing file, output folder),\n"
+    "3 numerical instability, 130 interrupted by SIGINT, 143 by SIGTERM.\n";
 
 int run(int argc, char **argv) {
   if (argc < 3) {

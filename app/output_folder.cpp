@@ -36,9 +36,10 @@ OutputFolder::OutputFolder(std::string path, std::vector<std::string> outputs, b
     if (!fs::is_directory(folder, ec))
       refuse(path_, "exists and is not a folder");
     if (!overwrite_ && !fs::is_empty(folder, ec))
-      refuse(path_, "is not empty (it may hold the results of an earlier run): choose another folder, empty it, or "
-                    "give --overwrite to replace the program's own files in it (" +
-                        join(outputs_) + ")");
+      refuse(path_,
+             "is not empty (it may hold the results of an earlier run): choose another folder, empty it, or "
+             "give --overwrite to replace the program's own files in it (" +
+                 join(outputs_) + ")");
   }
   // The folders this check creates, outermost first, to be removed again.
   std::vector<fs::path> created;

@@ -19,7 +19,8 @@ namespace {
 std::uint64_t cell_key(std::int64_t i, std::int64_t j, std::int64_t k) {
   constexpr std::int64_t offset = 1 << 20, mask = (1 << 21) - 1;
   return (static_cast<std::uint64_t>((i + offset) & mask) << 42) |
-         (static_cast<std::uint64_t>((j + offset) & mask) << 21) | static_cast<std::uint64_t>((k + offset) & mask);
+         (static_cast<std::uint64_t>((j + offset) & mask) << 21) |
+         static_cast<std::uint64_t>((k + offset) & mask);
 }
 } // namespace
 
@@ -49,8 +50,8 @@ void check_packing_overlaps(const std::string &path, const dem::PackingData &p, 
             s.precision(4);
             s << path << ": particles " << j << " (" << packing_row(path, j) << ") and " << i << " ("
               << packing_row(path, i) << ") at (" << x.x() << ", " << x.y() << ", " << x.z() << ") m "
-              << (distance == 0.0 ? "have the same centre" : "overlap") << ": overlap " << 100.0 * overlap / smaller
-              << "% of the smaller radius, above the " << 100.0 * limit
+              << (distance == 0.0 ? "have the same centre" : "overlap") << ": overlap "
+              << 100.0 * overlap / smaller << "% of the smaller radius, above the " << 100.0 * limit
               << "% an input packing may have; remove the duplicate or move them apart";
             throw dem::InputError(s.str());
           }

@@ -85,8 +85,9 @@ ParameterFile::ParameterFile(const std::string &path) : path_(path), prm_(ends_w
       entry += trim(statement.substr(4, statement.find('=') - 4));
       const auto [it, fresh] = lines.emplace(entry, first);
       if (!fresh)
-        throw dem::InputError(path + ":" + std::to_string(first) + ": " + entry + " is set a second time (first on line " +
-                              std::to_string(it->second) + "): keep one of them");
+        throw dem::InputError(path + ":" + std::to_string(first) + ": " + entry +
+                              " is set a second time (first on line " + std::to_string(it->second) +
+                              "): keep one of them");
       origins_[entry] = path + ":" + std::to_string(first);
     }
   }

@@ -39,19 +39,19 @@ void check_specimen_capacity(const TriaxialParameters &prm) {
   std::ostringstream s;
   s.precision(4);
 
-  require_entry(H >= d, "Geometry/Height", H, ">= the largest diameter " + metres(d) + " (" +
-                                                  size_entries(prm.particles) + ")");
+  require_entry(H >= d, "Geometry/Height", H,
+                ">= the largest diameter " + metres(d) + " (" + size_entries(prm.particles) + ")");
   if (n == 1) {
-    require_entry(R >= r, "Geometry/Radius", R, ">= the largest radius " + metres(r) + " (" +
-                                                   size_entries(prm.particles) + ")");
+    require_entry(R >= r, "Geometry/Radius", R,
+                  ">= the largest radius " + metres(r) + " (" + size_entries(prm.particles) + ")");
   } else if (R < r * (1.0 + 1.0 / std::sin(half))) {
     const char *entry = g.wedge_angle_deg > 0.0 ? "Geometry/Wedge angle" : "Geometry/Number of sectors";
     s << entry << " = " << (g.wedge_angle_deg > 0.0 ? g.wedge_angle_deg : static_cast<double>(n)) << ": a "
-      << 360.0 / n << " degree wedge of Geometry/Radius = " << R << " m cannot hold a sphere of diameter " << d
-      << " m (the largest of " << size_entries(prm.particles)
-      << "): clear of its own periodic images a sphere lies at least r / sin(theta/2) = " << r / std::sin(half)
-      << " m from the axis, so the radius must be >= r (1 + 1/sin(theta/2)) = " << r * (1.0 + 1.0 / std::sin(half))
-      << " m; ";
+      << 360.0 / n << " degree wedge of Geometry/Radius = " << R << " m cannot hold a sphere of diameter "
+      << d << " m (the largest of " << size_entries(prm.particles)
+      << "): clear of its own periodic images a sphere lies at least r / sin(theta/2) = "
+      << r / std::sin(half) << " m from the axis, so the radius must be >= r (1 + 1/sin(theta/2)) = "
+      << r * (1.0 + 1.0 / std::sin(half)) << " m; ";
     if (R >= 2.0 * r)
       s << "this radius allows at most Geometry/Number of sectors = "
         << static_cast<unsigned int>(std::floor(pi / std::asin(r / (R - r)))) << "";
@@ -60,13 +60,16 @@ void check_specimen_capacity(const TriaxialParameters &prm) {
     throw EntryError(entry, s.str());
   }
 
-  const double porosity = prm.particles.source == PackingSource::lattice ? fcc_porosity : prm.particles.porosity;
+  const double porosity =
+      prm.particles.source == PackingSource::lattice ? fcc_porosity : prm.particles.porosity;
   const double spheres = (1.0 - porosity) * half * R * R * H / sizes.mean_volume();
   if (spheres > max_spheres) {
     s << "Geometry/Radius = " << R << " m, Geometry/Height = " << H << " m: the " << 360.0 / n
-      << " degree wedge would take about " << spheres << " spheres of the Particles size distribution (mean volume "
-      << sizes.mean_volume() << " m^3) at porosity " << porosity << ", above the limit of " << max_spheres
-      << " spheres per run (~8 GB, days of stepping): choose a smaller specimen, larger spheres or a narrower "
+      << " degree wedge would take about " << spheres
+      << " spheres of the Particles size distribution (mean volume " << sizes.mean_volume()
+      << " m^3) at porosity " << porosity << ", above the limit of " << max_spheres
+      << " spheres per run (~8 GB, days of stepping): choose a smaller specimen, larger spheres or a "
+         "narrower "
          "wedge (Geometry/Number of sectors)";
     throw EntryError("Geometry/Radius", s.str());
   }

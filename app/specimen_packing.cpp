@@ -86,8 +86,10 @@ dem::PackingData from_file(const std::string &path, const GeometryParameters &ge
     const dem::Vec3 &x = p.positions[i];
     const double r = p.radii[i], eps = allowance * r;
     if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
-      throw dem::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) + ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-                            std::to_string(x.z()) + ") m crosses the cylinder or a platen of the specimen (Geometry)");
+      throw dem::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) +
+                            ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                            std::to_string(x.z()) +
+                            ") m crosses the cylinder or a platen of the specimen (Geometry)");
   }
   check_packing_overlaps(path, p, allowance);
   return p;

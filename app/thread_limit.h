@@ -6,7 +6,8 @@
 // parallel region, i.e. after every force evaluation, and only throttles the spin when the
 // threads outnumber the cores of the affinity mask, not when another process keeps a core busy
 // (the example ran 3x slower with 2 threads beside a busy process).  Passive waiting (sleep at
-// once) costs a futex wake-up at every synchronisation, 2-3 per step, ~0.2 ms each on this VM (+0.43 ms per 0.19 ms step).
+// once) costs a futex wake-up at every synchronisation, 2-3 per step, ~0.2 ms each on this VM
+// (+0.43 ms on a step of 0.19 ms).
 // Measured (README "The command line": 1,680 spheres, 2 threads, alternating, best of 3), a run
 // of 4.0 s with libgomp's default spin took 12.9 s passive on an idle machine, while beside a
 // busy process the default took 19.8 s and passive 6.5 s.  No setting is best in both; a

@@ -44,8 +44,9 @@ double GeometryParameters::wedge_angle() const { return 2.0 * pi / n_sectors(); 
 
 void GeometryParameters::validate() const {
   if (wedge_angle_deg > 0.0)
-    require_entry(std::abs(360.0 / wedge_angle_deg - n_sectors()) < 1e-9 * n_sectors(), "Geometry/Wedge angle",
-            wedge_angle_deg, "0 or 360/n degrees for an integer n (the wedge must tile the cylinder)");
+    require_entry(std::abs(360.0 / wedge_angle_deg - n_sectors()) < 1e-9 * n_sectors(),
+                  "Geometry/Wedge angle", wedge_angle_deg,
+                  "0 or 360/n degrees for an integer n (the wedge must tile the cylinder)");
 }
 
 void GeometryParameters::declare_parameters(ParameterHandler &prm) {
@@ -53,10 +54,12 @@ void GeometryParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Radius", "0.0505", Patterns::Double(0, max_double), "Specimen radius R (m), > 0.");
   prm.declare_entry("Height", "0.1", Patterns::Double(0, max_double),
                     "Initial specimen height H (m), > 0, the distance between the platens.");
-  prm.declare_entry("Number of sectors", "4", Patterns::Integer(1, 360),
-                    "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.  "
-                    "Set this or Wedge angle: both set are refused unless Wedge angle is 0 or 360/n.  A sphere of radius r clear of its own periodic images "
-                    "needs R >= r (1 + 1/sin(180/n degrees)).");
+  prm.declare_entry(
+      "Number of sectors", "4", Patterns::Integer(1, 360),
+      "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.  "
+      "Set this or Wedge angle: both set are refused unless Wedge angle is 0 or 360/n.  A sphere of radius r "
+      "clear of its own periodic images "
+      "needs R >= r (1 + 1/sin(180/n degrees)).");
   prm.declare_entry("Wedge angle", "0", Patterns::Double(0, 360),
                     "theta (degrees); 0 uses the number of sectors, otherwise it replaces it and 360/theta "
                     "must be an integer.  Set this or Number of sectors (both set: they must agree).");
@@ -74,22 +77,26 @@ void GeometryParameters::parse_parameters(ParameterHandler &prm) {
 
 // ----------------------------------------------------------------------------- Particles
 void ParticleParameters::validate() const {
-  require_entry(poisson_ratio > -1.0 && poisson_ratio < 0.5, "Particles/Poisson's ratio", poisson_ratio, "in (-1, 0.5)");
+  require_entry(poisson_ratio > -1.0 && poisson_ratio < 0.5, "Particles/Poisson's ratio", poisson_ratio,
+                "in (-1, 0.5)");
   if (size_kind == SizeKind::uniform) {
     require_entry(max_diameter >= min_diameter, "Particles/Maximum diameter", max_diameter,
-            ">= Particles/Minimum diameter = " + std::to_string(min_diameter) + " (m)");
+                  ">= Particles/Minimum diameter = " + std::to_string(min_diameter) + " (m)");
   } else {
-    require_entry(fractions.size() == diameters.size(), "Particles/Fractions", static_cast<double>(fractions.size()),
+    require_entry(fractions.size() == diameters.size(), "Particles/Fractions",
+                  static_cast<double>(fractions.size()),
                   "equal to the number of Particles/Diameters (" + std::to_string(diameters.size()) + ")",
                   "Particles/Fractions: number of values");
     double sum = 0.0;
     for (const double f : fractions)
       sum += f;
-    require_entry(std::abs(sum - 1.0) <= 1e-9, "Particles/Fractions", sum, "1 (within 1e-9)", "Particles/Fractions: sum");
+    require_entry(std::abs(sum - 1.0) <= 1e-9, "Particles/Fractions", sum, "1 (within 1e-9)",
+                  "Particles/Fractions: sum");
   }
   if (source == PackingSource::lattice)
     require_entry(size_kind == SizeKind::classes && diameters.size() == 1, "Particles/Diameters",
-                  static_cast<double>(diameters.size()), "1 for Source = lattice (an FCC lattice of equal spheres)",
+                  static_cast<double>(diameters.size()),
+                  "1 for Source = lattice (an FCC lattice of equal spheres)",
                   "Particles/Diameters: number of classes");
   if (source == PackingSource::file && file.empty())
     throw EntryError("Particles/File", "Particles/File is empty: Source = file needs a .csv or .h5 packing");
@@ -97,7 +104,8 @@ void ParticleParameters::validate() const {
 
 void ParticleParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Density", "7800", Patterns::Double(0, max_double), "Particle density rho (kg/m^3), > 0.");
+  prm.declare_entry("Density", "7800", Patterns::Double(0, max_double),
+                    "Particle density rho (kg/m^3), > 0.");
   prm.declare_entry("Young's modulus", "210e9", Patterns::Double(0, max_double), "Particle E (Pa), > 0.");
   prm.declare_entry("Poisson's ratio", "0.28", Patterns::Double(-1, 0.5), "Particle nu, in (-1, 0.5).");
   prm.declare_entry("Size distribution", "classes", Patterns::Selection("classes|uniform"),
@@ -109,8 +117,10 @@ void ParticleParameters::declare_parameters(ParameterHandler &prm) {
                     "Fraction of each class (summing to 1), by Fraction basis.");
   prm.declare_entry("Fraction basis", "number", Patterns::Selection("number|mass"),
                     "Whether Fractions count particles or mass (equal densities: n_k ~ w_k / d_k^3).");
-  prm.declare_entry("Minimum diameter", "4e-3", Patterns::Double(0, max_double), "Uniform range: d_min (m), > 0.");
-  prm.declare_entry("Maximum diameter", "6e-3", Patterns::Double(0, max_double), "Uniform range: d_max (m), >= d_min.");
+  prm.declare_entry("Minimum diameter", "4e-3", Patterns::Double(0, max_double),
+                    "Uniform range: d_min (m), > 0.");
+  prm.declare_entry("Maximum diameter", "6e-3", Patterns::Double(0, max_double),
+                    "Uniform range: d_max (m), >= d_min.");
   prm.declare_entry("Source", "generation", Patterns::Selection("generation|lattice|file"),
                     "generation: a seeded random packing at Porosity (Numerics/Seed); lattice: FCC with "
                     "the cube axis vertical and a site on the axis (one diameter class; the spheres that "
@@ -152,8 +162,10 @@ void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
                     "Particle-particle Coulomb coefficient mu (|F_t| <= mu F_n).");
   prm.declare_entry("Restitution", "0.5", Patterns::Double(0, 1),
                     "Normal coefficient of restitution e in (0, 1] (viscous normal damping), every contact.");
-  prm.declare_entry("Normal stiffness", "1e6", Patterns::Double(0, max_double), "Linear model: k_n (N/m), > 0.");
-  prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double), "Linear model: k_t (N/m), > 0.");
+  prm.declare_entry("Normal stiffness", "1e6", Patterns::Double(0, max_double),
+                    "Linear model: k_n (N/m), > 0.");
+  prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double),
+                    "Linear model: k_t (N/m), > 0.");
   prm.leave_subsection();
 }
 
@@ -201,7 +213,8 @@ void PlatenParameters::parse_parameters(ParameterHandler &prm) {
 // ------------------------------------------------------------------------------- Loading
 void LoadingParameters::validate() const {
   require_entry(consolidation_max_steps >= consolidation_window, "Loading/Consolidation maximum steps",
-          consolidation_max_steps, ">= Loading/Consolidation window = " + std::to_string(consolidation_window));
+                consolidation_max_steps,
+                ">= Loading/Consolidation window = " + std::to_string(consolidation_window));
 }
 
 void LoadingParameters::declare_parameters(ParameterHandler &prm) {
@@ -246,7 +259,7 @@ void LoadingParameters::parse_parameters(ParameterHandler &prm) {
 void OutputParameters::validate() const {
   if (unit == IntervalUnit::steps)
     require_entry(interval >= 1.0 && interval == std::floor(interval), "Output/Interval", interval,
-            "a whole number of steps >= 1 (Interval unit = steps)");
+                  "a whole number of steps >= 1 (Interval unit = steps)");
 }
 
 void OutputParameters::declare_parameters(ParameterHandler &prm) {
@@ -256,10 +269,11 @@ void OutputParameters::declare_parameters(ParameterHandler &prm) {
                     "over the interval.");
   prm.declare_entry("Interval unit", "steps", Patterns::Selection("steps|seconds"),
                     "steps or seconds of simulated time (rounded to whole steps, at least 1).");
-  prm.declare_entry("Final packing", "final_packing.csv", Patterns::FileName(Patterns::FileName::output),
-                    "The final packing (positions wrapped into the wedge), a file name in the output directory: "
-                    ".csv (CSV text) or .h5 / .hdf5 (HDF5), not history.csv or summary.json.  An interrupted run "
-                    "(SIGINT, SIGTERM) writes the packing it reached.");
+  prm.declare_entry(
+      "Final packing", "final_packing.csv", Patterns::FileName(Patterns::FileName::output),
+      "The final packing (positions wrapped into the wedge), a file name in the output directory: "
+      ".csv (CSV text) or .h5 / .hdf5 (HDF5), not history.csv or summary.json.  An interrupted run "
+      "(SIGINT, SIGTERM) writes the packing it reached.");
   prm.leave_subsection();
 }
 
@@ -274,8 +288,9 @@ void OutputParameters::parse_parameters(ParameterHandler &prm) {
 // ------------------------------------------------------------------------------ Numerics
 void NumericsParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Time step factor", "0.2", Patterns::Double(0, 1),
-                    "dt = factor * critical step, factor in (0, 1] (Rayleigh T_R for Hertz, 2 sqrt(m/k) for linear).");
+  prm.declare_entry(
+      "Time step factor", "0.2", Patterns::Double(0, 1),
+      "dt = factor * critical step, factor in (0, 1] (Rayleigh T_R for Hertz, 2 sqrt(m/k) for linear).");
   prm.declare_entry("Consolidation damping", "0.3", Patterns::Double(0, 0.999),
                     "Cundall local damping alpha in [0, 1) during consolidation (dF = -alpha |F| sgn v).");
   prm.declare_entry("Shear damping", "0", Patterns::Double(0, 0.999),
@@ -435,9 +450,11 @@ TriaxialParameters read_parameters(const std::string &file, const std::vector<st
   // Either entry defines the wedge; given both and different, one would silently win.
   const char *const sectors = "Geometry/Number of sectors", *const angle = "Geometry/Wedge angle";
   prm.enter_subsection(GeometryParameters::section);
-  const double theta = prm.get_double("Wedge angle"), n = static_cast<double>(prm.get_integer("Number of sectors"));
+  const double theta = prm.get_double("Wedge angle"),
+               n = static_cast<double>(prm.get_integer("Number of sectors"));
   prm.leave_subsection();
-  if (source.is_set(sectors) && source.is_set(angle) && theta > 0.0 && std::abs(360.0 / theta - n) > 1e-9 * n) {
+  if (source.is_set(sectors) && source.is_set(angle) && theta > 0.0 &&
+      std::abs(360.0 / theta - n) > 1e-9 * n) {
     std::ostringstream s;
     s << source.origin(sectors) << " and " << source.origin(angle) << ": " << sectors << " = " << n << " and "
       << angle << " = " << theta << " contradict each other (360 / " << n << " = " << 360.0 / n

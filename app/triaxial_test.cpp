@@ -252,7 +252,8 @@ void TriaxialTest::write_summary() const {
                 "  \"timing\": {\"setup\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
                 "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g}\n"
                 "}\n",
-                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(), 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
+                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(),
+                180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
                 static_cast<unsigned long long>(sys_->steps_done()),
                 static_cast<unsigned long long>(consolidation_steps_),
                 static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_), consolidated_porosity_,

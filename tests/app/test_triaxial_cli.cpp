@@ -159,7 +159,8 @@ TEST(TriaxialCli, HelpAndVersion) {
 // run's final packing (CSV) — the same spheres, inside the wedge, with no overlap refused.
 TEST(TriaxialCli, LatticeAndFileSourcesRun) {
   // (An entry set twice in one file is refused: the shorter shear is an override.)
-  const std::string prm = write_file("sources.prm", tiny_case) + " --set \"Loading/Final axial strain=0.002\"";
+  const std::string prm =
+      write_file("sources.prm", tiny_case) + " --set \"Loading/Final axial strain=0.002\"";
   const fs::path lattice_out = work_dir() / "lattice_out", file_out = work_dir() / "file_out";
   fs::remove_all(lattice_out);
   fs::remove_all(file_out);

@@ -35,7 +35,9 @@ std::string input_error(const std::string &path, const std::vector<std::string> 
   return "";
 }
 
-bool contains(const std::string &text, const std::string &part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string &text, const std::string &part) {
+  return text.find(part) != std::string::npos;
+}
 
 // Runs `triaxial run CASE`, which must stop before any work: exit code 2, no output folder.
 // Returns the program's output.
@@ -78,19 +80,25 @@ TEST(TriaxialInputs, ZeroWhereZeroIsMeaninglessNamesFileLineAndEntry) {
       {"Numerics", "Time step factor", "0", "in (0, 1]"},
   };
   for (const Case &c : cases) {
-    const std::string path = write_file("zero.prm", std::string("subsection ") + c.section + "\n  set " + c.entry +
-                                                        " = " + c.value + "\nend\n");
-    EXPECT_EQ(input_error(path), path + ":2: " + c.section + "/" + c.entry + " = 0 is out of range: must be " + c.range);
+    const std::string path = write_file("zero.prm", std::string("subsection ") + c.section + "\n  set " +
+                                                        c.entry + " = " + c.value + "\nend\n");
+    EXPECT_EQ(input_error(path),
+              path + ":2: " + c.section + "/" + c.entry + " = 0 is out of range: must be " + c.range);
   }
-  const std::string diameters = write_file("diameters.prm", "subsection Particles\n  set Diameters = 5e-3, 0\n"
-                                                            "  set Fractions = 0.5, 0.5\nend\n");
-  EXPECT_EQ(input_error(diameters), diameters + ":2: Particles/Diameters = 0 is out of range: must be > 0 (m, every class)");
+  const std::string diameters =
+      write_file("diameters.prm", "subsection Particles\n  set Diameters = 5e-3, 0\n"
+                                  "  set Fractions = 0.5, 0.5\nend\n");
+  EXPECT_EQ(input_error(diameters),
+            diameters + ":2: Particles/Diameters = 0 is out of range: must be > 0 (m, every class)");
   // The stiffnesses matter for the linear law only.
-  const std::string stiff = "subsection Contact law\n  set Model = linear\n  set Tangential stiffness = 0\nend\n";
+  const std::string stiff =
+      "subsection Contact law\n  set Model = linear\n  set Tangential stiffness = 0\nend\n";
   const std::string linear = write_file("linear.prm", stiff);
-  EXPECT_EQ(input_error(linear),
-            linear + ":3: Contact law/Tangential stiffness = 0 is out of range: must be > 0 (N/m, Model = linear)");
-  const std::string hertz = write_file("hertz.prm", "subsection Contact law\n  set Tangential stiffness = 0\nend\n");
+  EXPECT_EQ(
+      input_error(linear),
+      linear + ":3: Contact law/Tangential stiffness = 0 is out of range: must be > 0 (N/m, Model = linear)");
+  const std::string hertz =
+      write_file("hertz.prm", "subsection Contact law\n  set Tangential stiffness = 0\nend\n");
   EXPECT_NO_THROW(app::read_parameters(hertz, {}));
 
   // The program stops before any work: exit code 2, no output folder.
@@ -108,10 +116,12 @@ TEST(TriaxialInputs, OverridesAndDefaultsAreNamedAsSuch) {
   // The last value wins, so the file's 0 is no error once overridden.
   EXPECT_NO_THROW(app::read_parameters(path, {"Loading/Strain rate=0.5"}));
   // A check between entries names the one that is out of range; here it kept its default.
-  const std::string uniform = write_file("uniform.prm", "subsection Particles\n  set Size distribution = uniform\n"
-                                                        "  set Minimum diameter = 8e-3\nend\n");
-  EXPECT_EQ(input_error(uniform), uniform + " (default): Particles/Maximum diameter = 0.006 is out of range: must be "
-                                            ">= Particles/Minimum diameter = 0.008000 (m)");
+  const std::string uniform =
+      write_file("uniform.prm", "subsection Particles\n  set Size distribution = uniform\n"
+                                "  set Minimum diameter = 8e-3\nend\n");
+  EXPECT_EQ(input_error(uniform),
+            uniform + " (default): Particles/Maximum diameter = 0.006 is out of range: must be "
+                      ">= Particles/Minimum diameter = 0.008000 (m)");
   // deal.II's own pattern errors keep their form.
   EXPECT_TRUE(contains(input_error(path, {"Loading/Strain rate=-1"}), "--set 'Loading/Strain rate=-1'"));
 }
@@ -120,9 +130,11 @@ TEST(TriaxialInputs, ByteOrderMarkIsStrippedAndLinesStayRight) {
   const std::string bom = "\xEF\xBB\xBF";
   const std::string good = write_file("bom.prm", bom + "subsection Geometry\n  set Radius = 0.03\nend\n");
   EXPECT_EQ(app::read_parameters(good, {}).geometry.radius, 0.03);
-  const std::string bad = write_file("bom_bad.prm", bom + "# a comment\nsubsection Geometry\n  set Radius = 0\nend\n");
+  const std::string bad =
+      write_file("bom_bad.prm", bom + "# a comment\nsubsection Geometry\n  set Radius = 0\nend\n");
   EXPECT_EQ(input_error(bad), bad + ":3: Geometry/Radius = 0 is out of range: must be > 0 (m)");
-  const std::string pattern = write_file("bom_pattern.prm", bom + "subsection Geometry\n  set Radius = -1\nend\n");
+  const std::string pattern =
+      write_file("bom_pattern.prm", bom + "subsection Geometry\n  set Radius = -1\nend\n");
   EXPECT_TRUE(contains(input_error(pattern), "Line <2>")) << input_error(pattern);
 }
 
@@ -144,23 +156,28 @@ TEST(TriaxialInputs, DuplicatedEntryNamesBothLines) {
                                                  "end\n");
   std::string log;
   EXPECT_EQ(triaxial("run " + path, log), 2);
-  EXPECT_TRUE(contains(log, path + ":14: Geometry/Radius is set a second time (first on line 5): keep one of them"))
+  EXPECT_TRUE(
+      contains(log, path + ":14: Geometry/Radius is set a second time (first on line 5): keep one of them"))
       << log;
   // A continued line is reported where its `set` is.
-  const std::string continued = write_file("continued.prm", "subsection Geometry\n  set Height = \\\n  0\nend\n");
+  const std::string continued =
+      write_file("continued.prm", "subsection Geometry\n  set Height = \\\n  0\nend\n");
   EXPECT_EQ(input_error(continued), continued + ":2: Geometry/Height = 0 is out of range: must be > 0 (m)");
 }
 
 TEST(TriaxialInputs, WedgeAngleAndNumberOfSectorsTogetherAreRefused) {
-  const std::string both =
-      write_file("both.prm", "subsection Geometry\n  set Number of sectors = 8\n  set Wedge angle = 90\nend\n");
-  EXPECT_EQ(input_error(both), both + ":2 and " + both +
-                                   ":3: Geometry/Number of sectors = 8 and Geometry/Wedge angle = 90 contradict each "
-                                   "other (360 / 8 = 45 degrees); set one of them, or Wedge angle = 0 to use the "
-                                   "number of sectors");
+  const std::string both = write_file(
+      "both.prm", "subsection Geometry\n  set Number of sectors = 8\n  set Wedge angle = 90\nend\n");
+  EXPECT_EQ(input_error(both),
+            both + ":2 and " + both +
+                ":3: Geometry/Number of sectors = 8 and Geometry/Wedge angle = 90 contradict each "
+                "other (360 / 8 = 45 degrees); set one of them, or Wedge angle = 0 to use the "
+                "number of sectors");
   const std::string one = write_file("one.prm", "subsection Geometry\n  set Number of sectors = 8\nend\n");
-  EXPECT_TRUE(contains(input_error(one, {"Geometry/Wedge angle=90"}), one + ":2 and --set 'Geometry/Wedge angle=90'"));
-  // Agreeing values (and Wedge angle = 0, "use the sectors", as print-parameters writes) are no contradiction.
+  EXPECT_TRUE(contains(input_error(one, {"Geometry/Wedge angle=90"}),
+                       one + ":2 and --set 'Geometry/Wedge angle=90'"));
+  // Agreeing values (and Wedge angle = 0, "use the sectors", as print-parameters writes) are no
+  // contradiction.
   EXPECT_EQ(app::read_parameters(one, {"Geometry/Wedge angle=45"}).geometry.n_sectors(), 8u);
   EXPECT_EQ(app::read_parameters(one, {"Geometry/Wedge angle=0"}).geometry.n_sectors(), 8u);
   EXPECT_EQ(app::read_parameters(one, {"Geometry/Number of sectors=6"}).geometry.n_sectors(), 6u);
@@ -168,11 +185,13 @@ TEST(TriaxialInputs, WedgeAngleAndNumberOfSectorsTogetherAreRefused) {
 
 // Formerly: the packing generator blamed the porosity and suggested raising "max_iterations".
 TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
-  const std::string sectors = write_file("sectors.prm", "subsection Geometry\n  set Number of sectors = 360\nend\n");
+  const std::string sectors =
+      write_file("sectors.prm", "subsection Geometry\n  set Number of sectors = 360\nend\n");
   const std::string log = refused_before_any_work(sectors);
-  EXPECT_TRUE(contains(log, sectors + ":2: Geometry/Number of sectors = 360: a 1 degree wedge of Geometry/Radius = "
-                                      "0.0505 m cannot hold a sphere of diameter 0.005 m (the largest of "
-                                      "Particles/Diameters)"))
+  EXPECT_TRUE(contains(log, sectors +
+                                ":2: Geometry/Number of sectors = 360: a 1 degree wedge of Geometry/Radius = "
+                                "0.0505 m cannot hold a sphere of diameter 0.005 m (the largest of "
+                                "Particles/Diameters)"))
       << log;
   EXPECT_TRUE(contains(log, "this radius allows at most Geometry/Number of sectors = 60")) << log;
   EXPECT_FALSE(contains(log, "max_iterations")) << log;
@@ -188,13 +207,15 @@ TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
 }
 
 TEST(TriaxialInputs, HugeSpecimenSaysHowManySpheresBeforeAnyWork) {
-  const std::string path = write_file("huge.prm", "subsection Geometry\n  set Radius = 10\n  set Height = 10\nend\n");
+  const std::string path =
+      write_file("huge.prm", "subsection Geometry\n  set Radius = 10\n  set Height = 10\nend\n");
   const auto start = std::chrono::steady_clock::now();
   const std::string log = refused_before_any_work(path);
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 10.0);
   // (1 - 0.42) (pi/4) 10^2 10 m^3 / (pi/6 (5 mm)^3) = 6.96e9
-  EXPECT_TRUE(contains(log, path + ":2: Geometry/Radius = 10 m, Geometry/Height = 10 m: the 90 degree wedge would "
-                                   "take about 6.96e+09 spheres"))
+  EXPECT_TRUE(
+      contains(log, path + ":2: Geometry/Radius = 10 m, Geometry/Height = 10 m: the 90 degree wedge would "
+                           "take about 6.96e+09 spheres"))
       << log;
   EXPECT_TRUE(contains(log, "above the limit of 1e+07 spheres per run")) << log;
 }
@@ -202,35 +223,39 @@ TEST(TriaxialInputs, HugeSpecimenSaysHowManySpheresBeforeAnyWork) {
 TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
   const std::string csv = write_file("dup.csv", "x,y,z,r\n0.01,0.005,0.003,0.0015\n0.012,0.009,0.01,0.0015\n"
                                                 "0.01,0.005,0.003,0.0015\n");
-  const std::string prm = write_file("dup_particle.prm", std::string(tiny_case) +
-                                                             "subsection Particles\n  set Source = file\n  set File = " +
-                                                             csv + "\nend\n");
+  const std::string prm = write_file(
+      "dup_particle.prm",
+      std::string(tiny_case) + "subsection Particles\n  set Source = file\n  set File = " + csv + "\nend\n");
   const std::string log = refused_before_any_work(prm);
-  EXPECT_TRUE(contains(log, csv + ": particles 0 (data line 1) and 2 (data line 3) at (0.01, 0.005, 0.003) m have "
-                                  "the same centre: overlap 200% of the smaller radius, above the 2% an input packing "
-                                  "may have"))
+  EXPECT_TRUE(contains(
+      log, csv + ": particles 0 (data line 1) and 2 (data line 3) at (0.01, 0.005, 0.003) m have "
+                 "the same centre: overlap 200% of the smaller radius, above the 2% an input packing "
+                 "may have"))
       << log;
 
   // Across the periodic planes (90 degree wedge): particle 1 turned by -90 degrees lands 1 mm
   // from particle 0; the DEM's check finds it, the message names the file.
-  const std::string across = write_file("across.csv", "x,y,z,r\n0.01,0.0005,0.003,0.0015\n0.0005,0.01,0.003,0.0015\n");
-  const std::string across_prm = write_file("across.prm", std::string(tiny_case) +
-                                                              "subsection Particles\n  set Source = file\n  set File = " +
-                                                              across + "\nend\n");
+  const std::string across =
+      write_file("across.csv", "x,y,z,r\n0.01,0.0005,0.003,0.0015\n0.0005,0.01,0.003,0.0015\n");
+  const std::string across_prm = write_file(
+      "across.prm", std::string(tiny_case) +
+                        "subsection Particles\n  set Source = file\n  set File = " + across + "\nend\n");
   const std::string across_log = refused_before_any_work(across_prm);
   EXPECT_TRUE(contains(across_log, across + ": input packing: overlap of particles 0 and 1")) << across_log;
   EXPECT_TRUE(contains(across_log, "(particle i is data line i+1)")) << across_log;
 
   // HDF5 rows; an overlap above the limit, one below.
   dem::PackingData p;
-  p.positions = {dem::Vec3(0.01, 0.005, 0.003), dem::Vec3(0.0129, 0.005, 0.003), dem::Vec3(0.01, 0.01, 0.003)};
+  p.positions = {dem::Vec3(0.01, 0.005, 0.003), dem::Vec3(0.0129, 0.005, 0.003),
+                 dem::Vec3(0.01, 0.01, 0.003)};
   p.radii = {0.0015, 0.0015, 0.0015};
   const std::string h5 = (work_dir() / "overlap.h5").string();
   try {
     app::check_packing_overlaps(h5, p, 0.02);
     ADD_FAILURE() << "no error";
   } catch (const dem::InputError &e) {
-    EXPECT_TRUE(contains(e.what(), h5 + ": particles 0 (row 0 of /positions) and 1 (row 1 of /positions)")) << e.what();
+    EXPECT_TRUE(contains(e.what(), h5 + ": particles 0 (row 0 of /positions) and 1 (row 1 of /positions)"))
+        << e.what();
     EXPECT_TRUE(contains(e.what(), "overlap 6.667% of the smaller radius")) << e.what();
   }
   p.positions[1].x() = 0.01298; // 0.67%: within the limit
@@ -238,7 +263,8 @@ TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
 }
 
 TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
-  const std::string path = write_file("names.prm", "subsection Output\n  set Final packing = packing.csv\nend\n");
+  const std::string path =
+      write_file("names.prm", "subsection Output\n  set Final packing = packing.csv\nend\n");
   const std::pair<const char *, const char *> cases[] = {
       {"", "must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)"},
       {"packing.txt", "must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)"},
@@ -251,7 +277,8 @@ TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
     const std::string set = std::string("Output/Final packing=") + name;
     EXPECT_EQ(input_error(path, {set}), "--set '" + set + "': Output/Final packing = '" + name + "': " + why);
   }
-  const std::string in_file = write_file("in_file.prm", "subsection Output\n  set Final packing = history.csv\nend\n");
+  const std::string in_file =
+      write_file("in_file.prm", "subsection Output\n  set Final packing = history.csv\nend\n");
   const std::string log = refused_before_any_work(in_file);
   EXPECT_TRUE(contains(log, in_file + ":2: Output/Final packing = 'history.csv'")) << log;
 }
@@ -261,8 +288,8 @@ TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
   EXPECT_EQ(app::capped_threads(2, 2, warnings), 2u);
   EXPECT_EQ(warnings.str(), "");
   EXPECT_EQ(app::capped_threads(1024, 2, warnings), 2u);
-  EXPECT_EQ(warnings.str(),
-            "triaxial: warning: Numerics/Threads = 1024 is more than the 2 cores this run may use; using 2 threads\n");
+  EXPECT_EQ(warnings.str(), "triaxial: warning: Numerics/Threads = 1024 is more than the 2 cores this run "
+                            "may use; using 2 threads\n");
   const unsigned int cores = app::available_cores();
   EXPECT_GE(cores, 1u);
   EXPECT_LE(cores, std::thread::hardware_concurrency());
@@ -271,9 +298,13 @@ TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
   fs::create_directories(full);
   std::ofstream(full / "notes.txt") << "mine\n";
   std::string log;
-  EXPECT_EQ(triaxial("run " + short_case() + " --output " + full.string() + " --set \"Numerics/Threads=1024\"", log), 2);
-  EXPECT_TRUE(contains(log, "triaxial: warning: Numerics/Threads = 1024 is more than the " + std::to_string(cores) +
-                                " cores this run may use; using " + std::to_string(cores) + " threads"))
+  EXPECT_EQ(
+      triaxial("run " + short_case() + " --output " + full.string() + " --set \"Numerics/Threads=1024\"",
+               log),
+      2);
+  EXPECT_TRUE(contains(log, "triaxial: warning: Numerics/Threads = 1024 is more than the " +
+                                std::to_string(cores) + " cores this run may use; using " +
+                                std::to_string(cores) + " threads"))
       << log;
 }
 
@@ -287,8 +318,9 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
   std::string log;
   EXPECT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 2);
   EXPECT_TRUE(contains(log, "output folder '" + out.string() + "' (--output) is not empty")) << log;
-  EXPECT_TRUE(contains(log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
-                            "final_packing.csv)"))
+  EXPECT_TRUE(
+      contains(log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
+                    "final_packing.csv)"))
       << log;
   EXPECT_EQ(read_text(out / "summary.json"), "old\n");
 
@@ -305,7 +337,8 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
   EXPECT_EQ(read_text(out / "notes.txt"), "old\n");
 
   EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() + " --overwrite", log), 0) << log;
-  EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"completed\": true")) << read_text(out / "summary.json");
+  EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"completed\": true"))
+      << read_text(out / "summary.json");
   EXPECT_EQ(read_text(out / "notes.txt"), "old\n");
 }
 
@@ -331,7 +364,8 @@ TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
   const fs::path out = work_dir() / "h5_out";
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + short_case() + " --output " + out.string() + " --set \"Output/Final packing=final.h5\"",
+  ASSERT_EQ(triaxial("run " + short_case() + " --output " + out.string() +
+                         " --set \"Output/Final packing=final.h5\"",
                      log),
             0)
       << log;
@@ -361,8 +395,8 @@ pid_t start(const std::string &args, const fs::path &log, const std::string &env
 // Sends `signal` once the history has `rows` rows and the log shows progress; returns the exit
 // code (-1 if the run did not stop within a minute).  `environment`: the running program's,
 // NUL-separated (/proc/PID/environ).
-int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log, std::size_t rows, int signal,
-                         std::string &environment) {
+int interrupt_after_rows(pid_t pid, const fs::path &history, const fs::path &log, std::size_t rows,
+                         int signal, std::string &environment) {
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   auto lines = [&] {
     const std::string text = read_text(history);
@@ -402,9 +436,11 @@ int interrupted_run(int signal, std::size_t rows, const fs::path &out, const fs:
 TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
   std::string environment;
-  EXPECT_EQ(interrupted_run(SIGINT, 20, out, log, environment, "-u OMP_WAIT_POLICY -u GOMP_SPINCOUNT"), 130) << read_text(log);
+  EXPECT_EQ(interrupted_run(SIGINT, 20, out, log, environment, "-u OMP_WAIT_POLICY -u GOMP_SPINCOUNT"), 130)
+      << read_text(log);
   // The program re-executed itself with a bounded OpenMP spin (thread_limit.h).
-  EXPECT_TRUE(contains(environment, std::string("GOMP_SPINCOUNT=") + app::wait_spin_count + '\0')) << environment;
+  EXPECT_TRUE(contains(environment, std::string("GOMP_SPINCOUNT=") + app::wait_spin_count + '\0'))
+      << environment;
   EXPECT_TRUE(contains(read_text(log), "interrupted by signal 2 after ")) << read_text(log);
   const std::string summary = read_text(out / "summary.json");
   EXPECT_TRUE(contains(summary, "\"completed\": false,\n  \"interrupted\": true,")) << summary;
@@ -425,7 +461,9 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
 TEST(TriaxialInputs, SigtermExits143) {
   const fs::path out = work_dir() / "out", log = work_dir() / "run.log";
   std::string environment;
-  EXPECT_EQ(interrupted_run(SIGTERM, 5, out, log, environment, "-u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE"), 143) << read_text(log);
+  EXPECT_EQ(interrupted_run(SIGTERM, 5, out, log, environment, "-u GOMP_SPINCOUNT OMP_WAIT_POLICY=ACTIVE"),
+            143)
+      << read_text(log);
   // The user's own OpenMP wait is kept: no spin count added.
   EXPECT_TRUE(contains(environment, std::string("OMP_WAIT_POLICY=ACTIVE") + '\0')) << environment;
   EXPECT_FALSE(contains(environment, "GOMP_SPINCOUNT=")) << environment;
