@@ -58,8 +58,7 @@ void GeometryParameters::declare_parameters(ParameterHandler &prm) {
       "Number of sectors", "4", Patterns::Integer(1, 360),
       "n: the simulated wedge is 0 <= phi <= 360/n degrees, periodic in phi; 1 is the full cylinder.  "
       "Set this or Wedge angle: both set are refused unless Wedge angle is 0 or 360/n.  A sphere of radius r "
-      "clear of its own periodic images "
-      "needs R >= r (1 + 1/sin(180/n degrees)).");
+      "clear of its own periodic images needs R >= r (1 + 1/sin(180/n degrees)).");
   prm.declare_entry("Wedge angle", "0", Patterns::Double(0, 360),
                     "theta (degrees); 0 uses the number of sectors, otherwise it replaces it and 360/theta "
                     "must be an integer.  Set this or Number of sectors (both set: they must agree).");

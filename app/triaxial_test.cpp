@@ -131,6 +131,7 @@ void TriaxialTest::step(Stage stage, bool closing) {
   if (last) { // finish the current row, then stop
     if (row_.n > 0)
       write_row(stage, row_);
+    row_ = StressMean();
     if (stage == Stage::consolidation)
       consolidation_steps_ = sys_->steps_done();
     throw RunInterrupted();
