@@ -283,6 +283,13 @@ TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
   EXPECT_TRUE(contains(log, in_file + ":2: Output/Final packing = 'history.csv'")) << log;
 }
 
+TEST(TriaxialInputs, HelpNamesOverwriteAndTheExitCodes) {
+  std::string out;
+  EXPECT_EQ(triaxial("--help", out), 0);
+  EXPECT_TRUE(contains(out, "triaxial run CASE.prm [--output DIR] [--overwrite]")) << out;
+  EXPECT_TRUE(contains(out, "3 numerical instability, 130 interrupted by SIGINT, 143 by SIGTERM.")) << out;
+}
+
 TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
   std::ostringstream warnings;
   EXPECT_EQ(app::capped_threads(2, 2, warnings), 2u);
