@@ -4,6 +4,7 @@
 #include "triaxial_parameters.h"
 
 #include "dem/packing_data.h"
+#include "dem/size_distribution.h"
 
 namespace app {
 
@@ -12,6 +13,9 @@ namespace app {
 /// height that compaction at a fixed radius brings down to Geometry/Height,
 /// H (1 - n_target) / (1 - n_generated).
 double mould_height(const TriaxialParameters &prm);
+
+/// The size distribution of Particles (classes by number or mass, or a uniform range).
+dem::SizeDistribution size_distribution(const ParticleParameters &p);
 
 /// Throws dem::InputError naming the entry (or the file and the particle) when the packing
 /// cannot be made or does not fit the specimen.

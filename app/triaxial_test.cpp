@@ -1,16 +1,19 @@
 #include "triaxial_test.h"
 
+#include "entry_checks.h"
+#include "interrupt.h"
+#include "packing_file.h"
 #include "specimen_packing.h"
+#include "stage_progress.h"
+#include "unbalanced_force.h"
 #include "version.h"
 
 #include "dem/atomic_file.h"
 #include "dem/loading_ramp.h"
-#include "dem/packing_csv.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <numeric>
 #include <stdexcept>
 
@@ -19,9 +22,7 @@ namespace app {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-} // namespace
 
-namespace {
 /// A number as a user would write it (%g): 0.3, 80000, 1e-05.
 std::string fmt(double x) {
   char text[32];
@@ -35,12 +36,12 @@ const char *stage_name(int stage) {
 }
 } // namespace
 
-TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const std::string &output_dir)
-    : prm_(prm), dir_(output_dir) {
+TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const OutputFolder &output)
+    : prm_(prm), dir_(output.path()) {
   const auto start = Clock::now();
   make_specimen();
-  std::filesystem::create_directories(dir_);
-  const std::string path = dir_ + "/history.csv";
+  output.prepare();
+  const std::string path = output.file(history_file);
   history_ = std::fopen(path.c_str(), "w");
   if (!history_)
     throw std::runtime_error("cannot create '" + path + "'");
@@ -107,7 +108,16 @@ void TriaxialTest::make_specimen() {
   sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::servo ? dem::CylinderWall::servo(R, cylinder, servo(sigma3))
                                                                   : dem::CylinderWall::fixed(R, cylinder),
                           bottom_, top_);
-  sys_->initialize();
+  try {
+    sys_->initialize();
+  } catch (const dem::InputError &e) {
+    // Overlaps across the periodic planes (packing_overlaps.h): the DEM numbers the particles in
+    // file order.
+    if (prm_.particles.source != PackingSource::file)
+      throw;
+    throw dem::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
+                          packing_row_rule(prm_.particles.file) + ")");
+  }
   interval_steps_ = prm_.output.unit == IntervalUnit::steps
                         ? static_cast<std::uint64_t>(prm_.output.interval)
                         : std::max<std::uint64_t>(1, std::llround(prm_.output.interval / sys_->time_step()));
@@ -130,27 +140,27 @@ void TriaxialTest::set_frictions(double particles, double platens, double cylind
   sys_->set_pair_friction(ball_, cylinder_material_, cylinder);
 }
 
-double TriaxialTest::unbalanced_force_ratio() const {
-  const dem::ParticleStore &ps = sys_->particles();
-  double net = 0.0;
-  for (std::size_t i = 0; i < ps.size(); ++i)
-    net += ps.f[i].norm();
-  net /= static_cast<double>(ps.size());
-  double contact_force = 0.0;
-  for (const dem::RecordedContact &c : sys_->recorded_contacts())
-    contact_force += c.force.norm();
-  const std::size_t contacts = sys_->recorded_contacts().size();
-  return contacts > 0 && contact_force > 0.0 ? net / (contact_force / static_cast<double>(contacts)) : std::nan("");
-}
-
 void TriaxialTest::step(Stage stage, bool closing) {
   sys_->wall(top_).set_area(platen_area());
-  sys_->set_record_contacts(closing || row_.n + 1 == interval_steps_); // for the row's contact forces
+  // A signal noticed now makes this step the last (interrupt.h); it records the contacts for
+  // the row's contact forces, as the last step of every row does.
+  const bool last = interrupt_signal() != 0;
+  sys_->set_record_contacts(closing || last || row_.n + 1 == interval_steps_);
   sys_->step();
   row_.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
   if (row_.n == interval_steps_) {
     write_row(stage, row_);
     row_ = StressMean();
+  }
+  if (last) { // finish the current row, then stop
+    if (row_.n > 0)
+      write_row(stage, row_);
+    row_ = StressMean();
+    if (stage == Stage::preparation)
+      preparation_steps_ = sys_->steps_done();
+    else if (stage == Stage::consolidation)
+      consolidation_steps_ = sys_->steps_done() - preparation_steps_;
+    throw RunInterrupted();
   }
 }
 
@@ -161,7 +171,7 @@ void TriaxialTest::write_row(Stage stage, const StressMean &s) {
   const double ratio = sa / sr, eps_a = 1.0 - sys_->specimen_height() / h_ref_;
   std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g\n", sys_->time(),
                stage_name(static_cast<int>(stage)), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), unbalanced_force_ratio());
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), unbalanced_force_ratio(*sys_));
   std::fflush(history_);
   if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
     std::printf("  shear: axial strain %.2f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, ratio %.3f\n",
@@ -178,16 +188,19 @@ void TriaxialTest::write_row(Stage stage, const StressMean &s) {
 }
 
 template <class Done>
-bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last) {
+bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, double axial_target, Done done, Window &last) {
   const unsigned int window = prm_.loading.consolidation_window;
   const std::uint64_t start = sys_->steps_done();
+  StageProgress progress;
   while (sys_->steps_done() - start + window <= max_steps) {
     StressMean mean;
     for (unsigned int k = 0; k < window; ++k) {
       step(stage, k + 1 == window);
       mean.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
     }
-    last = Window{mean.mean_axial(), mean.mean_radial(), unbalanced_force_ratio(), porosity()};
+    last = Window{mean.mean_axial(), mean.mean_radial(), unbalanced_force_ratio(*sys_), porosity()};
+    progress.window(stage_name(static_cast<int>(stage)), sys_->steps_done(), last.axial / axial_target - 1.0,
+                    last.radial / prm_.loading.confining_stress - 1.0, last.unbalanced, last.porosity);
     if (done(last))
       return true;
   }
@@ -223,7 +236,7 @@ void TriaxialTest::prepare() {
     still_windows = still ? still_windows + 1 : 0;
     return still_windows >= 3;
   };
-  const bool done = run_windows(Stage::preparation, p.max_steps, [&](const Window &w) {
+  const bool done = run_windows(Stage::preparation, p.max_steps, stress, [&](const Window &w) {
     return at_rest(w) || (to_target && w.porosity <= p.target_porosity);
   }, w);
   if (!done)
@@ -276,7 +289,7 @@ void TriaxialTest::consolidate() {
   const double window_time = l.consolidation_window * sys_->time_step(), max_rate = l.consolidation_creep * l.strain_rate;
   double h0 = sys_->specimen_height(), v0 = volume(), rate = 0.0;
   Window w;
-  const bool done = run_windows(Stage::consolidation, l.consolidation_max_steps, [&](const Window &w) {
+  const bool done = run_windows(Stage::consolidation, l.consolidation_max_steps, s3, [&](const Window &w) {
     const double h = sys_->specimen_height(), v = volume();
     rate = std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time;
     h0 = h, v0 = v;
@@ -351,7 +364,7 @@ void TriaxialTest::write_final_packing() const {
     out.velocities.push_back(q * ps.v[i]);
     out.spins.push_back(q * ps.w[i]);
   }
-  dem::write_packing_csv(dir_ + "/" + prm_.output.final_packing, out);
+  write_packing_file(dir_ + "/" + prm_.output.final_packing, out);
 }
 
 void TriaxialTest::write_summary() const {
@@ -364,6 +377,8 @@ void TriaxialTest::write_summary() const {
   std::snprintf(text, sizeof text,
                 "{\n"
                 "  \"version\": \"%s\",\n"
+                "  \"completed\": %s,\n"
+                "  \"interrupted\": %s,\n"
                 "  \"n_particles\": %zu,\n"
                 "  \"wedge_angle_deg\": %.17g,\n"
                 "  \"time_step\": %.17g,\n"
@@ -385,15 +400,15 @@ void TriaxialTest::write_summary() const {
                 "  \"timing\": {\"setup\": %.6g, \"preparation\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
                 "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g}\n"
                 "}\n",
-                version, sys_->particles().size(), 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
-                static_cast<unsigned long long>(sys_->steps_done()), static_cast<unsigned long long>(preparation_steps_),
-                static_cast<unsigned long long>(consolidation_steps_),
+                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(),
+                180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(), static_cast<unsigned long long>(sys_->steps_done()),
+                static_cast<unsigned long long>(preparation_steps_), static_cast<unsigned long long>(consolidation_steps_),
                 static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_ - preparation_steps_),
                 prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, prm_.loading.ramp_strain,
                 ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,
                 n * steps / t.total(), t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search,
                 t.forces, t.integration);
-  const std::string path = dir_ + "/summary.json";
+  const std::string path = dir_ + "/" + summary_file;
   dem::write_atomically(path, [&](const std::string &temporary) {
     std::FILE *f = std::fopen(temporary.c_str(), "w");
     if (!f || std::fputs(text, f) < 0 || std::fclose(f) != 0)
@@ -415,9 +430,16 @@ void TriaxialTest::print_timing() const {
 }
 
 void TriaxialTest::run() {
-  prepare();
-  consolidate();
-  shear();
+  catch_interrupts(); // from here on a signal leaves the state reached (interrupt.h)
+  try {
+    prepare();
+    consolidate();
+    shear();
+  } catch (const RunInterrupted &) {
+    interrupted_ = true;
+    std::printf("interrupted by signal %d after %llu steps: writing the state reached\n", interrupt_signal(),
+                static_cast<unsigned long long>(sys_->steps_done()));
+  }
   write_final_packing();
   write_summary();
   print_timing();

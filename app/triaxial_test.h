@@ -18,6 +18,7 @@
 //     recorded (DemSystem::set_record_contacts) on that step only.
 // The stress columns of a history row are averages over the output interval (single steps see
 // the stresses fluctuate as contacts make and break); the others are the state at its end.
+#include "output_folder.h"
 #include "triaxial_parameters.h"
 
 #include "dem/dem_system.h"
@@ -32,12 +33,14 @@ namespace app {
 
 class TriaxialTest {
 public:
-  /// Builds the specimen (throws dem::InputError for a bad packing) and creates the output
-  /// directory.
-  TriaxialTest(const TriaxialParameters &prm, const std::string &output_dir);
+  /// Builds the specimen (throws dem::InputError for a bad packing), then prepares the output
+  /// folder (checked already: OutputFolder).
+  TriaxialTest(const TriaxialParameters &prm, const OutputFolder &output);
   ~TriaxialTest();
   /// Consolidates, shears and writes the outputs; prints progress and the timing report.
-  /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.
+  /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.  SIGINT
+  /// or SIGTERM stops the stepping after the current history row; the outputs are then those
+  /// of the state reached, summary.json marked "interrupted" (interrupt.h).
   void run();
 
 private:
@@ -55,18 +58,17 @@ private:
   void consolidate();
   void shear();
   /// Runs windows of Loading/Consolidation window steps until `done(window means)` or
-  /// max_steps; returns whether done.  The contacts of each window's last step are recorded.
+  /// max_steps; returns whether done.  The contacts of each window's last step are recorded;
+  /// progress lines give the axial stress against axial_target (Pa).
   struct Window {
     double axial = 0.0, radial = 0.0, unbalanced = 0.0, porosity = 0.0;
   };
-  template <class Done> bool run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last);
+  template <class Done>
+  bool run_windows(Stage stage, std::uint64_t max_steps, double axial_target, Done done, Window &last);
   /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
   void set_frictions(double particles, double platens, double cylinder);
   /// Stress servo at `stress` with the Loading entries (gain, speed limit, viscous average).
   dem::StressServo servo(double stress) const;
-  /// Mean net force on a particle over the mean contact force, of the last force evaluation
-  /// (needs its contacts recorded); nan without contacts.
-  double unbalanced_force_ratio() const;
   double porosity() const { return 1.0 - solid_volume_ / volume(); }
   /// One step with the measurements: area update, averages, a history row per interval.
   /// closing: the stage may end after this step and write a partial row.
@@ -94,6 +96,7 @@ private:
   double ramp_peak_ratio_ = 0.0;                   // the largest ratio within the ramp
   double shear_start_ratio_ = 0.0;                 // sigma_a / sigma_r of the last consolidation window
   double prepared_porosity_ = std::nan(""), prepared_height_ = std::nan(""), consolidated_porosity_ = 0.0;
+  bool interrupted_ = false; // by SIGINT / SIGTERM
   // wall-clock seconds per stage
   double t_setup_ = 0.0, t_preparation_ = 0.0, t_consolidation_ = 0.0, t_shear_ = 0.0, t_output_ = 0.0;
 };
