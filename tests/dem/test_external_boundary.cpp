@@ -24,10 +24,24 @@ namespace {
 
 constexpr double r = 0.5e-3; // m
 
+/// A rigid body of the tests: it keeps the total force of its contacts on it (N).
+class RigidTestBody : public ExternalBoundary {
+public:
+  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<Vec3> &forces) override {
+    force_.setZero();
+    for (const Vec3 &f : forces)
+      force_ -= f;
+  }
+  const Vec3 &force() const { return force_; }
+
+private:
+  Vec3 force_ = Vec3::Zero();
+};
+
 /// A horizontal plane z = z0 - u t with its normal down, as PlaneWall::moving computes it:
 /// the same arithmetic, the contacts of every owned row in row order.  Its owner moves it
 /// between steps (advance), as a coupling moves the membrane.
-class HookPlaten : public ExternalBoundary {
+class HookPlaten : public RigidTestBody {
 public:
   HookPlaten(double z0, double u, int material) : point_(0, 0, z0), velocity_(0, 0, -u), material_(material) {}
   int material() const override { return material_; }
@@ -53,15 +67,9 @@ public:
         history_[i].setZero();
     }
   }
-  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<Vec3> &forces) override {
-    force_.setZero();
-    for (const Vec3 &f : forces)
-      force_ -= f;
-  }
-  const Vec3 &force() const { return force_; }
 
 private:
-  Vec3 point_, velocity_, point_at_build_ = Vec3::Zero(), force_ = Vec3::Zero();
+  Vec3 point_, velocity_, point_at_build_ = Vec3::Zero();
   const Vec3 normal_ = -Vec3::UnitZ();
   int material_;
   std::vector<Vec3> history_;
@@ -72,7 +80,7 @@ private:
 /// a neighbouring one against this one indenter.  Histories are keyed by (particle id, turn of
 /// the row), so that they survive the re-ordering of rows; a particle turned by m at a rebuild
 /// meets the indenter as turn k - m.
-class HookIndenter : public ExternalBoundary {
+class HookIndenter : public RigidTestBody {
 public:
   HookIndenter(const Vec3 &centre, double radius, const Vec3 &u, int material)
       : centre_(centre), velocity_(u), radius_(radius), material_(material) {}
@@ -101,15 +109,9 @@ public:
         history_.erase(key);
     }
   }
-  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<Vec3> &forces) override {
-    force_.setZero();
-    for (const Vec3 &f : forces)
-      force_ -= f;
-  }
-  const Vec3 &force() const { return force_; }
 
 private:
-  Vec3 centre_, velocity_, centre_at_build_ = Vec3::Zero(), force_ = Vec3::Zero();
+  Vec3 centre_, velocity_, centre_at_build_ = Vec3::Zero();
   double radius_;
   int material_;
   std::map<std::pair<std::int64_t, int>, Vec3> history_;
