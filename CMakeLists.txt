@@ -34,6 +34,8 @@ endif()
 add_subdirectory(dem)
 # The deal.II membrane (a required dependency).
 add_subdirectory(fem)
+# The test stages and lateral boundaries (the DEM-membrane coupling next).
+add_subdirectory(coupling)
 # The `triaxial` command line (deal.II ParameterHandler, HDF5).
 add_subdirectory(app)
 add_subdirectory(examples)

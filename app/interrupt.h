@@ -1,6 +1,6 @@
 #pragma once
 // SIGINT / SIGTERM during the stepping.  The handler only records the signal (a sig_atomic_t,
-// nothing else is async-signal-safe enough); TriaxialTest checks it once per step (one load, a
+// nothing else is async-signal-safe enough); TriaxialRun checks it once per step (one load, a
 // negligible cost beside a step's ~0.1-10 ms), finishes the current history row and throws
 // RunInterrupted, and the run then writes the packing reached and summary.json marked
 // "interrupted": true.  The program exits with 128 + the signal (130 for SIGINT, 143 for

@@ -14,7 +14,7 @@
 #include "output_folder.h"
 #include "thread_limit.h"
 #include "triaxial_parameters.h"
-#include "triaxial_test.h"
+#include "triaxial_run.h"
 #include "version.h"
 
 #include "dem/error.h"
@@ -66,7 +66,7 @@ int run(int argc, char **argv) {
   prm.numerics.threads = app::capped_threads(prm.numerics.threads, app::available_cores(), std::cerr);
   const app::OutputFolder folder(output, {app::history_file, app::summary_file, prm.output.final_packing},
                                  overwrite);
-  app::TriaxialTest(prm, folder).run();
+  app::TriaxialRun(prm, folder).run();
   const int signal = app::interrupt_signal();
   return signal != 0 ? app::interrupted_exit_code(signal) : 0;
 }

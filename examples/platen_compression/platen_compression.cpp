@@ -7,9 +7,11 @@
 //      axial strain (dem/loading_ramp.h) and moves on to 5% while the side walls keep sigma_3
 //      (strain control), printing stresses, volume change and coordination as it goes, then
 //      the timing report.
+// The stages are those of `triaxial` (coupling::TriaxialStages); the two servo side walls are
+// the lateral boundary (BoxSides).
 // Usage: platen_compression [--particles N] [--csv FILE]
+#include "coupling/triaxial_stages.h"
 #include "dem/dem_system.h"
-#include "dem/loading_ramp.h"
 #include "dem/packing_generator.h"
 
 #include <chrono>
@@ -26,38 +28,85 @@ using namespace dem;
 namespace {
 
 // The specimen: a fixed floor and fixed walls at x = 0 and y = 0; the walls at x = L, y = L
-// and the top platen move.  Stresses are compressive positive (Pa).
-struct Specimen {
-  DemSystem &sys;
-  std::size_t x_wall, y_wall, top;
-  double width() const { return sys.wall(x_wall).point().x(); }
-  double depth() const { return sys.wall(y_wall).point().y(); }
-  double height() const { return sys.wall(top).point().z(); }
-  double volume() const { return width() * depth() * height(); }
-  // The side walls' areas change with the specimen: keep their stresses true.
-  void update_areas() {
-    sys.wall(x_wall).set_area(depth() * height());
-    sys.wall(y_wall).set_area(width() * height());
-    sys.wall(top).set_area(width() * depth());
+// and the top platen move.  The two moving side walls are its lateral boundary.  Stresses are
+// compressive positive (Pa).
+class BoxSides : public coupling::LateralBoundary {
+public:
+  BoxSides(DemSystem &sys, std::size_t x_wall, std::size_t y_wall, std::size_t top, const StressServo &servo)
+      : sys_(sys), x_(x_wall), y_(y_wall), top_(top), servo_(servo) {}
+  double width() const { return sys_.wall(x_).point().x(); }
+  double depth() const { return sys_.wall(y_).point().y(); }
+  double height() const { return sys_.wall(top_).point().z(); }
+  double radial_stress() const override {
+    return 0.5 * (sys_.wall(x_).normal_stress() + sys_.wall(y_).normal_stress());
   }
-  double sigma_lateral() const { return 0.5 * (sys.wall(x_wall).normal_stress() + sys.wall(y_wall).normal_stress()); }
+  double platen_area() const override { return width() * depth(); }
+  double volume() const override { return width() * depth() * height(); }
+  void hold(double stress) override {
+    StressServo s = servo_;
+    s.target_stress = stress;
+    sys_.wall(x_).set_servo(depth() * height(), s);
+    sys_.wall(y_).set_servo(width() * height(), s);
+  }
+  void fix() override {
+    sys_.wall(x_).set_velocity(Vec3::Zero());
+    sys_.wall(y_).set_velocity(Vec3::Zero());
+  }
+  // The side walls' areas change with the specimen: keep their stresses true.
+  void update() override {
+    sys_.wall(x_).set_area(depth() * height());
+    sys_.wall(y_).set_area(width() * height());
+  }
+
+private:
+  DemSystem &sys_;
+  std::size_t x_, y_, top_;
+  StressServo servo_;
 };
 
-// Runs `steps` steps and returns the time-averaged axial and lateral stresses (Pa): single
-// steps see the servo's stress fluctuate with the contacts that make and break.  `before`
-// is called before each step (the platen's speed during the shear).
-template <class Before>
-std::pair<double, double> run_averaged(Specimen &s, std::uint64_t steps, Before before) {
-  double axial = 0.0, lateral = 0.0;
-  for (std::uint64_t k = 0; k < steps; ++k) {
-    before();
-    s.sys.step();
-    s.update_areas();
-    axial += s.sys.wall(s.top).normal_stress() / steps;
-    lateral += s.sigma_lateral() / steps;
+// The shear table: a row per `row_strain` of axial strain, the stresses averaged over its steps
+// (single steps see them fluctuate with the contacts that make and break).
+class ShearTable : public coupling::StageObserver {
+public:
+  ShearTable(DemSystem &sys, const BoxSides &box, std::size_t top, double row_strain, std::ofstream &csv)
+      : sys_(sys), box_(box), top_(top), row_strain_(row_strain), csv_(csv) {}
+  void start() {
+    h0_ = box_.height(), v0_ = box_.volume();
+    std::printf("%10s %10s %14s %14s %8s %13s\n", "eps_a[%]", "eps_v[%]", "sigma_1[kPa]", "sigma_3[kPa]", "s1/s3",
+                "coordination");
   }
-  return {axial, lateral};
-}
+  bool record_contacts(coupling::Stage, bool) override { return false; }
+  void after_step(coupling::Stage stage) override {
+    if (stage != coupling::Stage::shear)
+      return;
+    axial_ += sys_.wall(top_).normal_stress(), lateral_ += box_.radial_stress(), ++n_;
+    const double eps_a = 1 - box_.height() / h0_;
+    if (eps_a < next_ * row_strain_ - 1e-12)
+      return;
+    ++next_;
+    const double axial = axial_ / n_, lateral = lateral_ / n_, eps_v = 1 - box_.volume() / v0_;
+    const double z = 2.0 * sys_.n_contacts() / static_cast<double>(sys_.particles().size());
+    if (axial / lateral > peak_ratio) {
+      peak_ratio = axial / lateral;
+      peak_strain = eps_a;
+    }
+    std::printf("%10.3f %10.3f %14.2f %14.2f %8.3f %13.3f\n", 100 * eps_a, 100 * eps_v, axial / 1e3, lateral / 1e3,
+                axial / lateral, z);
+    if (csv_)
+      csv_ << eps_a << ',' << eps_v << ',' << axial << ',' << lateral << ',' << axial / lateral << ',' << z << '\n';
+    axial_ = lateral_ = 0.0, n_ = 0;
+  }
+  double peak_ratio = 0.0, peak_strain = 0.0;
+
+private:
+  DemSystem &sys_;
+  const BoxSides &box_;
+  std::size_t top_;
+  double row_strain_, h0_ = 0.0, v0_ = 0.0, axial_ = 0.0, lateral_ = 0.0;
+  std::uint64_t n_ = 0;
+  int next_ = 1;
+  std::ofstream &csv_;
+};
 
 } // namespace
 
@@ -116,7 +165,8 @@ int main(int argc, char **argv) {
       sys.add_particle(packing.centres[i], packing.radii[i], ball);
     // Each step a servo wall removes a fifth of its force error at its contact stiffness; a
     // slow integral (time constant 4 / gain steps, critically damped) makes it hold the
-    // measured stress, viscous contact forces included.
+    // measured stress, viscous contact forces included.  The side walls start fixed: the
+    // consolidation makes them servos (BoxSides::hold).
     StressServo servo;
     servo.target_stress = sigma3;
     servo.gain = 0.2;
@@ -125,64 +175,39 @@ int main(int argc, char **argv) {
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitX(), side));
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitY(), side));
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), platen));
-    Specimen s{sys,
-               sys.add_wall(PlaneWall::servo(Vec3(L, 0, 0), -Vec3::UnitX(), side, L * H, servo)),
-               sys.add_wall(PlaneWall::servo(Vec3(0, L, 0), -Vec3::UnitY(), side, L * H, servo)),
-               sys.add_wall(PlaneWall::servo(Vec3(0, 0, H), -Vec3::UnitZ(), platen, L * L, servo))};
-
-    // Consolidation: until the stresses averaged over 2,000 steps are within 1% of sigma_3 and
-    // the specimen no longer creeps (strain rates below 1% of the shearing rate: a platen still
-    // moving with the specimen carries viscous forces that vanish when the shear starts).
-    sys.initialize();
-    bool consolidated = false;
-    const std::uint64_t window = 2000;
-    for (int chunk = 0; chunk < 100 && !consolidated; ++chunk) {
-      const double h = s.height(), v = s.volume();
-      const auto [axial, lateral] = run_averaged(s, window, [] {});
-      const double creep = std::max(std::abs(s.height() / h - 1), std::abs(s.volume() / v - 1)) /
-                           (window * sys.time_step());
-      consolidated = std::abs(axial / sigma3 - 1) < 0.01 && std::abs(lateral / sigma3 - 1) < 0.01 &&
-                     creep < 0.01 * strain_rate;
-    }
-    if (!consolidated)
-      throw NumericalInstability("consolidation did not reach sigma_3 = 50 kPa within 1% in 200,000 steps");
-    const double h0 = s.height(), v0 = s.volume();
-    std::printf("consolidated to %.1f kPa after %llu steps (dt = %.3g s): %.2f x %.2f x %.2f mm, porosity %.4f\n",
-                sigma3 / 1e3, static_cast<unsigned long long>(sys.steps_done()), sys.time_step(),
-                1e3 * s.width(), 1e3 * s.depth(), 1e3 * h0, 1 - solid / v0);
-
-    // Shearing: the top platen moves down at eps_dot h0; the inertial number
-    // I = eps_dot d sqrt(rho / p) = 1 * 5e-3 * sqrt(7800 / 5e4) = 2e-3 keeps it near quasi-static.
-    sys.set_local_damping(0.0);
-    const double ramp_strain = 0.002, t_ramp = ramp_time(ramp_strain, strain_rate), t0 = sys.time();
-    const auto platen_speed = [&] {
-      sys.wall(s.top).set_velocity(Vec3(0, 0, -ramp_speed(sys.time() - t0, t_ramp, strain_rate * h0)));
-    };
+    const std::size_t x_wall = sys.add_wall(PlaneWall::fixed(Vec3(L, 0, 0), -Vec3::UnitX(), side));
+    const std::size_t y_wall = sys.add_wall(PlaneWall::fixed(Vec3(0, L, 0), -Vec3::UnitY(), side));
+    const std::size_t top = sys.add_wall(PlaneWall::servo(Vec3(0, 0, H), -Vec3::UnitZ(), platen, L * L, servo));
+    BoxSides box(sys, x_wall, y_wall, top, servo);
     std::ofstream out;
     if (!csv.empty()) {
       out.open(csv);
       out << "axial_strain,volumetric_strain,sigma_axial_pa,sigma_lateral_pa,stress_ratio,coordination_number\n";
     }
-    std::printf("%10s %10s %14s %14s %8s %13s\n", "eps_a[%]", "eps_v[%]", "sigma_1[kPa]", "sigma_3[kPa]",
-                "s1/s3", "coordination");
-    const int rows = 10;
-    double peak_ratio = 0.0, peak_strain = 0.0;
-    for (int row = 1; row <= rows; ++row) {
-      // The ramp's half of its strain (ramp_strain / 2 less travel) is added to the first row.
-      const double row_time = final_strain / strain_rate / rows + (row == 1 ? 0.5 * t_ramp : 0.0);
-      const auto [axial, lateral] =
-          run_averaged(s, static_cast<std::uint64_t>(std::ceil(row_time / sys.time_step())), platen_speed);
-      const double eps_a = 1 - s.height() / h0, eps_v = 1 - s.volume() / v0;
-      const double z = 2.0 * sys.n_contacts() / static_cast<double>(sys.particles().size());
-      if (axial / lateral > peak_ratio) {
-        peak_ratio = axial / lateral;
-        peak_strain = eps_a;
-      }
-      std::printf("%10.3f %10.3f %14.2f %14.2f %8.3f %13.3f\n", 100 * eps_a, 100 * eps_v, axial / 1e3, lateral / 1e3,
-                  axial / lateral, z);
-      if (out)
-        out << eps_a << ',' << eps_v << ',' << axial << ',' << lateral << ',' << axial / lateral << ',' << z << '\n';
-    }
+    const double ramp_strain = 0.002, rows = 10;
+    ShearTable table(sys, box, top, final_strain / rows, out);
+    coupling::StageSettings stage; // windows of 2,000 steps, 1% of sigma_3, no creep (1% of the rate)
+    stage.servo = servo;
+    sys.initialize();
+    coupling::TriaxialStages stages(sys, top, box, solid, stage, table);
+
+    // Consolidation: until the stresses averaged over a window are within 1% of sigma_3, the
+    // unbalanced force ratio is below 1% and the specimen no longer creeps (strain rates below
+    // 1% of the shearing rate: a platen still moving with the specimen carries viscous forces
+    // that vanish when the shear starts).
+    coupling::Window w;
+    if (!stages.consolidate(sigma3, true, strain_rate, 200000, w))
+      throw NumericalInstability("consolidation did not reach sigma_3 = 50 kPa within 1% in 200,000 steps");
+    std::printf("consolidated to %.1f kPa after %llu steps (dt = %.3g s): %.2f x %.2f x %.2f mm, porosity %.4f\n",
+                sigma3 / 1e3, static_cast<unsigned long long>(sys.steps_done()), sys.time_step(), 1e3 * box.width(),
+                1e3 * box.depth(), 1e3 * box.height(), stages.porosity());
+
+    // Shearing: the top platen moves down at eps_dot h0; the inertial number
+    // I = eps_dot d sqrt(rho / p) = 1 * 5e-3 * sqrt(7800 / 5e4) = 2e-3 keeps it near quasi-static.
+    sys.set_local_damping(0.0);
+    table.start();
+    stages.shear(strain_rate, ramp_strain, final_strain);
+    const double peak_ratio = table.peak_ratio, peak_strain = table.peak_strain;
     std::printf("peak stress ratio sigma_1/sigma_3 = %.3f at %.2f%% axial strain\n", peak_ratio, 100 * peak_strain);
     const PhaseTimes &t = sys.phase_times();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

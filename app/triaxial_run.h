@@ -1,9 +1,10 @@
 #pragma once
-// The DEM-only triaxial test on the periodic wedge (the rigid cylinder stands in for the
-// membrane): make the specimen, optionally densify it (Preparation), consolidate it to sigma_3
-// until it is at rest, shear it at a constant axial strain rate reached through a smooth
-// start (Loading/Ramp strain), and write DIR/history.csv, DIR/summary.json and the final
-// packing.
+// One run of `triaxial run`: the DEM-only triaxial test on the periodic wedge (the rigid
+// cylinder, coupling::RigidCylinder, stands in for the membrane).  It makes the specimen from
+// the parameters, drives the stages (coupling::TriaxialStages: optional compaction in the
+// mould, consolidation to sigma_3 until at rest, shear at a constant axial strain rate reached
+// through a smooth start), and writes DIR/history.csv, DIR/summary.json and the final packing;
+// as the stages' observer it keeps the history rows, the progress lines and the interruption.
 //
 // Measurements (SI units, compression positive):
 //   sigma_axial  = top platen force / (theta/2 R^2)           (R: current cylinder radius)
@@ -19,8 +20,11 @@
 // The stress columns of a history row are averages over the output interval (single steps see
 // the stresses fluctuate as contacts make and break); the others are the state at its end.
 #include "output_folder.h"
+#include "stage_progress.h"
 #include "triaxial_parameters.h"
 
+#include "coupling/rigid_cylinder.h"
+#include "coupling/triaxial_stages.h"
 #include "dem/dem_system.h"
 
 #include <cmath>
@@ -31,12 +35,12 @@
 
 namespace app {
 
-class TriaxialTest {
+class TriaxialRun : public coupling::StageObserver {
 public:
   /// Builds the specimen (throws dem::InputError for a bad packing), then prepares the output
   /// folder (checked already: OutputFolder).
-  TriaxialTest(const TriaxialParameters &prm, const OutputFolder &output);
-  ~TriaxialTest();
+  TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output);
+  ~TriaxialRun() override;
   /// Consolidates, shears and writes the outputs; prints progress and the timing report.
   /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.  SIGINT
   /// or SIGTERM stops the stepping after the current history row; the outputs are then those
@@ -44,7 +48,7 @@ public:
   void run();
 
 private:
-  enum class Stage { preparation, consolidation, shear };
+  using Stage = coupling::Stage;
   struct StressMean {
     double axial = 0.0, radial = 0.0;
     std::uint64_t n = 0;
@@ -57,33 +61,29 @@ private:
   void prepare();
   void consolidate();
   void shear();
-  /// Runs windows of Loading/Consolidation window steps until `done(window means)` or
-  /// max_steps; returns whether done.  The contacts of each window's last step are recorded;
-  /// progress lines give the axial stress against axial_target (Pa).
-  struct Window {
-    double axial = 0.0, radial = 0.0, unbalanced = 0.0, porosity = 0.0;
-  };
-  template <class Done>
-  bool run_windows(Stage stage, std::uint64_t max_steps, double axial_target, Done done, Window &last);
   /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
   void set_frictions(double particles, double platens, double cylinder);
-  /// Stress servo at `stress` with the Loading entries (gain, speed limit, viscous average).
+  /// Stress servo at `stress` with the Loading entries (gain, speed limit, integral).
   dem::StressServo servo(double stress) const;
-  double porosity() const { return 1.0 - solid_volume_ / volume(); }
-  /// One step with the measurements: area update, averages, a history row per interval.
-  /// closing: the stage may end after this step and write a partial row.
-  void step(Stage stage, bool closing);
+  double volume() const { return cylinder_->volume(); } ///< theta/2 R^2 H (m^3)
+
+  // The stages' observer: a history row per output interval (its last step's contacts
+  // recorded), a progress line per window when due, a signal ends the stepping after the step.
+  bool record_contacts(Stage stage, bool last) override;
+  void after_step(Stage stage) override;
+  void after_window(Stage stage, const coupling::Window &w) override;
   void write_row(Stage stage, const StressMean &s);
   void write_final_packing() const;
   void write_summary() const;
   void print_timing() const;
 
-  double platen_area() const; ///< theta/2 R^2 (m^2)
-  double volume() const;      ///< theta/2 R^2 H (m^3)
-
   TriaxialParameters prm_;
   std::string dir_;
   std::unique_ptr<dem::DemSystem> sys_;
+  std::unique_ptr<coupling::RigidCylinder> cylinder_;
+  std::unique_ptr<coupling::TriaxialStages> stages_;
+  StageProgress progress_;
+  bool signalled_ = false; // a signal was seen before the step now running
   std::size_t bottom_ = 0, top_ = 0;
   int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0;
   double solid_volume_ = 0.0;

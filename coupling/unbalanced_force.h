@@ -5,9 +5,9 @@
 // (DemSystem::set_record_contacts).
 #include "dem/dem_system.h"
 
-namespace app {
+namespace coupling {
 
 /// NaN without recorded contacts.
 double unbalanced_force_ratio(const dem::DemSystem &sys);
 
-} // namespace app
+} // namespace coupling

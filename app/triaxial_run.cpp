@@ -1,15 +1,13 @@
-#include "triaxial_test.h"
+#include "triaxial_run.h"
 
 #include "entry_checks.h"
 #include "interrupt.h"
 #include "packing_file.h"
 #include "specimen_packing.h"
-#include "stage_progress.h"
-#include "unbalanced_force.h"
 #include "version.h"
 
+#include "coupling/unbalanced_force.h"
 #include "dem/atomic_file.h"
-#include "dem/loading_ramp.h"
 
 #include <algorithm>
 #include <chrono>
@@ -29,14 +27,9 @@ std::string fmt(double x) {
   std::snprintf(text, sizeof text, "%g", x);
   return text;
 }
-
-const char *stage_name(int stage) {
-  static const char *const names[] = {"preparation", "consolidation", "shear"};
-  return names[stage];
-}
 } // namespace
 
-TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const OutputFolder &output)
+TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output)
     : prm_(prm), dir_(output.path()) {
   const auto start = Clock::now();
   make_specimen();
@@ -50,19 +43,12 @@ TriaxialTest::TriaxialTest(const TriaxialParameters &prm, const OutputFolder &ou
   t_setup_ = seconds_since(start);
 }
 
-TriaxialTest::~TriaxialTest() {
+TriaxialRun::~TriaxialRun() {
   if (history_)
     std::fclose(history_);
 }
 
-double TriaxialTest::platen_area() const {
-  const double R = sys_->cylinder_wall().radius();
-  return 0.5 * sys_->wedge().angle() * R * R;
-}
-
-double TriaxialTest::volume() const { return platen_area() * sys_->specimen_height(); }
-
-void TriaxialTest::make_specimen() {
+void TriaxialRun::make_specimen() {
   const dem::PackingData packing = specimen_packing(prm_);
   if (packing.size() == 0)
     throw dem::InputError("the specimen (Geometry, Particles) holds no particle");
@@ -118,6 +104,14 @@ void TriaxialTest::make_specimen() {
     throw dem::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
                           packing_row_rule(prm_.particles.file) + ")");
   }
+  cylinder_ = std::make_unique<coupling::RigidCylinder>(*sys_, servo(sigma3));
+  coupling::StageSettings stage;
+  stage.window = prm_.loading.consolidation_window;
+  stage.tolerance = prm_.loading.consolidation_tolerance;
+  stage.unbalanced = prm_.loading.consolidation_unbalanced;
+  stage.creep_fraction = prm_.loading.consolidation_creep;
+  stage.servo = servo(sigma3);
+  stages_ = std::make_unique<coupling::TriaxialStages>(*sys_, top_, *cylinder_, solid_volume_, stage, *this);
   interval_steps_ = prm_.output.unit == IntervalUnit::steps
                         ? static_cast<std::uint64_t>(prm_.output.interval)
                         : std::max<std::uint64_t>(1, std::llround(prm_.output.interval / sys_->time_step()));
@@ -129,30 +123,31 @@ void TriaxialTest::make_specimen() {
               sys_->time_step());
 }
 
-dem::StressServo TriaxialTest::servo(double stress) const {
+dem::StressServo TriaxialRun::servo(double stress) const {
   const LoadingParameters &l = prm_.loading;
   return dem::StressServo{stress, l.servo_gain, l.servo_speed, l.servo_window};
 }
 
-void TriaxialTest::set_frictions(double particles, double platens, double cylinder) {
+void TriaxialRun::set_frictions(double particles, double platens, double cylinder) {
   sys_->set_pair_friction(ball_, ball_, particles);
   sys_->set_pair_friction(ball_, platen_material_, platens);
   sys_->set_pair_friction(ball_, cylinder_material_, cylinder);
 }
 
-void TriaxialTest::step(Stage stage, bool closing) {
-  sys_->wall(top_).set_area(platen_area());
+bool TriaxialRun::record_contacts(Stage, bool last) {
   // A signal noticed now makes this step the last (interrupt.h); it records the contacts for
   // the row's contact forces, as the last step of every row does.
-  const bool last = interrupt_signal() != 0;
-  sys_->set_record_contacts(closing || last || row_.n + 1 == interval_steps_);
-  sys_->step();
-  row_.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
+  signalled_ = interrupt_signal() != 0;
+  return last || signalled_ || row_.n + 1 == interval_steps_;
+}
+
+void TriaxialRun::after_step(Stage stage) {
+  row_.add(stages_->axial_stress(), cylinder_->radial_stress());
   if (row_.n == interval_steps_) {
     write_row(stage, row_);
     row_ = StressMean();
   }
-  if (last) { // finish the current row, then stop
+  if (signalled_) { // finish the current row, then stop
     if (row_.n > 0)
       write_row(stage, row_);
     row_ = StressMean();
@@ -164,14 +159,21 @@ void TriaxialTest::step(Stage stage, bool closing) {
   }
 }
 
-void TriaxialTest::write_row(Stage stage, const StressMean &s) {
+void TriaxialRun::after_window(Stage stage, const coupling::Window &w) {
+  const double target = stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress
+                                                                                      : prm_.loading.confining_stress;
+  progress_.window(coupling::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0,
+                   w.radial / prm_.loading.confining_stress - 1.0, w.unbalanced, w.porosity);
+}
+
+void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   const auto start = Clock::now();
   const double sa = s.mean_axial(), sr = s.mean_radial(), p = (sa + 2.0 * sr) / 3.0, v = volume();
   const double z = sys_->coordination_number();
   const double ratio = sa / sr, eps_a = 1.0 - sys_->specimen_height() / h_ref_;
   std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g\n", sys_->time(),
-               stage_name(static_cast<int>(stage)), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), unbalanced_force_ratio(*sys_));
+               coupling::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), coupling::unbalanced_force_ratio(*sys_));
   std::fflush(history_);
   if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
     std::printf("  shear: axial strain %.2f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, ratio %.3f\n",
@@ -187,27 +189,7 @@ void TriaxialTest::write_row(Stage stage, const StressMean &s) {
   t_output_ += seconds_since(start);
 }
 
-template <class Done>
-bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, double axial_target, Done done, Window &last) {
-  const unsigned int window = prm_.loading.consolidation_window;
-  const std::uint64_t start = sys_->steps_done();
-  StageProgress progress;
-  while (sys_->steps_done() - start + window <= max_steps) {
-    StressMean mean;
-    for (unsigned int k = 0; k < window; ++k) {
-      step(stage, k + 1 == window);
-      mean.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
-    }
-    last = Window{mean.mean_axial(), mean.mean_radial(), unbalanced_force_ratio(*sys_), porosity()};
-    progress.window(stage_name(static_cast<int>(stage)), sys_->steps_done(), last.axial / axial_target - 1.0,
-                    last.radial / prm_.loading.confining_stress - 1.0, last.unbalanced, last.porosity);
-    if (done(last))
-      return true;
-  }
-  return false;
-}
-
-void TriaxialTest::prepare() {
+void TriaxialRun::prepare() {
   const PreparationParameters &p = prm_.preparation;
   if (p.method == PreparationMethod::none)
     return;
@@ -217,28 +199,12 @@ void TriaxialTest::prepare() {
   // In the mould: the lateral wall fixed at R, the top platen compacting, every contact at the
   // preparation friction.
   set_frictions(p.friction, p.friction, p.friction);
-  sys_->cylinder_wall().set_fixed();
   const double R = sys_->cylinder_wall().radius();
-  sys_->wall(top_).set_servo(platen_area(), servo(stress));
-  Window w;
+  coupling::Window w;
   const bool to_target = p.target_porosity > 0.0;
-  // At rest, the densest state of this friction: for three windows in a row the platen at its
-  // stress and the porosity changing by less than Preparation/Porosity tolerance.  (One window
-  // is not enough: a platen bouncing on a loose packing can meet both by chance.  A
-  // frictionless packing creeps for long under a constant stress, its unbalanced force ratio
-  // staying ~0.05: the consolidation that follows brings it to equilibrium.)
-  double previous = porosity();
-  int still_windows = 0;
-  const auto at_rest = [&](const Window &w) {
-    const bool still = std::abs(w.porosity - previous) < p.porosity_tolerance &&
-                       std::abs(w.axial / stress - 1.0) < l.consolidation_tolerance;
-    previous = w.porosity;
-    still_windows = still ? still_windows + 1 : 0;
-    return still_windows >= 3;
-  };
-  const bool done = run_windows(Stage::preparation, p.max_steps, stress, [&](const Window &w) {
-    return at_rest(w) || (to_target && w.porosity <= p.target_porosity);
-  }, w);
+  const coupling::TriaxialStages::Outcome outcome =
+      stages_->compact(stress, p.target_porosity, p.porosity_tolerance, p.max_steps, w);
+  const bool done = outcome != coupling::TriaxialStages::Outcome::max_steps;
   if (!done)
     throw std::runtime_error("preparation did not reach " +
                              (to_target ? "Preparation/Target porosity = " + fmt(p.target_porosity)
@@ -246,20 +212,17 @@ void TriaxialTest::prepare() {
                              " within Preparation/Maximum steps = " + std::to_string(p.max_steps) +
                              ": porosity " + fmt(w.porosity) + ", sigma_axial " +
                              fmt(w.axial) + " Pa, unbalanced force ratio " + fmt(w.unbalanced));
-  if (to_target && w.porosity > p.target_porosity)
+  if (to_target && outcome == coupling::TriaxialStages::Outcome::rest)
     throw dem::InputError("Preparation/Target porosity = " + fmt(p.target_porosity) +
                           " is denser than this preparation reaches: the packing came to rest at porosity " +
                           fmt(w.porosity) + " with Preparation/Friction = " + fmt(p.friction) +
                           " under " + fmt(stress) +
                           " Pa; lower Preparation/Friction or raise the target porosity");
   if (std::abs(sys_->cylinder_wall().radius() - R) > 0.0)
-    throw std::logic_error("TriaxialTest::prepare: the mould moved");
-  // The test: its frictions from zero tangential forces, the walls as the consolidation wants.
+    throw std::logic_error("TriaxialRun::prepare: the mould moved");
+  // The test: its frictions from zero tangential forces (the consolidation sets the walls).
   set_frictions(prm_.contact.friction, prm_.platens.friction, prm_.lateral.friction);
   sys_->clear_tangential_histories();
-  if (prm_.lateral.type == LateralKind::servo)
-    sys_->cylinder_wall().set_servo(servo(l.confining_stress));
-  sys_->wall(top_).set_servo(platen_area(), servo(l.confining_stress));
   if (row_.n > 0) // the partial interval closes the preparation
     write_row(Stage::preparation, row_);
   row_ = StressMean();
@@ -273,29 +236,18 @@ void TriaxialTest::prepare() {
               1e3 * sys_->specimen_height(), w.axial / 1e3, w.unbalanced);
 }
 
-void TriaxialTest::consolidate() {
+void TriaxialRun::consolidate() {
   const auto start = Clock::now();
   const LoadingParameters &l = prm_.loading;
   const bool servo = prm_.lateral.type == LateralKind::servo;
   h_ref_ = sys_->specimen_height();
   v_ref_ = volume();
   // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
-  // from equilibrium (stress ratio 1 up to the tolerance): the unbalanced force ratio small,
-  // and the specimen no longer creeping, its axial and volumetric strain rates over the window
-  // below Loading/Consolidation creep fraction of the shearing rate.  (A loose specimen can
-  // creep at the shearing rate with balanced forces; the servo platen moving with it carries
-  // viscous forces that vanish when it stops, and the shear would start from 15% below sigma_3.)
+  // from equilibrium (stress ratio 1 up to the tolerance): see TriaxialStages::consolidate.
   const double s3 = l.confining_stress, tol = l.consolidation_tolerance;
-  const double window_time = l.consolidation_window * sys_->time_step(), max_rate = l.consolidation_creep * l.strain_rate;
-  double h0 = sys_->specimen_height(), v0 = volume(), rate = 0.0;
-  Window w;
-  const bool done = run_windows(Stage::consolidation, l.consolidation_max_steps, s3, [&](const Window &w) {
-    const double h = sys_->specimen_height(), v = volume();
-    rate = std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time;
-    h0 = h, v0 = v;
-    return std::abs(w.axial / s3 - 1.0) < tol && (!servo || std::abs(w.radial / s3 - 1.0) < tol) &&
-           w.unbalanced < l.consolidation_unbalanced && rate < max_rate;
-  }, w);
+  coupling::Window w;
+  const bool done = stages_->consolidate(s3, servo, l.strain_rate, l.consolidation_max_steps, w);
+  const double rate = w.creep_rate;
   t_consolidation_ = seconds_since(start);
   if (!done)
     throw std::runtime_error("consolidation did not reach Loading/Confining stress = " + fmt(s3) +
@@ -308,7 +260,7 @@ void TriaxialTest::consolidate() {
                              " Pa, unbalanced force ratio " + fmt(w.unbalanced) + ", creep rate " +
                              fmt(rate) + " 1/s");
   consolidation_steps_ = sys_->steps_done() - preparation_steps_;
-  consolidated_porosity_ = porosity();
+  consolidated_porosity_ = stages_->porosity();
   shear_start_ratio_ = w.axial / w.radial;
   std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa, sigma_radial = %.2f kPa, "
               "H = %.3f mm, porosity %.4f, coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
@@ -316,7 +268,7 @@ void TriaxialTest::consolidate() {
               1e3 * sys_->specimen_height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, rate);
 }
 
-void TriaxialTest::shear() {
+void TriaxialRun::shear() {
   const auto start = Clock::now();
   if (row_.n > 0) // the partial interval closes the consolidation
     write_row(Stage::consolidation, row_);
@@ -325,21 +277,10 @@ void TriaxialTest::shear() {
   v_ref_ = volume();
   sys_->set_local_damping(prm_.numerics.shear_damping);
   const LoadingParameters &l = prm_.loading;
-  const double v = l.strain_rate * h_ref_, dt = sys_->time_step();
-  if (!(v > 0.0))
-    throw std::logic_error("TriaxialTest::shear: Loading/Strain rate must have been validated > 0");
-  const double t_ramp = dem::ramp_time(l.ramp_strain, l.strain_rate);
-  // The steps to the final strain, counted with the speeds the platen will move at (the wall
-  // moves by speed * dt each step).
-  std::uint64_t steps = 0;
-  for (double travel = 0.0; travel < l.final_axial_strain * h_ref_; ++steps)
-    travel += dem::ramp_speed(static_cast<double>(steps) * dt, t_ramp, v) * dt;
   // About ten progress lines, each with the stresses of a history row (interval averages).
+  const std::uint64_t steps = stages_->shear_steps(l.strain_rate, l.ramp_strain, l.final_axial_strain);
   progress_rows_ = std::max<std::uint64_t>(1, steps / interval_steps_ / 10);
-  for (std::uint64_t k = 0; k < steps; ++k) {
-    sys_->wall(top_).set_velocity(dem::Vec3(0, 0, -dem::ramp_speed(static_cast<double>(k) * dt, t_ramp, v)));
-    step(Stage::shear, k + 1 == steps);
-  }
+  stages_->shear(l.strain_rate, l.ramp_strain, l.final_axial_strain);
   if (row_.n > 0)
     write_row(Stage::shear, row_);
   t_shear_ = seconds_since(start);
@@ -350,7 +291,7 @@ void TriaxialTest::shear() {
                 ramp_peak_ratio_, l.ramp_strain, peak_ratio_);
 }
 
-void TriaxialTest::write_final_packing() const {
+void TriaxialRun::write_final_packing() const {
   const dem::ParticleStore &ps = sys_->particles();
   std::vector<std::size_t> order(ps.size());
   std::iota(order.begin(), order.end(), 0);
@@ -367,7 +308,7 @@ void TriaxialTest::write_final_packing() const {
   write_packing_file(dir_ + "/" + prm_.output.final_packing, out);
 }
 
-void TriaxialTest::write_summary() const {
+void TriaxialRun::write_summary() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double wall = t_setup_ + t_preparation_ + t_consolidation_ + t_shear_;
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
@@ -416,7 +357,7 @@ void TriaxialTest::write_summary() const {
   });
 }
 
-void TriaxialTest::print_timing() const {
+void TriaxialRun::print_timing() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
   std::printf("peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
@@ -429,7 +370,7 @@ void TriaxialTest::print_timing() const {
               steps, n * steps / t.total());
 }
 
-void TriaxialTest::run() {
+void TriaxialRun::run() {
   catch_interrupts(); // from here on a signal leaves the state reached (interrupt.h)
   try {
     prepare();
