@@ -1,6 +1,7 @@
 #pragma once
-// Progress lines during consolidation, which can take minutes in silence (322 s in one run):
-// after the first window, then at most every `interval` seconds of wall time.  By time rather
+// Progress lines during the windowed stages (preparation, consolidation), which can take minutes
+// in silence (322 s in one run): after the first window, then at most every `interval` seconds
+// of wall time.  By time rather
 // than by a count of windows, since a window costs ~0.1 s for 500 spheres and minutes for
 // 50,000: a few lines a minute whatever the size.
 #include <chrono>
@@ -11,9 +12,10 @@ namespace app {
 class ConsolidationProgress {
 public:
   explicit ConsolidationProgress(double interval_seconds = 5.0) : interval_(interval_seconds) {}
-  /// After a consolidation window: the window's mean stresses relative to sigma_3 minus 1, and
-  /// the unbalanced force ratio of its last step.  Prints to stdout when due.
-  void window(std::uint64_t steps, double axial_error, double radial_error, double unbalanced);
+  /// After a window of `stage`: the window's mean stresses relative to sigma_3 minus 1, the
+  /// unbalanced force ratio of its last step and the porosity.  Prints to stdout when due.
+  void window(const char *stage, std::uint64_t steps, double axial_error, double radial_error, double unbalanced,
+              double porosity);
 
 private:
   using Clock = std::chrono::steady_clock;

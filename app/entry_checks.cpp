@@ -41,6 +41,11 @@ void check_entries(const TriaxialParameters &prm) {
   positive(l.consolidation_tolerance, "Loading/Consolidation tolerance", "a relative stress error");
   positive(l.strain_rate, "Loading/Strain rate", "1/s");
   positive(l.final_axial_strain, "Loading/Final axial strain", "a fraction of the consolidated height");
+  // Consolidation criteria of exactly 0 are never met: the run would end at its maximum steps.
+  positive(l.consolidation_unbalanced, "Loading/Consolidation unbalanced force ratio", "a force ratio");
+  positive(l.consolidation_creep, "Loading/Consolidation creep fraction", "of Loading/Strain rate");
+  if (prm.preparation.method == PreparationMethod::compaction)
+    positive(prm.preparation.porosity_tolerance, "Preparation/Porosity tolerance", "per window");
 
   positive(prm.output.interval, "Output/Interval", prm.output.unit == IntervalUnit::seconds ? "s" : "steps");
   fraction(prm.numerics.time_step_factor, "Numerics/Time step factor");

@@ -1,7 +1,9 @@
 #pragma once
-// A rigid, infinite planar wall (a platen or a side of a box) with friction.  It is fixed,
-// moves at a prescribed velocity, or is a stress servo that moves along its normal to bring the
-// normal stress it carries to a target.  The force the particles exert on it is recorded.
+// A rigid, infinite planar wall (a platen or a side of a box) with friction, one of the
+// surfaces particles touch (surface.h).  It is fixed, moves at a prescribed velocity, or is a
+// stress servo that moves along its normal to bring the normal stress it carries to a target.
+// The force the particles exert on it is recorded.
+#include "stress_servo.h"
 #include "vec3.h"
 
 #include <cstdint>
@@ -9,31 +11,6 @@
 #include <vector>
 
 namespace dem {
-
-/// What a wall's stress servo acts on, summed over its contacts in a force evaluation: the
-/// elastic normal force (N) and the normal contact stiffness (N/m).
-struct ServoFeedback {
-  double force = 0.0;
-  double stiffness = 0.0;
-};
-
-/// A stress servo scaled by the wall's own contact stiffness (as PFC's servo): each step the
-/// wall moves by gain * (F_target - F_el) / K, F_el and K the elastic normal force and summed
-/// normal stiffness of its contacts, so that the gain is a dimensionless fraction of the force
-/// error removed per step, whatever the stiffness, the contact count or the wall area.  A
-/// fixed gain in m/(s Pa) either chatters (stiff packing) or lags (dilating specimen); the
-/// viscous contact force is left out because it follows the wall's own speed.
-struct StressServo {
-  double target_stress = 0.0; ///< compressive normal stress to reach (Pa), > 0
-  double gain = 0.0;          ///< fraction of the force error removed per step, in (0, 1]
-  double max_speed = 0.0;     ///< speed limit (m/s), > 0
-
-  /// Throws InputError naming `who` unless every field is in range.
-  void validate(const std::string &who) const;
-  /// Speed (m/s) in the direction that raises the stress, for a force error F_target - F (N),
-  /// contact stiffness K (N/m) and step dt (s); without contacts the wall approaches at the limit.
-  double speed(double force_error, double stiffness, double dt) const;
-};
 
 class PlaneWall {
 public:
@@ -58,36 +35,37 @@ public:
   void set_servo(double area, const StressServo &control);
 
   /// Force exerted on the wall by the particles in the last force evaluation (N).
-  const Vec3 &force() const { return force_; }
-  /// Elastic normal force and stiffness of the wall's contacts in the last force evaluation.
-  const ServoFeedback &servo_feedback() const { return feedback_; }
+  const Vec3 &force() const { return reaction_.force; }
+  /// The reaction of the wall's contacts in the last force evaluation.
+  const SurfaceReaction &reaction() const { return reaction_; }
   /// Compressive normal stress -F.n / area (Pa); requires an area.
   double normal_stress() const;
   /// Distance the wall has moved since the last neighbour build (m).
   double displacement_since_build() const { return (point_ - point_at_build_).norm(); }
 
   /// Moves the wall over one step; a servo first sets its normal speed from the last recorded
-  /// force and contact stiffness (StressServo::speed).
+  /// force and contact stiffness (ServoController::speed).
   void advance(double dt);
 
-  // Candidate particles (distance to the plane < r + skin at the last build) and the tangential
-  // force history of their contact; maintained by DemSystem.
+  // The surface (surface.h).
+  /// Distance from the sphere (centre x, radius r) to the plane (m), < 0 in contact.
+  double gap(const Vec3 &x, double r) const { return (x - point_).dot(normal_) - r; }
+  SurfaceContact contact(const Vec3 &x, double r) const { return {normal_, -gap(x, r), velocity_, 0}; }
+  void set_reaction(const SurfaceReaction &r) { reaction_ = r; }
+  // Candidate particles (gap < skin at the last build) and the tangential force history of
+  // their contact; maintained by DemSystem.
   std::vector<std::uint32_t> candidates;
   std::vector<Vec3> history;
   void mark_built() { point_at_build_ = point_; }
-  void set_force(const Vec3 &f, const ServoFeedback &feedback) {
-    force_ = f;
-    feedback_ = feedback;
-  }
 
 private:
   PlaneWall(const Vec3 &point, const Vec3 &normal, int material);
-  Vec3 point_, normal_, velocity_ = Vec3::Zero(), point_at_build_, force_ = Vec3::Zero();
+  Vec3 point_, normal_, velocity_ = Vec3::Zero(), point_at_build_;
   int material_ = 0;
   Motion motion_ = Motion::fixed;
   double area_ = 0.0;
-  ServoFeedback feedback_;
-  StressServo servo_;
+  SurfaceReaction reaction_;
+  ServoController servo_;
 };
 
 } // namespace dem
