@@ -4,8 +4,8 @@
 
 namespace app {
 
-void ConsolidationProgress::window(const char *stage, std::uint64_t steps, double axial_error, double radial_error,
-                                   double unbalanced, double porosity) {
+void ConsolidationProgress::window(const char *stage, std::uint64_t steps, double axial_error,
+                                   double radial_error, double unbalanced, double porosity) {
   const Clock::time_point now = Clock::now();
   if (printed_ && std::chrono::duration<double>(now - last_).count() < interval_)
     return;

@@ -14,8 +14,8 @@ public:
   explicit ConsolidationProgress(double interval_seconds = 5.0) : interval_(interval_seconds) {}
   /// After a window of `stage`: the window's mean stresses relative to sigma_3 minus 1, the
   /// unbalanced force ratio of its last step and the porosity.  Prints to stdout when due.
-  void window(const char *stage, std::uint64_t steps, double axial_error, double radial_error, double unbalanced,
-              double porosity);
+  void window(const char *stage, std::uint64_t steps, double axial_error, double radial_error,
+              double unbalanced, double porosity);
 
 private:
   using Clock = std::chrono::steady_clock;

@@ -76,6 +76,8 @@ TEST(TriaxialInputs, ZeroWhereZeroIsMeaninglessNamesFileLineAndEntry) {
       {"Loading", "Consolidation tolerance", "0", "> 0 (a relative stress error)"},
       {"Loading", "Strain rate", "0", "> 0 (1/s)"},
       {"Loading", "Final axial strain", "0", "> 0 (a fraction of the consolidated height)"},
+      {"Loading", "Consolidation unbalanced force ratio", "0", "> 0 (a force ratio)"},
+      {"Loading", "Consolidation creep fraction", "0", "> 0 (of Loading/Strain rate)"},
       {"Output", "Interval", "0", "> 0 (steps)"},
       {"Numerics", "Time step factor", "0", "in (0, 1]"},
   };
@@ -97,6 +99,11 @@ TEST(TriaxialInputs, ZeroWhereZeroIsMeaninglessNamesFileLineAndEntry) {
   EXPECT_EQ(
       input_error(linear),
       linear + ":3: Contact law/Tangential stiffness = 0 is out of range: must be > 0 (N/m, Model = linear)");
+  const std::string compaction =
+      write_file("compaction.prm",
+                 "subsection Preparation\n  set Method = compaction\n  set Porosity tolerance = 0\nend\n");
+  EXPECT_EQ(input_error(compaction),
+            compaction + ":3: Preparation/Porosity tolerance = 0 is out of range: must be > 0 (per window)");
   const std::string hertz =
       write_file("hertz.prm", "subsection Contact law\n  set Tangential stiffness = 0\nend\n");
   EXPECT_NO_THROW(app::read_parameters(hertz, {}));
