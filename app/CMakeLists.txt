@@ -13,7 +13,7 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(MPI REQUIRED COMPONENTS C)
 
 add_library(wedge_app
-  consolidation_progress.cpp
+  stage_progress.cpp
   entry_checks.cpp
   interrupt.cpp
   output_folder.cpp

@@ -1,10 +1,10 @@
 #include "triaxial_test.h"
 
-#include "consolidation_progress.h"
 #include "entry_checks.h"
 #include "interrupt.h"
 #include "packing_file.h"
 #include "specimen_packing.h"
+#include "stage_progress.h"
 #include "unbalanced_force.h"
 #include "version.h"
 
@@ -22,9 +22,7 @@ namespace app {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-} // namespace
 
-namespace {
 /// A number as a user would write it (%g): 0.3, 80000, 1e-05.
 std::string fmt(double x) {
   char text[32];
@@ -160,7 +158,7 @@ void TriaxialTest::step(Stage stage, bool closing) {
     row_ = StressMean();
     if (stage == Stage::preparation)
       preparation_steps_ = sys_->steps_done();
-    if (stage == Stage::consolidation)
+    else if (stage == Stage::consolidation)
       consolidation_steps_ = sys_->steps_done() - preparation_steps_;
     throw RunInterrupted();
   }
@@ -190,10 +188,10 @@ void TriaxialTest::write_row(Stage stage, const StressMean &s) {
 }
 
 template <class Done>
-bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last) {
+bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, double axial_target, Done done, Window &last) {
   const unsigned int window = prm_.loading.consolidation_window;
   const std::uint64_t start = sys_->steps_done();
-  ConsolidationProgress progress;
+  StageProgress progress;
   while (sys_->steps_done() - start + window <= max_steps) {
     StressMean mean;
     for (unsigned int k = 0; k < window; ++k) {
@@ -201,9 +199,8 @@ bool TriaxialTest::run_windows(Stage stage, std::uint64_t max_steps, Done done, 
       mean.add(sys_->wall(top_).normal_stress(), sys_->radial_stress());
     }
     last = Window{mean.mean_axial(), mean.mean_radial(), unbalanced_force_ratio(*sys_), porosity()};
-    const double s3 = prm_.loading.confining_stress;
-    progress.window(stage_name(static_cast<int>(stage)), sys_->steps_done(), last.axial / s3 - 1.0,
-                    last.radial / s3 - 1.0, last.unbalanced, last.porosity);
+    progress.window(stage_name(static_cast<int>(stage)), sys_->steps_done(), last.axial / axial_target - 1.0,
+                    last.radial / prm_.loading.confining_stress - 1.0, last.unbalanced, last.porosity);
     if (done(last))
       return true;
   }
@@ -239,7 +236,7 @@ void TriaxialTest::prepare() {
     still_windows = still ? still_windows + 1 : 0;
     return still_windows >= 3;
   };
-  const bool done = run_windows(Stage::preparation, p.max_steps, [&](const Window &w) {
+  const bool done = run_windows(Stage::preparation, p.max_steps, stress, [&](const Window &w) {
     return at_rest(w) || (to_target && w.porosity <= p.target_porosity);
   }, w);
   if (!done)
@@ -292,7 +289,7 @@ void TriaxialTest::consolidate() {
   const double window_time = l.consolidation_window * sys_->time_step(), max_rate = l.consolidation_creep * l.strain_rate;
   double h0 = sys_->specimen_height(), v0 = volume(), rate = 0.0;
   Window w;
-  const bool done = run_windows(Stage::consolidation, l.consolidation_max_steps, [&](const Window &w) {
+  const bool done = run_windows(Stage::consolidation, l.consolidation_max_steps, s3, [&](const Window &w) {
     const double h = sys_->specimen_height(), v = volume();
     rate = std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time;
     h0 = h, v0 = v;
@@ -403,10 +400,9 @@ void TriaxialTest::write_summary() const {
                 "  \"timing\": {\"setup\": %.6g, \"preparation\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
                 "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g}\n"
                 "}\n",
-                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false",
-                sys_->particles().size(), 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(),
-                static_cast<unsigned long long>(sys_->steps_done()), static_cast<unsigned long long>(preparation_steps_),
-                static_cast<unsigned long long>(consolidation_steps_),
+                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(),
+                180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(), static_cast<unsigned long long>(sys_->steps_done()),
+                static_cast<unsigned long long>(preparation_steps_), static_cast<unsigned long long>(consolidation_steps_),
                 static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_ - preparation_steps_),
                 prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, prm_.loading.ramp_strain,
                 ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,

@@ -58,11 +58,13 @@ private:
   void consolidate();
   void shear();
   /// Runs windows of Loading/Consolidation window steps until `done(window means)` or
-  /// max_steps; returns whether done.  The contacts of each window's last step are recorded.
+  /// max_steps; returns whether done.  The contacts of each window's last step are recorded;
+  /// progress lines give the axial stress against axial_target (Pa).
   struct Window {
     double axial = 0.0, radial = 0.0, unbalanced = 0.0, porosity = 0.0;
   };
-  template <class Done> bool run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last);
+  template <class Done>
+  bool run_windows(Stage stage, std::uint64_t max_steps, double axial_target, Done done, Window &last);
   /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
   void set_frictions(double particles, double platens, double cylinder);
   /// Stress servo at `stress` with the Loading entries (gain, speed limit, viscous average).

@@ -223,12 +223,12 @@ TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
 TEST(TriaxialCli, PreparationCompactsToTheTargetPorosity) {
   const std::string prm = write_file(
       "prepared.prm", std::string(tiny_case) + "subsection Preparation\n  set Method = compaction\n  set Friction = 0\n"
-                                               "  set Target porosity = 0.41\nend\n") +
-      " --set \"Loading/Final axial strain=0.003\""; // an entry set twice in one file is refused
+                                               "  set Target porosity = 0.41\nend\n");
   const fs::path out = work_dir() / "prepared_out";
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 0) << log;
+  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() + " --set \"Loading/Final axial strain=0.003\"", log), 0)
+      << log;
   std::ifstream summary(out / "summary.json");
   std::stringstream s;
   s << summary.rdbuf();
@@ -245,7 +245,9 @@ TEST(TriaxialCli, PreparationCompactsToTheTargetPorosity) {
 
   const fs::path never = work_dir() / "unreachable_out";
   fs::remove_all(never);
-  EXPECT_EQ(triaxial("run " + prm + " --output " + never.string() + " --set \"Preparation/Target porosity=0.30\"", log),
+  EXPECT_EQ(triaxial("run " + prm + " --output " + never.string() + " --set \"Preparation/Target porosity=0.30\"" +
+                         " --set \"Loading/Final axial strain=0.003\"",
+                     log),
             2)
       << log;
   EXPECT_NE(log.find("Preparation/Target porosity = 0.3"), std::string::npos) << log;

@@ -388,7 +388,7 @@ TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
   const dem::PackingData p = app::read_packing_hdf5((out / "final.h5").string());
   EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
   EXPECT_TRUE(p.has_motion());
-  EXPECT_TRUE(contains(log, "  consolidation: step 1000, sigma_axial/sigma_3 - 1 = ")) << log;
+  EXPECT_TRUE(contains(log, "  consolidation: step 1000, sigma_axial/target - 1 = ")) << log;
   EXPECT_TRUE(contains(log, ", unbalanced force ratio ")) << log;
 }
 
