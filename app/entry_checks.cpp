@@ -3,6 +3,8 @@
 #include "entry_error.h"
 #include "packing_file.h"
 
+#include "dem/contact_models.h"
+
 namespace app {
 
 namespace {
@@ -29,9 +31,10 @@ void check_entries(const TriaxialParameters &prm) {
 
   const ContactLawParameters &c = prm.contact;
   fraction(c.restitution, "Contact law/Restitution");
-  if (c.model == ContactLawKind::linear) {
-    positive(c.normal_stiffness, "Contact law/Normal stiffness", "N/m, Model = linear");
-    positive(c.tangential_stiffness, "Contact law/Tangential stiffness", "N/m, Model = linear");
+  if (dem::with_contact_law(c.model, [](auto law) { return decltype(law)::needs_springs; })) {
+    const std::string unit = std::string("N/m, Model = ") + dem::contact_model_keyword(c.model);
+    positive(c.normal_stiffness, "Contact law/Normal stiffness", unit.c_str());
+    positive(c.tangential_stiffness, "Contact law/Tangential stiffness", unit.c_str());
   }
 
   const LoadingParameters &l = prm.loading;

@@ -5,6 +5,7 @@
 #include "parameter_file.h"
 #include "specimen_capacity.h"
 
+#include "dem/contact_models.h"
 #include "dem/error.h"
 #include "dem/size_distribution.h"
 
@@ -154,9 +155,10 @@ void ParticleParameters::parse_parameters(ParameterHandler &prm) {
 // --------------------------------------------------------------------------- Contact law
 void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Model", "hertz_mindlin", Patterns::Selection("hertz_mindlin|linear"),
-                    "hertz_mindlin: F_n = 4/3 E* sqrt(R*) delta^3/2 with Mindlin no-slip tangential springs; "
-                    "linear: spring-dashpot with the stiffnesses below.  Serves every contact.");
+  // Keywords, default and documentation come from the models' registry (dem/contact_models.h).
+  prm.declare_entry("Model", dem::contact_model_keyword(ContactLawParameters().model),
+                    Patterns::Selection(dem::contact_model_keywords("|")),
+                    dem::contact_model_documentation() + ".  Serves every contact.");
   prm.declare_entry("Friction", "0.096", Patterns::Double(0, max_double),
                     "Particle-particle Coulomb coefficient mu (|F_t| <= mu F_n).");
   prm.declare_entry("Restitution", "0.5", Patterns::Double(0, 1),
@@ -170,7 +172,7 @@ void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
 
 void ContactLawParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  model = prm.get("Model") == "linear" ? ContactLawKind::linear : ContactLawKind::hertz_mindlin;
+  model = dem::contact_model_from_keyword(prm.get("Model"));
   friction = prm.get_double("Friction");
   restitution = prm.get_double("Restitution");
   normal_stiffness = prm.get_double("Normal stiffness");

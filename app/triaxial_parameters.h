@@ -4,6 +4,8 @@
 // them) and parses them back; validate() checks what a pattern cannot (consistency between
 // entries) and throws dem::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
 // includes deal.II.
+#include "dem/dem_settings.h"
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -53,12 +55,19 @@ struct ParticleParameters {
   void parse_parameters(dealii::ParameterHandler &prm);
 };
 
-enum class ContactLawKind { hertz_mindlin, linear };
+/// Transitional, for app/triaxial_test.cpp (being refactored on another branch), which still
+/// reads `model == ContactLawKind::linear`: remove it together with that line, which becomes
+/// `settings.contact_model = prm_.contact.model`.  Not a registry: the keywords and the models
+/// are registered in dem/contact_models.h only.
+struct ContactLawKind {
+  static constexpr dem::ContactModel hertz_mindlin = dem::ContactModel::hertz_mindlin;
+  static constexpr dem::ContactModel linear = dem::ContactModel::linear_spring_dashpot;
+};
 
 /// The particle-particle contact law; walls use the same law with their own friction.
 struct ContactLawParameters {
   static constexpr const char *section = "Contact law";
-  ContactLawKind model = ContactLawKind::hertz_mindlin;
+  dem::ContactModel model = dem::ContactModel::hertz_mindlin; ///< keywords: dem/contact_models.h
   double friction = 0.096;            ///< particle-particle mu
   double restitution = 0.5;           ///< e, every contact
   double normal_stiffness = 1e6;      ///< k_n (N/m), linear only

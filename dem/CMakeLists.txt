@@ -3,6 +3,7 @@ add_library(wedge_dem
   atomic_file.cpp
   cell_bins.cpp
   cell_grid.cpp
+  contact_models.cpp
   contact_parameters.cpp
   cylinder_wall.cpp
   dem_system.cpp

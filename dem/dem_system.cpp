@@ -1,6 +1,7 @@
 #include "dem_system.h"
 
 #include "contact_forces.h"
+#include "contact_models.h"
 #include "error.h"
 #include "integrator.h"
 #include "time_step.h"
@@ -39,10 +40,10 @@ void select_candidates(std::vector<std::uint32_t> &candidates, std::vector<Vec3>
 }
 
 double normal_exponent(ContactModel m) {
-  return m == ContactModel::hertz_mindlin ? HertzMindlinLaw::normal_exponent : LinearSpringDashpotLaw::normal_exponent;
+  return with_contact_law(m, [](auto law) { return decltype(law)::normal_exponent; });
 }
 bool needs_springs(ContactModel m) {
-  return m == ContactModel::hertz_mindlin ? HertzMindlinLaw::needs_springs : LinearSpringDashpotLaw::needs_springs;
+  return with_contact_law(m, [](auto law) { return decltype(law)::needs_springs; });
 }
 } // namespace
 
@@ -121,8 +122,8 @@ std::size_t DemSystem::add_wall(const PlaneWall &wall) {
 }
 
 double DemSystem::critical_time_step() const {
-  return settings_.contact_model == ContactModel::hertz_mindlin ? critical_step_hertz(p_, materials_)
-                                                                : critical_step_linear(p_, materials_);
+  return with_contact_model(settings_.contact_model,
+                            [&](auto model) { return decltype(model)::critical_step(p_, materials_); });
 }
 
 void DemSystem::initialize() {
@@ -137,7 +138,7 @@ void DemSystem::initialize() {
       std::ostringstream s;
       s.precision(6);
       s << "time step = " << settings_.time_step << " s is above the critical step " << critical << " s ("
-        << (settings_.contact_model == ContactModel::hertz_mindlin ? "Rayleigh time" : "sqrt(2 m/k)")
+        << with_contact_model(settings_.contact_model, [](auto model) { return decltype(model)::critical_step_name; })
         << "): choose a step <= " << critical << " s, leave it 0 for the automatic "
         << settings_.time_step_factor * critical << " s, or force it explicitly";
       throw InputError(s.str());
@@ -271,10 +272,7 @@ double DemSystem::specimen_height() const {
 }
 
 void DemSystem::compute_forces() {
-  if (settings_.contact_model == ContactModel::hertz_mindlin)
-    compute_forces_with<HertzMindlinLaw>();
-  else
-    compute_forces_with<LinearSpringDashpotLaw>();
+  with_contact_law(settings_.contact_model, [&](auto law) { compute_forces_with<decltype(law)>(); });
 }
 
 template <class Law> void DemSystem::compute_forces_with() {
