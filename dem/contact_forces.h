@@ -31,7 +31,18 @@ inline ContactKinematics pair_kinematics(const Vec3 &d, double dist2, double ri,
   kin.m_eff = mi * mj * (dist * rsum) * inv;
   // Velocity of i's contact point relative to j's: v_i - v_j - (r_i w_i + r_j w_j) x n.
   kin.v_rel = vi - vj - (ri * wi + rj * wj).cross(kin.normal);
+  kin.r_i = ri;
+  kin.r_j = rj;
   return kin;
+}
+
+/// The rolling kinematics of a pair, for a law with a rolling part only (Law::has_rolling):
+/// w_rel = w_i - w_j and the reduced moment of inertia I* = I_i I_j / (I_i + I_j), from the
+/// inverse inertias 1/I (1/(kg m^2)).
+inline void add_rolling_kinematics(ContactKinematics &kin, const Vec3 &wi, const Vec3 &wj, double inv_Ii,
+                                   double inv_Ij) {
+  kin.w_rel = wi - wj;
+  kin.I_eff = 1.0 / (inv_Ii + inv_Ij);
 }
 
 /// Forces of the pairs of particles i in [i0, i1), added to F and T (which may be a thread's
@@ -62,16 +73,21 @@ void pair_forces(const ParticleStore &p, const PairConstantsTable &pc, Neighbour
         continue;
       }
       const double rj = r[j];
-      const ContactKinematics kin = pair_kinematics(d, dist2, ri, rj, mi, m[j], vi, v[j], wi, w[j]);
+      ContactKinematics kin = pair_kinematics(d, dist2, ri, rj, mi, m[j], vi, v[j], wi, w[j]);
+      if constexpr (Law::has_rolling)
+        add_rolling_kinematics(kin, wi, w[j], p.inv_inertia[i], p.inv_inertia[j]);
       const Vec3 &n = kin.normal;
       rotate_tangential_history(hist[k], n, 0.5 * dt * (wi + w[j]).dot(n));
-      const Vec3 force = Law::force(pc(mati, mat[j]), kin, dt, hist[k], tally);
+      const ContactResult res = Law::force(pc(mati, mat[j]), kin, dt, hist[k], tally);
+      const Vec3 &force = res.force;
       fi += force;
       F[j] -= force;
-      // The force acts at -r_i n from i and +r_j n from j.
-      const Vec3 nxf = n.cross(force);
-      ti -= ri * nxf;
-      T[j] -= rj * nxf;
+      ti += res.torque_i;
+      T[j] += res.torque_j;
+      if constexpr (Law::has_rolling) {
+        ti += res.couple;
+        T[j] -= res.couple;
+      }
       watch.see(kin.overlap, std::min(ri, rj), i, j, false);
       if (record)
         record->push_back({static_cast<std::uint32_t>(i), j, false, force, n, ri - 0.5 * kin.overlap,
@@ -98,15 +114,21 @@ void mirror_pair_forces(ParticleStore &p, const PairConstantsTable &pc, Neighbou
       h.setZero();
       continue;
     }
-    const ContactKinematics kin =
+    ContactKinematics kin =
         pair_kinematics(d, dist2, p.r[i], p.r[j], p.m[i], p.m[j], p.v[i], p.v[j], p.w[i], p.w[j]);
+    if constexpr (Law::has_rolling)
+      add_rolling_kinematics(kin, p.w[i], p.w[j], p.inv_inertia[i], p.inv_inertia[j]);
     rotate_tangential_history(h, kin.normal, 0.5 * dt * (p.w[i] + p.w[j]).dot(kin.normal));
-    const Vec3 half = 0.5 * Law::force(pc(p.material[i], p.material[j]), kin, dt, h, own);
-    const Vec3 nxf = kin.normal.cross(half);
+    const ContactResult res = Law::force(pc(p.material[i], p.material[j]), kin, dt, h, own);
+    const Vec3 half = 0.5 * res.force;
     p.f[i] += half;
     p.f[j] -= half;
-    p.t[i] -= p.r[i] * nxf;
-    p.t[j] -= p.r[j] * nxf;
+    p.t[i] += 0.5 * res.torque_i;
+    p.t[j] += 0.5 * res.torque_j;
+    if constexpr (Law::has_rolling) {
+      p.t[i] += 0.5 * res.couple;
+      p.t[j] -= 0.5 * res.couple;
+    }
     watch.see(kin.overlap, p.r[i], i, j, false);
     if (record)
       record->push_back({i, j, false, half, kin.normal, p.r[i] - 0.5 * kin.overlap, p.r[j] - 0.5 * kin.overlap});
@@ -132,16 +154,25 @@ Vec3 surface_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32
   kin.R_eff = ri;
   kin.m_eff = p.m[i];
   kin.v_rel = p.v[i] - ri * p.w[i].cross(n) - sc.velocity;
+  kin.r_i = ri;
+  kin.r_j = 0.0; // the surface's torque is not needed
+  if constexpr (Law::has_rolling) {
+    kin.w_rel = p.w[i]; // a surface does not spin
+    kin.I_eff = 1.0 / p.inv_inertia[i];
+  }
   rotate_tangential_history(history, n, 0.5 * dt * p.w[i].dot(n));
   const PairConstants &c = pc(p.material[i], surface_material);
-  const Vec3 force = Law::force(c, kin, dt, history, tally);
+  const ContactResult res = Law::force(c, kin, dt, history, tally);
+  const Vec3 &force = res.force;
   const NormalResponse elastic = Law::elastic_normal(c, sc.overlap, ri);
   reaction.force -= force;
   reaction.normal_force += force.dot(n);
   reaction.elastic_force += elastic.force;
   reaction.stiffness += elastic.stiffness;
   p.f[i] += force;
-  p.t[i] -= ri * n.cross(force);
+  p.t[i] += res.torque_i;
+  if constexpr (Law::has_rolling)
+    p.t[i] += res.couple;
   return force;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// A contact law composed at compile time from a normal part, a tangential stiffness and a
-// normal damping part.  The same law serves particle-particle, particle-wall and (later)
+// A contact law composed at compile time from a normal part, a tangential stiffness, a
+// normal damping part and an optional rolling resistance.  The same law serves particle-particle, particle-wall and (later)
 // particle-membrane contacts: it sees only the contact geometry (normal, overlap, effective
 // radius and mass) and the relative velocity, never what the other body is.
 #include "energy_tally.h"
@@ -22,6 +22,73 @@ struct ContactKinematics {
   double R_eff;  ///< R* (m): 1/R* = 1/r_i + 1/r_j, r_i for a plane
   double m_eff;  ///< m* (kg): 1/m* = 1/m_i + 1/m_j, m_i for a wall
   Vec3 v_rel;    ///< velocity of i relative to the other body at the contact point (m/s)
+  double r_i = 0.0; ///< lever arm of i (m): the force acts at -r_i n from i's centre
+  double r_j = 0.0; ///< lever arm of the other body (m), at +r_j n from its centre; 0 for a surface
+  // Read by a rolling-resistance part only: the kernels fill them for such a law alone (the
+  // initial values of an unread member are dead stores, removed by the compiler).
+  Vec3 w_rel = Vec3::Zero(); ///< w_i - w_j (rad/s); w_i for a surface
+  double I_eff = 0.0;        ///< I* (kg m^2): 1/I* = 1/I_i + 1/I_j, I_i for a surface (I = 2/5 m r^2)
+};
+
+/// What a contact law returns: the force on i (the other body takes -force) and the torques
+/// on i and on the other body (N, N m): torque_i + couple on i, torque_j - couple on the other.
+/// The couple of a rolling part is kept apart from the torques of the force, and added by the
+/// kernels only for a law with rolling (Law::has_rolling): so a pair with mu_r = 0 adds +0 to
+/// exactly the same sums as the law without rolling, and the trajectory is the same bit for
+/// bit (a sum torque_i + couple would let the compiler fuse the multiply-adds of the force
+/// torque differently: -march=native contracts a*b + c into one FMA).  For a surface torque_j
+/// is not used.
+struct ContactResult {
+  Vec3 force;
+  Vec3 torque_i;             ///< -r_i n x force
+  Vec3 torque_j;             ///< -r_j n x force
+  Vec3 couple = Vec3::Zero(); ///< rolling resistance on i (N m); unread without a rolling part
+};
+
+// The kernels call a law once per contact from three places; GCC then keeps its body out of
+// line, a call per contact (3-5% of the force phase) that also rounds the torque sums
+// differently.  Forced inline, the law costs what it did when it returned the force alone.
+#if defined(__GNUC__)
+#define DEM_CONTACT_INLINE inline __attribute__((always_inline))
+#else
+#define DEM_CONTACT_INLINE inline
+#endif
+
+/// No rolling resistance: adds nothing and costs nothing (the law's `if constexpr` drops it).
+struct NoRolling {
+  static constexpr bool active = false;
+};
+
+/// Rolling resistance as a constant directional torque (Ai, Chen, Rotter & Ooi 2011, model A):
+///   M_r = -mu_r R* F_n w_rel / |w_rel|  on i, -M_r on the other body,
+/// with mu_r the pair's rolling friction (PairConstants::rolling_friction, dimensionless) and F_n
+/// the normal force after damping (N).  Model A has no rest state: a constant torque that flips
+/// with the sign of the spin drives a resting sphere back and forth every step (chatter).  So
+/// |M_r| is capped at I* |w_rel| / dt, the torque that stops the relative spin within one step
+/// (d w_rel/dt = M_r (1/I_i + 1/I_j) = M_r / I*): at rest the torque is only what holds it
+/// there.  Dissipates -M_r . w_rel dt less the work of its own change of the spin, >= 0
+/// (booked as rolling dissipation, see add()).  A pair with
+/// mu_r = 0, or a contact without relative spin, adds nothing, not even -0.
+struct ConstantTorqueRolling {
+  static constexpr bool active = true;
+
+  template <class Tally>
+  DEM_CONTACT_INLINE static void add(const PairConstants &c, const ContactKinematics &k, double fn, double dt,
+                                     ContactResult &res, Tally &tally) {
+    const double w2 = k.w_rel.squaredNorm();
+    if (!(c.rolling_friction > 0.0 && w2 > 0.0))
+      return;
+    const double w = std::sqrt(w2);
+    const double limit = c.rolling_friction * k.R_eff * fn; // N m
+    const double stop = k.I_eff * w / dt;                   // N m, stops w_rel within dt
+    const double magnitude = limit < stop ? limit : stop;
+    res.couple = (-magnitude / w) * k.w_rel;
+    // Its work over the step it acts in, while it changes w_rel by magnitude dt / I* (the two
+    // half kicks): magnitude (|w_rel| - magnitude dt / (2 I*)) dt.  Booked as M_r . w_rel dt
+    // alone, a capped torque (one that stops the spin, 1/2 I* w_rel^2 of kinetic energy) would
+    // count twice that, and a packing at rest, capped on most contacts, would drift its books.
+    tally.rolling(magnitude * (w - 0.5 * magnitude * dt / k.I_eff) * dt);
+  }
 };
 
 /// Brings the stored tangential force into the current tangent plane and turns it with the
@@ -50,20 +117,27 @@ inline void rotate_tangential_history(Vec3 &ft, const Vec3 &n, double twist_angl
     ft.setZero();
 }
 
-template <class Normal, class Tangential, class Damping = ViscousNormalDamping> struct ContactLaw {
+template <class Normal, class Tangential, class Damping = ViscousNormalDamping, class Rolling = NoRolling>
+struct ContactLaw {
   static constexpr double normal_exponent = Normal::exponent;
   static constexpr bool needs_springs = Normal::needs_springs;
+  /// Reads w_rel and I_eff of the kinematics: the kernels fill them only then.
+  static constexpr bool has_rolling = Rolling::active;
 
   /// Elastic normal force and stiffness alone (no damping), for the stress servos of the walls.
   static NormalResponse elastic_normal(const PairConstants &c, double overlap, double R_eff) {
     return Normal::response(c, overlap, R_eff);
   }
 
-  /// Force on body i (N).  `ft` is the tangential force history on i, already rotated into
-  /// the current tangent plane; it is updated with the increment -k_t v_t dt and capped at
-  /// mu F_n (Coulomb); the slip is booked as friction dissipation mu F_n |slip|.
+  /// Force on body i (N) and the torques (N m).  `ft` is the tangential force history on i,
+  /// already rotated into the current tangent plane; it is updated with the increment
+  /// -k_t v_t dt and capped at mu F_n (Coulomb); the slip is booked as friction dissipation
+  /// mu F_n |slip|.  The force acts at the contact point, -r_i n from i and +r_j n from the
+  /// other body: torques -r_i n x F on i and -r_j n x F on the other (which takes -F); the
+  /// rolling part, if any, sets the couple (from the normal force after damping).
   template <class Tally>
-  static Vec3 force(const PairConstants &c, const ContactKinematics &k, double dt, Vec3 &ft, Tally &tally) {
+  DEM_CONTACT_INLINE static ContactResult force(const PairConstants &c, const ContactKinematics &k, double dt,
+                                                Vec3 &ft, Tally &tally) {
     const NormalResponse nr = Normal::response(c, k.overlap, k.R_eff);
     const double vn = k.v_rel.dot(k.normal);
     const double gamma = Damping::coefficient(c, nr.stiffness, k.m_eff);
@@ -86,11 +160,30 @@ template <class Normal, class Tangential, class Damping = ViscousNormalDamping> 
     }
     if (kt > 0.0)
       tally.tangential(0.5 * ft.squaredNorm() / kt);
-    return fn * k.normal + ft;
+    ContactResult res;
+    // The rolling part (it branches) comes before the torques: the products -r n x F then meet
+    // the kernels' sums in one basic block, which the compiler fuses (FMA) with or without
+    // rolling alike (GCC fuses a multiply and an add only within a block).
+    if constexpr (Rolling::active)
+      Rolling::add(c, k, fn, dt, res, tally);
+    res.force = fn * k.normal + ft;
+    const Vec3 nxf = k.normal.cross(res.force);
+    res.torque_i = -k.r_i * nxf;
+    res.torque_j = -k.r_j * nxf;
+    return res;
   }
 };
 
 using HertzMindlinLaw = ContactLaw<HertzNormal, MindlinTangential>;
 using LinearSpringDashpotLaw = ContactLaw<LinearNormal, LinearTangential>;
+
+namespace detail {
+template <class Law, class Rolling> struct WithRolling;
+template <class N, class T, class D, class R0, class Rolling> struct WithRolling<ContactLaw<N, T, D, R0>, Rolling> {
+  using type = ContactLaw<N, T, D, Rolling>;
+};
+} // namespace detail
+/// `Law` with its rolling part replaced by `Rolling`.
+template <class Law, class Rolling> using WithRolling = typename detail::WithRolling<Law, Rolling>::type;
 
 } // namespace dem

@@ -1,9 +1,10 @@
 #pragma once
 // The one registration point of the contact models: for each, its ContactModel value, the
-// keyword an input file names it by, a one-line documentation, the law type and its critical
-// time step.  The engine (DemSystem) dispatches through with_contact_law() and the app builds
-// its `Contact law/Model` selection, documentation and parsing from contact_model_keywords(),
-// contact_model_documentation() and contact_model_from_keyword().
+// keyword an input file names it by, a one-line documentation, the law type (with or without
+// rolling resistance) and its critical time step.  The engine (DemSystem) dispatches through
+// with_contact_law(); the app builds its `Contact law/Model` selection, documentation and
+// parsing from contact_model_keywords(), contact_model_documentation() and
+// contact_model_from_keyword().
 //
 // Adding a model: a ContactModel value (dem_settings.h), a struct like the two below, and its
 // name in RegisteredContactModels.  Nothing else names it.
@@ -23,7 +24,7 @@ struct HertzMindlinModel {
   static constexpr const char *keyword = "hertz_mindlin";
   static constexpr const char *documentation =
       "F_n = 4/3 E* sqrt(R*) delta^3/2 with Mindlin no-slip tangential springs k_t = 8 G* a";
-  using Law = HertzMindlinLaw;
+  template <class Rolling> using Law = WithRolling<HertzMindlinLaw, Rolling>;
   /// The Rayleigh time of the smallest, softest particle (s), and what it is called.
   static double critical_step(const ParticleStore &p, const MaterialTable &m) { return critical_step_hertz(p, m); }
   static constexpr const char *critical_step_name = "Rayleigh time";
@@ -34,7 +35,7 @@ struct LinearSpringDashpotModel {
   static constexpr const char *keyword = "linear";
   static constexpr const char *documentation =
       "linear spring-dashpot with the constant stiffnesses k_n, k_t of the material pair (N/m)";
-  using Law = LinearSpringDashpotLaw;
+  template <class Rolling> using Law = WithRolling<LinearSpringDashpotLaw, Rolling>;
   /// sqrt(2 m_min / k_max) (s): two equal spheres oscillate with the reduced mass m/2.
   static double critical_step(const ParticleStore &p, const MaterialTable &m) { return critical_step_linear(p, m); }
   static constexpr const char *critical_step_name = "sqrt(2 m/k)";
@@ -71,9 +72,16 @@ template <class F> decltype(auto) with_contact_model(ContactModel model, F &&f) 
 /// Calls f(Model{}) for every registered model, in registration order.
 template <class F> void for_each_contact_model(F &&f) { detail::for_each_model(f, RegisteredContactModels{}); }
 
-/// Calls f(Law{}) with the contact law type of `model` (e.g. HertzMindlinLaw); as with_contact_model.
-template <class F> decltype(auto) with_contact_law(ContactModel model, F &&f) {
-  return with_contact_model(model, [&](auto m) -> decltype(auto) { return f(typename decltype(m)::Law{}); });
+/// Calls f(Law{}) with the contact law of `model`, with the rolling resistance part
+/// ConstantTorqueRolling if `rolling`, else NoRolling (e.g. HertzMindlinLaw); as
+/// with_contact_model.  DemSystem asks for rolling only when some pair has mu_r > 0.
+template <class F> decltype(auto) with_contact_law(ContactModel model, bool rolling, F &&f) {
+  return with_contact_model(model, [&](auto m) -> decltype(auto) {
+    using M = decltype(m);
+    if (rolling)
+      return f(typename M::template Law<ConstantTorqueRolling>{});
+    return f(typename M::template Law<NoRolling>{});
+  });
 }
 
 /// The keyword of `model` ("hertz_mindlin", "linear").

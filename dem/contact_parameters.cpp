@@ -24,6 +24,7 @@ PairConstantsTable::PairConstantsTable(const MaterialTable &materials, double ex
         require(c.k_t >= 0.0, who + "tangential stiffness k_t (N/m) of the linear law", c.k_t, ">= 0");
       }
       c.friction = pp.friction;
+      c.rolling_friction = pp.rolling_friction;
       c.damping = damping_for_restitution(pp.restitution, exponent, who);
       table_[a * n_ + b] = c;
       table_[b * n_ + a] = c;

@@ -13,6 +13,7 @@ struct PairConstants {
   double k_n = 0.0;     ///< normal spring (N/m)                                [linear]
   double k_t = 0.0;     ///< tangential spring (N/m)                            [linear]
   double friction = 0.0;
+  double rolling_friction = 0.0; ///< mu_r of the rolling resistance (dimensionless); 0 = none
   double damping = 0.0; ///< eta in F_d = -eta sqrt(m* S_n) v_n (dimensionless)
 };
 

@@ -40,10 +40,10 @@ void select_candidates(std::vector<std::uint32_t> &candidates, std::vector<Vec3>
 }
 
 double normal_exponent(ContactModel m) {
-  return with_contact_law(m, [](auto law) { return decltype(law)::normal_exponent; });
+  return with_contact_law(m, false, [](auto law) { return decltype(law)::normal_exponent; });
 }
 bool needs_springs(ContactModel m) {
-  return with_contact_law(m, [](auto law) { return decltype(law)::needs_springs; });
+  return with_contact_law(m, false, [](auto law) { return decltype(law)::needs_springs; });
 }
 } // namespace
 
@@ -131,6 +131,10 @@ void DemSystem::initialize() {
     return;
   pair_constants_ = PairConstantsTable(materials_, normal_exponent(settings_.contact_model),
                                        needs_springs(settings_.contact_model));
+  rolling_ = false; // the rolling law only where it acts: it needs the spins and inertias
+  for (int a = 0; a < pair_constants_.size(); ++a)
+    for (int b = 0; b < pair_constants_.size(); ++b)
+      rolling_ = rolling_ || pair_constants_(a, b).rolling_friction > 0.0;
   skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * p_.max_radius();
   const double critical = critical_time_step();
   if (settings_.time_step > 0.0) {
@@ -272,7 +276,10 @@ double DemSystem::specimen_height() const {
 }
 
 void DemSystem::compute_forces() {
-  with_contact_law(settings_.contact_model, [&](auto law) { compute_forces_with<decltype(law)>(); });
+  // One dispatch per force evaluation: the kernels are compiled for each law, with no branch on
+  // the model or on the rolling resistance per contact.
+  with_contact_law(settings_.contact_model, rolling_,
+                   [&](auto law) { compute_forces_with<decltype(law)>(); });
 }
 
 template <class Law> void DemSystem::compute_forces_with() {
@@ -284,6 +291,7 @@ template <class Law> void DemSystem::compute_forces_with() {
     energy_.damping_dissipated += tally.damping_dissipated;
     energy_.friction_dissipated += tally.friction_dissipated;
     energy_.wall_work += tally.wall_work;
+    energy_.rolling_dissipated += tally.rolling_dissipated;
   } else {
     NoEnergyTally tally;
     compute_forces_impl<Law>(tally);

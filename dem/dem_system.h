@@ -213,6 +213,7 @@ private:
   std::vector<int> turn_of_id_; // turn applied to each particle id at the last rebuild
 
   bool initialized_ = false, rebuild_pending_ = true;
+  bool rolling_ = false; // some pair has rolling friction mu_r > 0: the law with rolling resistance
   double dt_ = 0.0, skin_ = 0.0, time_ = 0.0;
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   std::int64_t next_id_ = 0;

@@ -15,11 +15,14 @@ struct EnergyBook {
   double friction_dissipated = 0.0;   ///< Coulomb sliding (J)
   double damping_dissipated = 0.0;    ///< viscous contact damping (J)
   double local_damping_dissipated = 0.0; ///< Cundall local damping (J)
+  double rolling_dissipated = 0.0;    ///< rolling resistance, sum -M_r . w_rel dt (J)
   double wall_work = 0.0;             ///< work done on the particles by moving walls (J)
 
   double kinetic() const { return kinetic_translational + kinetic_rotational; }
   double mechanical() const { return kinetic() + elastic_normal + elastic_tangential + gravity_potential; }
-  double dissipated() const { return friction_dissipated + damping_dissipated + local_damping_dissipated; }
+  double dissipated() const {
+    return friction_dissipated + damping_dissipated + local_damping_dissipated + rolling_dissipated;
+  }
   /// Constant in an exact integration: E_mech + dissipated - wall_work.
   double balance() const { return mechanical() + dissipated() - wall_work; }
 };

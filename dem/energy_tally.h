@@ -10,18 +10,21 @@ struct EnergyTally {
   double damping_dissipated = 0.0;  ///< J, accumulated this step
   double friction_dissipated = 0.0; ///< J, accumulated this step
   double wall_work = 0.0;           ///< J, work of moving walls on the particles this step
+  double rolling_dissipated = 0.0;  ///< J, rolling resistance -M_r . w_rel dt, this step
 
   void normal(double e) { elastic_normal += e; }
   void tangential(double e) { elastic_tangential += e; }
   void damping(double e) { damping_dissipated += e; }
   void friction(double e) { friction_dissipated += e; }
   void wall(double e) { wall_work += e; }
+  void rolling(double e) { rolling_dissipated += e; }
   EnergyTally &operator+=(const EnergyTally &o) {
     elastic_normal += o.elastic_normal;
     elastic_tangential += o.elastic_tangential;
     damping_dissipated += o.damping_dissipated;
     friction_dissipated += o.friction_dissipated;
     wall_work += o.wall_work;
+    rolling_dissipated += o.rolling_dissipated;
     return *this;
   }
   /// Scales every term (a contact that counts for a fraction of itself).
@@ -31,6 +34,7 @@ struct EnergyTally {
     damping_dissipated *= s;
     friction_dissipated *= s;
     wall_work *= s;
+    rolling_dissipated *= s;
   }
 };
 
@@ -40,6 +44,7 @@ struct NoEnergyTally {
   void damping(double) {}
   void friction(double) {}
   void wall(double) {}
+  void rolling(double) {}
   NoEnergyTally &operator+=(const NoEnergyTally &) { return *this; }
   void scale(double) {}
 };

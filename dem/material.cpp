@@ -41,6 +41,8 @@ void MaterialTable::set_pair(int a, int b, const PairProperties &p) {
           ">= 0");
   require(p.restitution >= min_restitution && p.restitution <= 1.0, who + "coefficient of restitution e",
           p.restitution, std::string("in ") + restitution_range + " (calibrated viscous damping)");
+  require(p.rolling_friction >= 0.0 && std::isfinite(p.rolling_friction), who + "rolling friction coefficient mu_r",
+          p.rolling_friction, ">= 0");
   require(p.normal_stiffness >= 0.0, who + "normal stiffness k_n (N/m)", p.normal_stiffness, ">= 0");
   require(p.tangential_stiffness >= 0.0, who + "tangential stiffness k_t (N/m)", p.tangential_stiffness,
           ">= 0");

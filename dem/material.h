@@ -23,6 +23,9 @@ struct PairProperties {
   /// Spring constants (N/m) of the linear spring-dashpot law; unused by Hertz-Mindlin.
   double normal_stiffness = 0.0;
   double tangential_stiffness = 0.0;
+  /// Rolling resistance mu_r >= 0 (dimensionless): a torque mu_r R* F_n against the relative
+  /// spin (ConstantTorqueRolling, contact_law.h).  0, the default, is none, at no cost.
+  double rolling_friction = 0.0;
 };
 
 /// The materials of a run and the properties of each (unordered) pair of them.

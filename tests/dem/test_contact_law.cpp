@@ -1,11 +1,15 @@
 // Unit tests of the composed contact laws, driven directly through their kinematics.
 #include "dem/contact_law.h"
+#include "dem/contact_models.h"
 #include "dem/restitution.h"
+#include "expect_error.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 using namespace dem;
 
@@ -51,7 +55,7 @@ TEST(MindlinTangential, LoadSlideUnload) {
     k.v_rel = Vec3(dir * speed, 0.0, 0.0);
     const int steps = static_cast<int>(std::round((dir > 0 ? 3.0 : 6.0) * xi_slip / (speed * dt)));
     for (int s = 0; s < steps; ++s) {
-      const Vec3 f = HertzMindlinLaw::force(c, k, dt, ft, none);
+      const Vec3 f = HertzMindlinLaw::force(c, k, dt, ft, none).force;
       xi += dir * speed * dt;
       EXPECT_NEAR(f.z(), fn, 1e-10 * fn); // v_rel has no normal part: no damping force
       double expected;
@@ -158,4 +162,72 @@ TEST(Restitution, UnresolvedReboundIsAnErrorNamingThePair) {
     EXPECT_NE(std::string(e.what()).find("pair (steel, latex): coefficient of restitution e"), std::string::npos)
         << e.what();
   }
+}
+
+// The registry of contact models (contact_models.h): every keyword names its model and back,
+// and an unknown keyword is refused with the allowed ones listed.
+TEST(ContactModels, KeywordsRoundTrip) {
+  int n = 0;
+  for_each_contact_model([&](auto m) {
+    using M = decltype(m);
+    ++n;
+    EXPECT_EQ(contact_model_from_keyword(M::keyword), M::model);
+    EXPECT_STREQ(contact_model_keyword(M::model), M::keyword);
+    EXPECT_STREQ(contact_model_keyword(contact_model_from_keyword(M::keyword)), M::keyword);
+    const std::string doc = contact_model_documentation();
+    EXPECT_NE(doc.find(std::string(M::keyword) + ": " + M::documentation), std::string::npos) << doc;
+  });
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(contact_model_keywords("|"), "hertz_mindlin|linear");
+  EXPECT_EQ(contact_model_from_keyword("hertz_mindlin"), ContactModel::hertz_mindlin);
+  EXPECT_EQ(contact_model_from_keyword("linear"), ContactModel::linear_spring_dashpot);
+  // The dispatch reaches each model's own law.
+  EXPECT_EQ(with_contact_law(ContactModel::hertz_mindlin, false, [](auto law) { return decltype(law)::normal_exponent; }),
+            1.5);
+  EXPECT_EQ(with_contact_law(ContactModel::linear_spring_dashpot, true,
+                             [](auto law) { return decltype(law)::normal_exponent + decltype(law)::has_rolling; }),
+            2.0);
+}
+
+TEST(ContactModels, UnknownKeywordListsTheAllowedOnes) {
+  expect_input_error([] { contact_model_from_keyword("hertz"); },
+                     {"unknown contact model 'hertz'", "hertz_mindlin", "linear"});
+  expect_input_error([] { contact_model_from_keyword(""); }, {"must be one of hertz_mindlin, linear"});
+}
+
+// The rolling part alone, on a held contact spinning at w about y: the couple is
+// -mu_r R* F_n w/|w| on i (its opposite on j), unless that would reverse the spin within the
+// step (then I* |w| / dt); force and lever torques are those of the law without rolling,
+// exactly.  The couple and its booked dissipation to 1e-12 (round-off).
+TEST(ConstantTorqueRolling, TorqueAndItsCap) {
+  PairConstants c = steel_pair(0.3);
+  c.rolling_friction = 0.1;
+  HeldContact held(c, 2e-6);
+  ContactKinematics &k = held.k;
+  k.v_rel = Vec3::Zero();
+  k.r_i = k.r_j = 2.5e-3;
+  k.I_eff = 1e-9;
+  using Rolling = WithRolling<HertzMindlinLaw, ConstantTorqueRolling>;
+  const double dt = 1e-7, limit = 0.1 * k.R_eff * held.fn;
+  for (double w : {10.0, 1e-6}) { // a fast spin (the full torque), a creeping one (the cap)
+    k.w_rel = Vec3(0.0, w, 0.0);
+    Vec3 ft0 = Vec3::Zero(), ft1 = Vec3::Zero();
+    NoEnergyTally none;
+    EnergyTally e;
+    const ContactResult plain = HertzMindlinLaw::force(c, k, dt, ft0, none);
+    const ContactResult rolled = Rolling::force(c, k, dt, ft1, e);
+    const double expected = std::min(limit, k.I_eff * w / dt);
+    EXPECT_EQ(rolled.force, plain.force);
+    EXPECT_EQ(rolled.torque_i, plain.torque_i);
+    EXPECT_EQ(rolled.torque_j, plain.torque_j);
+    EXPECT_NEAR(rolled.couple.y(), -expected, 1e-12 * limit) << "w = " << w; // -couple on j
+    EXPECT_EQ(rolled.couple.x(), 0.0);
+    EXPECT_EQ(rolled.couple.z(), 0.0);
+    // Booked: its work while it changes w by expected dt / I* (capped: 1/2 I* w^2, all of it).
+    const double work = expected * (w - 0.5 * expected * dt / k.I_eff) * dt;
+    EXPECT_NEAR(e.rolling_dissipated, work, 1e-12 * work) << "w = " << w;
+    if (expected < limit)
+      EXPECT_NEAR(work, 0.5 * k.I_eff * w * w, 1e-12 * work);
+  }
+  EXPECT_LT(k.I_eff * 1e-6 / dt, limit); // the second case was capped
 }

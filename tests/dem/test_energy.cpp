@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
+#include <utility>
 
 using namespace dem;
 
@@ -64,14 +67,20 @@ TEST(EnergyConservation, FrictionlessElasticPacking) {
   EXPECT_LT(fine.drift, 1e-4);
 }
 
-// With friction, damping, gravity and a moving wall, the balance
-// E_mech + dissipated - wall work = E_mech(0) holds to a small fraction of what was dissipated.
-TEST(EnergyBalance, DissipativePackingWithMovingWall) {
+namespace {
+// 512 frictional, damped spheres under gravity in an open box pressed by a platen moving down
+// at 0.05 m/s, with rolling friction mu_r on every contact (0: none); returns the books at the
+// start and after 20,000 steps.
+std::pair<EnergyBook, EnergyBook> dissipative_packing_with_moving_wall(double rolling_friction) {
   const double r = 2.5e-3, spacing = 2.02 * r;
   DemSettings s;
   s.track_energy = true;
   s.gravity = Vec3(0, 0, -9.81);
-  DemSystem sys(scenes::one_material(scenes::steel(), 0.3, 0.6), s);
+  PairProperties pp;
+  pp.friction = 0.3;
+  pp.restitution = 0.6;
+  pp.rolling_friction = rolling_friction;
+  DemSystem sys(MaterialTable::single(scenes::steel(), pp), s);
   scenes::add_lattice(sys, 8, r, spacing, Vec3::Zero(), 0.3, 7);
   const double L = 8 * spacing;
   scenes::add_open_box(sys, Vec3::Zero(), Vec3::Constant(L), 0);
@@ -79,17 +88,42 @@ TEST(EnergyBalance, DissipativePackingWithMovingWall) {
   sys.add_wall(PlaneWall::moving(Vec3(0, 0, L), -Vec3::UnitZ(), 0, Vec3(0, 0, -0.05)));
   sys.initialize();
   const EnergyBook e_init = sys.energy();
-  const double b0 = e_init.balance();
   sys.run(20000);
-  const EnergyBook e = sys.energy();
+  return {e_init, sys.energy()};
+}
+
+// Two effects make the books close to 1% of the exchanged energy, not to round-off: damping
+// (and rolling resistance) is booked with the half-step velocity (first order in the step;
+// halving it halves the residual), and the incremental Mindlin spring's |F_t|^2/2k_t is no
+// potential when k_t changes with the overlap.
+void expect_balanced(const EnergyBook &e_init, const EnergyBook &e) {
+  const double exchanged = e.dissipated() + e.wall_work + std::abs(e.gravity_potential - e_init.gravity_potential);
+  EXPECT_LT(std::abs(e.balance() - e_init.balance()), 0.01 * exchanged)
+      << "dissipated " << e.dissipated() << " J, wall work " << e.wall_work << " J";
+}
+} // namespace
+
+// With friction, damping, gravity and a moving wall, the balance
+// E_mech + dissipated - wall work = E_mech(0) holds to a small fraction of what was dissipated.
+TEST(EnergyBalance, DissipativePackingWithMovingWall) {
+  const auto [e_init, e] = dissipative_packing_with_moving_wall(0.0);
   EXPECT_GT(e.friction_dissipated, 0.0);
   EXPECT_GT(e.damping_dissipated, 0.0);
   EXPECT_GT(e.wall_work, 0.0);
-  // Two effects make the books close to 1% of the exchanged energy, not to round-off: damping
-  // is booked with the half-step velocity (first order in the step; halving it halves the
-  // residual), and the incremental Mindlin spring's |F_t|^2/2k_t is no potential when k_t
-  // changes with the overlap.
-  const double exchanged = e.dissipated() + e.wall_work + std::abs(e.gravity_potential - e_init.gravity_potential);
-  EXPECT_LT(std::abs(e.balance() - b0), 0.01 * exchanged) << "dissipated " << e.dissipated() << " J, wall work "
-                                                          << e.wall_work << " J";
+  EXPECT_EQ(e.rolling_dissipated, 0.0);
+  expect_balanced(e_init, e);
+}
+
+// The same with rolling friction mu_r = 0.05: its dissipation -M_r . w_rel dt is booked as
+// rolling_dissipated and the books close as well as without it.
+TEST(EnergyBalance, DissipativePackingWithRollingResistance) {
+  const auto [e_init, e] = dissipative_packing_with_moving_wall(0.05);
+  EXPECT_GT(e.rolling_dissipated, 0.0);
+  EXPECT_GT(e.friction_dissipated, 0.0);
+  EXPECT_GT(e.wall_work, 0.0);
+  RecordProperty("rolling_fraction_of_dissipated", std::to_string(e.rolling_dissipated / e.dissipated()));
+  std::printf("rolling dissipated %.4e J of %.4e J dissipated; residual %.3e J of %.4e J exchanged\n",
+              e.rolling_dissipated, e.dissipated(), std::abs(e.balance() - e_init.balance()),
+              e.dissipated() + e.wall_work + std::abs(e.gravity_potential - e_init.gravity_potential));
+  expect_balanced(e_init, e);
 }
