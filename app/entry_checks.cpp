@@ -31,11 +31,16 @@ void check_entries(const TriaxialParameters &prm) {
 
   const ContactLawParameters &c = prm.contact;
   fraction(c.restitution, "Contact law/Restitution");
-  if (dem::with_contact_law(c.model, [](auto law) { return decltype(law)::needs_springs; })) {
+  if (dem::with_contact_law(c.model, false, [](auto law) { return decltype(law)::needs_springs; })) {
     const std::string unit = std::string("N/m, Model = ") + dem::contact_model_keyword(c.model);
     positive(c.normal_stiffness, "Contact law/Normal stiffness", unit.c_str());
     positive(c.tangential_stiffness, "Contact law/Tangential stiffness", unit.c_str());
   }
+  // The DEM has the rolling resistance (dem::PairProperties::rolling_friction), but the material
+  // pairs of the test are made in triaxial_test.cpp, which another change is rewriting: until
+  // it passes the entry on to the particle pair, a non-zero value is refused, not ignored.
+  require_entry(c.rolling_friction == 0.0, "Contact law/Rolling friction", c.rolling_friction,
+                "0 for now (rolling resistance is not yet passed from the input to the test's particle pairs)");
 
   const LoadingParameters &l = prm.loading;
   positive(l.confining_stress, "Loading/Confining stress", "Pa");

@@ -167,6 +167,11 @@ void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
                     "Linear model: k_n (N/m), > 0.");
   prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double),
                     "Linear model: k_t (N/m), > 0.");
+  prm.declare_entry("Rolling friction", "0", Patterns::Double(0, max_double),
+                    "Particle-particle rolling resistance mu_r >= 0 (dimensionless): a torque "
+                    "mu_r R* F_n against the relative spin of the two spheres (constant directional "
+                    "torque, Ai et al. 2011 model A), at most what stops that spin within the step; "
+                    "0 = none, at no cost.  Particle-wall contacts have none.");
   prm.leave_subsection();
 }
 
@@ -177,6 +182,7 @@ void ContactLawParameters::parse_parameters(ParameterHandler &prm) {
   restitution = prm.get_double("Restitution");
   normal_stiffness = prm.get_double("Normal stiffness");
   tangential_stiffness = prm.get_double("Tangential stiffness");
+  rolling_friction = prm.get_double("Rolling friction");
   prm.leave_subsection();
 }
 

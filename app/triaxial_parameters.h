@@ -72,6 +72,7 @@ struct ContactLawParameters {
   double restitution = 0.5;           ///< e, every contact
   double normal_stiffness = 1e6;      ///< k_n (N/m), linear only
   double tangential_stiffness = 0.8e6; ///< k_t (N/m), linear only
+  double rolling_friction = 0.0;      ///< particle-particle mu_r (dimensionless); walls: 0
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm);

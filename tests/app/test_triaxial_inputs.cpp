@@ -100,6 +100,15 @@ TEST(TriaxialInputs, ZeroWhereZeroIsMeaninglessNamesFileLineAndEntry) {
   const std::string hertz =
       write_file("hertz.prm", "subsection Contact law\n  set Tangential stiffness = 0\nend\n");
   EXPECT_NO_THROW(app::read_parameters(hertz, {}));
+  // Rolling friction: negative values are out of the pattern; a positive one is refused until
+  // the test driver passes it to the particle pairs.
+  EXPECT_TRUE(contains(input_error(hertz, {"Contact law/Rolling friction=-0.1"}), "Rolling friction"));
+  EXPECT_EQ(input_error(hertz, {"Contact law/Rolling friction=0.1"}),
+            "--set 'Contact law/Rolling friction=0.1': Contact law/Rolling friction = 0.1 is out of range: must be "
+            "0 for now (rolling resistance is not yet passed from the input to the test's particle pairs)");
+  EXPECT_EQ(app::read_parameters(hertz, {}).contact.model, dem::ContactModel::hertz_mindlin);
+  EXPECT_EQ(app::read_parameters(linear, {"Contact law/Tangential stiffness=1e6"}).contact.model,
+            dem::ContactModel::linear_spring_dashpot);
 
   // The program stops before any work: exit code 2, no output folder.
   const std::string rate = write_file("rate.prm", "subsection Loading\n  set Strain rate = 0\nend\n");
