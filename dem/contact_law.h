@@ -168,8 +168,8 @@ struct ContactLaw {
       Rolling::add(c, k, fn, dt, res, tally);
     res.force = fn * k.normal + ft;
     const Vec3 nxf = k.normal.cross(res.force);
-    res.torque_i = -k.r_i * nxf;
-    res.torque_j = -k.r_j * nxf;
+    res.torque_i = -(k.r_i * nxf);
+    res.torque_j = -(k.r_j * nxf);
     return res;
   }
 };
