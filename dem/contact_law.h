@@ -45,9 +45,9 @@ struct ContactResult {
   Vec3 couple = Vec3::Zero(); ///< rolling resistance on i (N m); unread without a rolling part
 };
 
-// The kernels call a law once per contact from three places; GCC then keeps its body out of
-// line, a call per contact (3-5% of the force phase) that also rounds the torque sums
-// differently.  Forced inline, the law costs what it did when it returned the force alone.
+// The kernels call a law from three places; returning the torques too, its body grew enough
+// for GCC to keep it out of line: a call per contact, and a product -r n x F that can no
+// longer be fused (FMA) with the kernel's sum.  Forced inline, as it was inlined before.
 #if defined(__GNUC__)
 #define DEM_CONTACT_INLINE inline __attribute__((always_inline))
 #else
