@@ -5,6 +5,7 @@
 #include "parameter_file.h"
 #include "specimen_capacity.h"
 
+#include "dem/contact_models.h"
 #include "dem/error.h"
 #include "dem/size_distribution.h"
 
@@ -154,9 +155,10 @@ void ParticleParameters::parse_parameters(ParameterHandler &prm) {
 // --------------------------------------------------------------------------- Contact law
 void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Model", "hertz_mindlin", Patterns::Selection("hertz_mindlin|linear"),
-                    "hertz_mindlin: F_n = 4/3 E* sqrt(R*) delta^3/2 with Mindlin no-slip tangential springs; "
-                    "linear: spring-dashpot with the stiffnesses below.  Serves every contact.");
+  // Keywords, default and documentation come from the models' registry (dem/contact_models.h).
+  prm.declare_entry("Model", dem::contact_model_keyword(ContactLawParameters().model),
+                    Patterns::Selection(dem::contact_model_keywords("|")),
+                    dem::contact_model_documentation() + ".  Serves every contact.");
   prm.declare_entry("Friction", "0.096", Patterns::Double(0, max_double),
                     "Particle-particle Coulomb coefficient mu (|F_t| <= mu F_n).");
   prm.declare_entry("Restitution", "0.5", Patterns::Double(0, 1),
@@ -165,16 +167,22 @@ void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
                     "Linear model: k_n (N/m), > 0.");
   prm.declare_entry("Tangential stiffness", "0.8e6", Patterns::Double(0, max_double),
                     "Linear model: k_t (N/m), > 0.");
+  prm.declare_entry("Rolling friction", "0", Patterns::Double(0, max_double),
+                    "Particle-particle rolling resistance mu_r >= 0 (dimensionless): a torque "
+                    "mu_r R* F_n against the relative spin of the two spheres (constant directional "
+                    "torque, Ai et al. 2011 model A), at most what stops that spin within the step; "
+                    "0 = none, at no cost.  Particle-wall contacts have none.");
   prm.leave_subsection();
 }
 
 void ContactLawParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  model = prm.get("Model") == "linear" ? ContactLawKind::linear : ContactLawKind::hertz_mindlin;
+  model = dem::contact_model_from_keyword(prm.get("Model"));
   friction = prm.get_double("Friction");
   restitution = prm.get_double("Restitution");
   normal_stiffness = prm.get_double("Normal stiffness");
   tangential_stiffness = prm.get_double("Tangential stiffness");
+  rolling_friction = prm.get_double("Rolling friction");
   prm.leave_subsection();
 }
 

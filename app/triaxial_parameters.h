@@ -4,6 +4,8 @@
 // them) and parses them back; validate() checks what a pattern cannot (consistency between
 // entries) and throws dem::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
 // includes deal.II.
+#include "dem/dem_settings.h"
+
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -53,16 +55,15 @@ struct ParticleParameters {
   void parse_parameters(dealii::ParameterHandler &prm);
 };
 
-enum class ContactLawKind { hertz_mindlin, linear };
-
 /// The particle-particle contact law; walls use the same law with their own friction.
 struct ContactLawParameters {
   static constexpr const char *section = "Contact law";
-  ContactLawKind model = ContactLawKind::hertz_mindlin;
+  dem::ContactModel model = dem::ContactModel::hertz_mindlin; ///< keywords: dem/contact_models.h
   double friction = 0.096;            ///< particle-particle mu
   double restitution = 0.5;           ///< e, every contact
   double normal_stiffness = 1e6;      ///< k_n (N/m), linear only
   double tangential_stiffness = 0.8e6; ///< k_t (N/m), linear only
+  double rolling_friction = 0.0;      ///< particle-particle mu_r (dimensionless); walls: 0
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm);

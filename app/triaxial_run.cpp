@@ -59,21 +59,22 @@ void TriaxialRun::make_specimen() {
   // The walls are of the particles' elastic material; only the pair friction differs.
   const int ball = mats.add(solid), cylinder = mats.add(solid), platen = mats.add(solid);
   ball_ = ball, cylinder_material_ = cylinder, platen_material_ = platen;
-  const auto pair = [&](int a, int b, double mu) {
+  const auto pair = [&](int a, int b, double mu, double mu_rolling) {
     dem::PairProperties p;
     p.friction = mu;
+    p.rolling_friction = mu_rolling;
     p.restitution = prm_.contact.restitution;
     p.normal_stiffness = prm_.contact.normal_stiffness;
     p.tangential_stiffness = prm_.contact.tangential_stiffness;
     mats.set_pair(a, b, p);
   };
-  pair(ball, ball, prm_.contact.friction);
-  pair(ball, cylinder, prm_.lateral.friction);
-  pair(ball, platen, prm_.platens.friction);
+  // Rolling resistance between the particles only: the walls are smooth to rolling.
+  pair(ball, ball, prm_.contact.friction, prm_.contact.rolling_friction);
+  pair(ball, cylinder, prm_.lateral.friction, 0.0);
+  pair(ball, platen, prm_.platens.friction, 0.0);
 
   dem::DemSettings settings;
-  settings.contact_model = prm_.contact.model == ContactLawKind::linear ? dem::ContactModel::linear_spring_dashpot
-                                                                        : dem::ContactModel::hertz_mindlin;
+  settings.contact_model = prm_.contact.model;
   settings.time_step_factor = prm_.numerics.time_step_factor;
   settings.local_damping = prm_.numerics.consolidation_damping;
   settings.threads = static_cast<int>(prm_.numerics.threads);

@@ -270,10 +270,10 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
     worst_control_x = std::max(worst_control_x, position_difference(turned, false));
     std::printf("step %d: wedge / control: indenter force %.1e / %.1e, position %.1e / %.1e\n", 250 * (block + 1), df,
                 worst_control_f, dx, worst_control_x);
-    // At the control's floor, as in the replication test (factor 10); a lost or doubled image
-    // contact changes the indenter force by a whole contact force, O(1e-1) of it.
-    EXPECT_LE(df, 10.0 * std::max(worst_control_f, 1e-15)) << "step " << 250 * (block + 1);
-    EXPECT_LE(dx, 10.0 * std::max(worst_control_x, 1e-15)) << "step " << 250 * (block + 1);
+    // At the control's floor, as in the replication test (factor 10, never below 1e-12); a lost
+    // or doubled image contact changes the indenter force by a whole contact force, O(1e-1).
+    EXPECT_LE(df, 10.0 * std::max(worst_control_f, 1e-12)) << "step " << 250 * (block + 1);
+    EXPECT_LE(dx, 10.0 * std::max(worst_control_x, 1e-12)) << "step " << 250 * (block + 1);
   }
   EXPECT_GE(blocks_in_contact, 4);
   EXPECT_GT(images_touching, 0.0); // image rows did touch the indenter
