@@ -3,7 +3,7 @@
 #include "entry_error.h"
 #include "packing_file.h"
 
-#include "dem/contact_models.h"
+#include "dem/contact/contact_models.h"
 
 namespace app {
 

@@ -2,7 +2,7 @@
 // An input error about one entry "Section/Entry" of the parameters.  The checks after parsing
 // (validate()) know the entry but not where it was set; read_parameters() catches this error
 // and prefixes the origin of the entry: "FILE:LINE", "--set '...'" or "(default)".
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <string>
 

@@ -17,7 +17,7 @@
 #include "triaxial_run.h"
 #include "version.h"
 
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <cstdio>
 #include <cstring>

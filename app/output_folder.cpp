@@ -1,6 +1,6 @@
 #include "output_folder.h"
 
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <cerrno>
 #include <cstdio>

@@ -2,8 +2,8 @@
 
 #include "packing_hdf5.h"
 
-#include "dem/error.h"
-#include "dem/packing_csv.h"
+#include "common/error.h"
+#include "dem/io/packing_csv.h"
 
 namespace app {
 

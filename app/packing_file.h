@@ -1,6 +1,6 @@
 #pragma once
-// A packing file by its ending: .csv (dem/packing_csv.h) or .h5 / .hdf5 (packing_hdf5.h).
-#include "dem/packing_data.h"
+// A packing file by its ending: .csv (dem/io/packing_csv.h) or .h5 / .hdf5 (packing_hdf5.h).
+#include "dem/io/packing_data.h"
 
 #include <string>
 

@@ -1,7 +1,7 @@
 #include "packing_hdf5.h"
 
-#include "dem/atomic_file.h"
-#include "dem/error.h"
+#include "dem/io/atomic_file.h"
+#include "common/error.h"
 
 #include <hdf5.h>
 

@@ -3,7 +3,7 @@
 //   /positions  N x 3 double (m)      /radii   N double (m)
 //   /velocities N x 3 double (m/s)    /spins   N x 3 double (rad/s)   (optional, both or none)
 // Values are stored as IEEE doubles, so a round trip is bit-exact.
-#include "dem/packing_data.h"
+#include "dem/io/packing_data.h"
 
 #include <string>
 

@@ -2,7 +2,7 @@
 
 #include "packing_file.h"
 
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // hand), found before the DEM is built so that the message names the file and its lines; the
 // DEM's own check (DemSystem::initialize) knows particle numbers only.  Pairs across the
 // periodic planes of the wedge are left to that check.
-#include "dem/packing_data.h"
+#include "dem/io/packing_data.h"
 
 #include <string>
 

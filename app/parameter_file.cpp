@@ -1,6 +1,6 @@
 #include "parameter_file.h"
 
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <fstream>
 #include <sstream>

@@ -3,7 +3,7 @@
 #include "entry_error.h"
 #include "specimen_packing.h"
 
-#include "dem/size_distribution.h"
+#include "dem/packing/size_distribution.h"
 
 #include <cmath>
 #include <sstream>

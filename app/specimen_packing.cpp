@@ -3,11 +3,11 @@
 #include "packing_file.h"
 #include "packing_overlaps.h"
 
-#include "dem/dem_settings.h"
-#include "dem/error.h"
-#include "dem/fcc_lattice.h"
-#include "dem/packing_generator.h"
-#include "dem/wedge_region.h"
+#include "dem/system/dem_settings.h"
+#include "common/error.h"
+#include "dem/packing/fcc_lattice.h"
+#include "dem/packing/packing_generator.h"
+#include "dem/packing/wedge_region.h"
 
 #include <cmath>
 #include <memory>

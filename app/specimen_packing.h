@@ -3,8 +3,8 @@
 // (PackingGenerator in the WedgeRegion), an FCC lattice, or a CSV/HDF5 file.
 #include "triaxial_parameters.h"
 
-#include "dem/packing_data.h"
-#include "dem/size_distribution.h"
+#include "dem/io/packing_data.h"
+#include "dem/packing/size_distribution.h"
 
 namespace app {
 

@@ -5,9 +5,9 @@
 #include "parameter_file.h"
 #include "specimen_capacity.h"
 
-#include "dem/contact_models.h"
-#include "dem/error.h"
-#include "dem/size_distribution.h"
+#include "dem/contact/contact_models.h"
+#include "common/error.h"
+#include "dem/packing/size_distribution.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -155,7 +155,7 @@ void ParticleParameters::parse_parameters(ParameterHandler &prm) {
 // --------------------------------------------------------------------------- Contact law
 void ContactLawParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  // Keywords, default and documentation come from the models' registry (dem/contact_models.h).
+  // Keywords, default and documentation come from the models' registry (dem/contact/contact_models.h).
   prm.declare_entry("Model", dem::contact_model_keyword(ContactLawParameters().model),
                     Patterns::Selection(dem::contact_model_keywords("|")),
                     dem::contact_model_documentation() + ".  Serves every contact.");

@@ -4,7 +4,7 @@
 // them) and parses them back; validate() checks what a pattern cannot (consistency between
 // entries) and throws dem::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
 // includes deal.II.
-#include "dem/dem_settings.h"
+#include "dem/system/dem_settings.h"
 
 #include <iosfwd>
 #include <string>
@@ -58,7 +58,7 @@ struct ParticleParameters {
 /// The particle-particle contact law; walls use the same law with their own friction.
 struct ContactLawParameters {
   static constexpr const char *section = "Contact law";
-  dem::ContactModel model = dem::ContactModel::hertz_mindlin; ///< keywords: dem/contact_models.h
+  dem::ContactModel model = dem::ContactModel::hertz_mindlin; ///< keywords: dem/contact/contact_models.h
   double friction = 0.096;            ///< particle-particle mu
   double restitution = 0.5;           ///< e, every contact
   double normal_stiffness = 1e6;      ///< k_n (N/m), linear only

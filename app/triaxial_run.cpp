@@ -7,7 +7,7 @@
 #include "version.h"
 
 #include "coupling/unbalanced_force.h"
-#include "dem/atomic_file.h"
+#include "dem/io/atomic_file.h"
 
 #include <algorithm>
 #include <chrono>

@@ -25,7 +25,7 @@
 
 #include "coupling/rigid_cylinder.h"
 #include "coupling/triaxial_stages.h"
-#include "dem/dem_system.h"
+#include "dem/system/dem_system.h"
 
 #include <cmath>
 #include <cstdint>

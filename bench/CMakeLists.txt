@@ -1,7 +1,7 @@
 # Benchmarks print their figures; they are run by hand (figures in the README) and a short
 # version of each runs in CTest as a smoke test (label "bench").
 add_executable(dem_throughput dem_throughput.cpp)
-target_link_libraries(dem_throughput PRIVATE wedge_dem)
+target_link_libraries(dem_throughput PRIVATE wedge_packing)
 target_include_directories(dem_throughput PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 if(WEDGE_BUILD_TESTS)
   # Smoke run: the program must settle a packing, step it and print its JSON figures.
@@ -12,7 +12,7 @@ endif()
 
 # The periodic wedge's saving: full cylinder against wedges of 90, 45 and 30 degrees.
 add_executable(wedge_cost wedge_cost.cpp)
-target_link_libraries(wedge_cost PRIVATE wedge_dem)
+target_link_libraries(wedge_cost PRIVATE wedge_packing)
 if(WEDGE_BUILD_TESTS)
   add_test(NAME bench_wedge_cost_smoke COMMAND wedge_cost --wedge-particles 300 --steps 50)
   set_tests_properties(bench_wedge_cost_smoke PROPERTIES LABELS "regression;dem"

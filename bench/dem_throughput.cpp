@@ -6,8 +6,8 @@
 // (K: the most settling steps, default 30,000; settling ends earlier once the contact network
 // has formed).
 // Prints a human-readable report, then one JSON object (the last lines of stdout).
-#include "dem/dem_system.h"
-#include "dem/packing_generator.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/packing_generator.h"
 #include "peak_memory.h"
 
 #include <algorithm>

@@ -19,10 +19,10 @@
 // sigma_3), in alternating blocks.
 // Usage: wedge_cost [--wedge-particles N] [--steps S]   (N: particles of the 90-degree wedge)
 // Prints a table, then one JSON object (the last line of stdout).
-#include "dem/cylinder_wall.h"
-#include "dem/dem_system.h"
-#include "dem/packing_generator.h"
-#include "dem/wedge_region.h"
+#include "dem/boundaries/cylinder_wall.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/packing_generator.h"
+#include "dem/packing/wedge_region.h"
 
 #include <Eigen/Geometry>
 

@@ -3,7 +3,7 @@
 // LateralBoundary: rho = R about z between the platens, fixed or a radial stress servo.
 #include "lateral_boundary.h"
 
-#include "dem/dem_system.h"
+#include "dem/system/dem_system.h"
 
 namespace coupling {
 

@@ -2,7 +2,7 @@
 
 #include "unbalanced_force.h"
 
-#include "dem/loading_ramp.h"
+#include "dem/boundaries/loading_ramp.h"
 
 #include <algorithm>
 #include <cmath>

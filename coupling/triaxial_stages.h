@@ -12,7 +12,7 @@
 // StageSettings::window steps end with recorded contacts (the unbalanced force ratio).
 #include "lateral_boundary.h"
 
-#include "dem/dem_system.h"
+#include "dem/system/dem_system.h"
 
 #include <cstdint>
 
@@ -71,7 +71,7 @@ public:
   /// with balanced forces would start the shear from a moving state), or max_steps.
   bool consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps, Window &last);
   /// The top platen moves down from rest, its speed rising as a half-cosine to rate H0 at the
-  /// axial strain ramp_strain (dem/loading_ramp.h), until the axial strain final_strain (from
+  /// axial strain ramp_strain (dem/boundaries/loading_ramp.h), until the axial strain final_strain (from
   /// the height H0 at its start).  Returns the number of steps.
   std::uint64_t shear(double rate, double ramp_strain, double final_strain);
   /// The steps shear() will take, counted with the speeds the platen will move at (it moves by

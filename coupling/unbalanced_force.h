@@ -3,7 +3,7 @@
 // a particle over the mean contact force (particle and wall contacts) of the last step (local
 // damping included in F_i); -> 0 at equilibrium.  Needs the contacts of that step recorded
 // (DemSystem::set_record_contacts).
-#include "dem/dem_system.h"
+#include "dem/system/dem_system.h"
 
 namespace coupling {
 

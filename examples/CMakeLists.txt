@@ -1,5 +1,5 @@
 add_executable(platen_compression platen_compression/platen_compression.cpp)
-target_link_libraries(platen_compression PRIVATE wedge_coupling)
+target_link_libraries(platen_compression PRIVATE wedge_coupling wedge_packing)
 if(WEDGE_BUILD_TESTS)
   # The default example runs in CI (a smaller specimen) so that it cannot rot.
   add_test(NAME example_platen_compression COMMAND platen_compression --particles 600)

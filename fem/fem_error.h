@@ -1,8 +1,8 @@
 #pragma once
 // Errors raised by the membrane module.  Bad input raises the project's one InputError (from
-// dem/error.h, header-only, no Eigen), so that a program catches one type for every module;
+// common/error.h, header-only, no Eigen), so that a program catches one type for every module;
 // every input message names the parameter, its value and the allowed range.
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <stdexcept>
 

@@ -3,7 +3,7 @@
 #   ctest -L unit      ctest -L validation      ctest -L dem
 function(wedge_add_test name source tier module)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE wedge_dem GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE wedge_dem wedge_packing wedge_io GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # gtest_add_tests scans the source for TEST() at configure time and returns the test names,
   # so that both labels can be set as a list (gtest_discover_tests splits a label list in

@@ -4,15 +4,15 @@
 //   2. consolidate it isotropically to sigma_3 = 50 kPa (top platen and two side walls are
 //      stress servos, Cundall damping on);
 //   3. shear it: the top platen starts from rest, reaches a constant axial strain rate at 0.2%
-//      axial strain (dem/loading_ramp.h) and moves on to 5% while the side walls keep sigma_3
+//      axial strain (dem/boundaries/loading_ramp.h) and moves on to 5% while the side walls keep sigma_3
 //      (strain control), printing stresses, volume change and coordination as it goes, then
 //      the timing report.
 // The stages are those of `triaxial` (coupling::TriaxialStages); the two servo side walls are
 // the lateral boundary (BoxSides).
 // Usage: platen_compression [--particles N] [--csv FILE]
 #include "coupling/triaxial_stages.h"
-#include "dem/dem_system.h"
-#include "dem/packing_generator.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/packing_generator.h"
 
 #include <chrono>
 #include <cmath>

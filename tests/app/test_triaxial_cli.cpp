@@ -3,7 +3,7 @@
 #include "triaxial_cli.h"
 #include "triaxial_parameters.h"
 
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <gtest/gtest.h>
 

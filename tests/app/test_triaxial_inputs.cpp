@@ -10,8 +10,8 @@
 #include "thread_limit.h"
 #include "triaxial_parameters.h"
 
-#include "dem/error.h"
-#include "dem/packing_csv.h"
+#include "common/error.h"
+#include "dem/io/packing_csv.h"
 
 #include <gtest/gtest.h>
 

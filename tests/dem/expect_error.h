@@ -1,6 +1,6 @@
 #pragma once
 // Checks that bad input is refused with a message naming the quantity and its allowed range.
-#include "dem/error.h"
+#include "common/error.h"
 
 #include <gtest/gtest.h>
 

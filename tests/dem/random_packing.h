@@ -1,6 +1,6 @@
 #pragma once
 // A seeded packing with full-mantissa values over many decades, for file round-trip tests.
-#include "dem/packing_data.h"
+#include "dem/io/packing_data.h"
 
 #include <random>
 

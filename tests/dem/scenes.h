@@ -1,6 +1,6 @@
 #pragma once
 // Small scenes shared by the DEM tests.
-#include "dem/dem_system.h"
+#include "dem/system/dem_system.h"
 
 #include <random>
 

@@ -1,7 +1,7 @@
 // Unit tests of the composed contact laws, driven directly through their kinematics.
-#include "dem/contact_law.h"
-#include "dem/contact_models.h"
-#include "dem/restitution.h"
+#include "dem/contact/contact_law.h"
+#include "dem/contact/contact_models.h"
+#include "dem/contact/restitution.h"
 #include "expect_error.h"
 #include "scenes.h"
 

@@ -7,9 +7,9 @@
 //     and by their images (the particles near phi = theta touch it as image rows), against the
 //     full cylinder with the indenter's n turned copies: the same indenter force and particle
 //     positions, at the round-off floor of a control (the full cylinder turned by 0.3 rad).
-#include "dem/dem_system.h"
-#include "dem/packing_generator.h"
-#include "dem/wedge_region.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/packing_generator.h"
+#include "dem/packing/wedge_region.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Bad parameters are refused with a message that names the quantity and its allowed range.
-#include "dem/time_step.h"
+#include "dem/system/time_step.h"
 #include "expect_error.h"
 #include "scenes.h"
 

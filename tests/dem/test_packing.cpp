@@ -1,10 +1,10 @@
 // Sample generation: size distributions, packing regions, the random packing generator and the
 // FCC lattice, checked against exact counts, analytic values and brute-force overlap checks.
-#include "dem/error.h"
-#include "dem/fcc_lattice.h"
-#include "dem/packing_generator.h"
-#include "dem/packing_region.h"
-#include "dem/size_distribution.h"
+#include "common/error.h"
+#include "dem/packing/fcc_lattice.h"
+#include "dem/packing/packing_generator.h"
+#include "dem/packing/packing_region.h"
+#include "dem/packing/size_distribution.h"
 
 #include "expect_error.h"
 

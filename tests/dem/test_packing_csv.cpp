@@ -1,5 +1,5 @@
 // Packing CSV files: bit-exact round trips, atomic writes, and bad files named by line/column.
-#include "dem/packing_csv.h"
+#include "dem/io/packing_csv.h"
 
 #include "expect_error.h"
 #include "random_packing.h"

@@ -1,8 +1,8 @@
 // Particle stress moments M_p = -sum_c (x_c - x_p) (x) f_c from the recorded contacts: the
 // analytic value in a compressed FCC lattice (also for spheres whose neighbours are images in
 // a wedge), and the exact identity with the boundary forces in a settled box.
-#include "dem/dem_system.h"
-#include "dem/fcc_lattice.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/fcc_lattice.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>

@@ -23,8 +23,8 @@
 // interior stress averages (particle stress moments away from the walls) read 6-10% below the
 // theory: the deformation is not homogeneous, and the boundary averages are what the
 // seed paper and the laboratory report.
-#include "dem/dem_system.h"
-#include "dem/fcc_lattice.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/fcc_lattice.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // k between two equal spheres of mass m is stable below dt_c = 2 / omega, omega^2 = k / m* with
 // the reduced mass m* = m / 2, i.e. dt_c = sqrt(2 m / k) (not 2 sqrt(m / k), which is the limit
 // of a sphere on a wall and is sqrt(2) too large for a pair).
-#include "dem/dem_system.h"
+#include "dem/system/dem_system.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // The rotational periodic wedge: a wedge run replicates the full cylinder built from its n
 // rotated copies, the contacts near the axis are those of the full cylinder, forces stay
 // continuous across boundary crossings, and an undamped run conserves L_z and energy.
-#include "dem/dem_system.h"
-#include "dem/packing_generator.h"
-#include "dem/wedge_region.h"
+#include "dem/system/dem_system.h"
+#include "dem/packing/packing_generator.h"
+#include "dem/packing/wedge_region.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>

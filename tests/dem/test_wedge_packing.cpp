@@ -2,8 +2,8 @@
 // theta/2 R^2 H, and no overlap above the tolerance across the periodic boundaries, checked by
 // brute force against every rotated copy of every sphere, independent of the generator's own
 // image search.
-#include "dem/packing_generator.h"
-#include "dem/wedge_region.h"
+#include "dem/packing/packing_generator.h"
+#include "dem/packing/wedge_region.h"
 
 #include <gtest/gtest.h>
 

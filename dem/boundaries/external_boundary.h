@@ -1,0 +1,72 @@
+#pragma once
+// A body owned outside dem/ that the particles touch (the membrane of the coupling), as a
+// surface (surface.h) that DemSystem asks for its contacts inside every force evaluation.
+//
+// Call protocol (DemSystem, add_external_boundary):
+//  * each step, before the neighbour-rebuild test: displacement_since_build() — how far (m)
+//    any point of the body has moved since the last on_rebuild(); a rebuild is due when a
+//    particle and the body have together closed the skin, as for the built-in walls;
+//  * at every neighbour rebuild, after the owned particles were turned into the wedge,
+//    re-ordered and their images made: on_rebuild(map), with the old -> new row of every
+//    owned particle and the turn each particle id was given (WedgeHistoryCarry's turns), so
+//    that the body's tangential histories (it owns them) follow their particles;
+//  * inside every force evaluation, after the particle pairs and the built-in surfaces, before
+//    the images are folded back: find_contacts(view, out), then receive_reactions(out, forces).
+//    The view shows the owned rows [0, size()) and the image rows [size(), n_rows()) with the
+//    owner row and the turn k of each image (an image row is the owner turned by R^k); the body
+//    appends one ExternalContact per *physical* contact with overlap > 0 (a particle near a
+//    periodic plane touches the body's turned copy as its image row: report that contact on one
+//    row only), each pointing at its tangential force history (on the particle, in the row's
+//    frame), which the body keeps and zeroes when a contact ends.  DemSystem computes each force
+//    with the run's contact law (ContactLaw::force, as for the walls: R* = r, m* = m), adds it to
+//    the row (an image's force is folded to its owner with the others), watches the overlap,
+//    records the contact (stress moments) and books its work in the energy tally; forces[q] is
+//    the force on the particle of contacts[q] (N, the row's frame): the body takes minus it.
+// Virtual calls: three per body per step (none per contact).
+#include "dem/particles/particle_store.h"
+#include "dem/periodic/periodic_wedge.h"
+#include "dem/boundaries/surface.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace dem {
+
+/// One contact of a particle row with an external body.
+struct ExternalContact {
+  std::uint32_t row;      ///< owned [0, size()) or image [size(), n_rows()) particle row
+  SurfaceContact contact; ///< normal into the particle, overlap > 0, body velocity there
+  Vec3 *history;          ///< the body's tangential force history of this contact
+};
+
+/// The particles as an external body sees them in a force evaluation.
+struct ParticleView {
+  const ParticleStore &particles;     ///< owned rows, then image rows
+  const std::uint32_t *image_owner;   ///< owned row of image g (row size() + g)
+  const int *image_turn;              ///< its turn k: image = R^k owner
+  const PeriodicWedge &wedge;
+  double dt;                          ///< s
+};
+
+/// What a neighbour rebuild changed.
+struct RebuildMap {
+  const std::vector<std::uint32_t> &new_index; ///< old owned row -> new owned row
+  /// Per particle id, the turn m (x -> R^m x) that brought it back into the wedge at this
+  /// rebuild (empty without periodicity).
+  const std::vector<int> &turn_of_id;
+  const ParticleStore &particles;              ///< after the rebuild
+  const PeriodicWedge &wedge;                  ///< rotation(m) turns a history with its particle
+};
+
+class ExternalBoundary {
+public:
+  virtual ~ExternalBoundary() = default;
+  /// The material of the body (its pair properties with the particles' material).
+  virtual int material() const = 0;
+  virtual double displacement_since_build() const = 0;
+  virtual void on_rebuild(const RebuildMap &map) = 0;
+  virtual void find_contacts(const ParticleView &view, std::vector<ExternalContact> &contacts) = 0;
+  virtual void receive_reactions(const std::vector<ExternalContact> &contacts, const std::vector<Vec3> &forces) = 0;
+};
+
+} // namespace dem
