@@ -19,6 +19,8 @@
 // sigma_3), in alternating blocks.
 // Usage: wedge_cost [--wedge-particles N] [--steps S]   (N: particles of the 90-degree wedge)
 // Prints a table, then one JSON object (the last line of stdout).
+#include "coupling/rigid_cylinder.h"
+#include "coupling/triaxial_stages.h"
 #include "dem/boundaries/cylinder_wall.h"
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
@@ -101,27 +103,30 @@ Compacted settle(const std::vector<Vec3> &centres, const std::vector<double> &ra
   const std::size_t top =
       sys.add_wall(PlaneWall::servo(Vec3(0, 0, H), -Vec3::UnitZ(), 0, 0.5 * angle * R * R, servo));
   sys.set_cylinder_wall(CylinderWall::servo(R, 0, servo), floor, top);
-  const std::uint64_t window = 1000, max_steps = 200000;
+  // The triaxial program's consolidation stage with this benchmark's rest criterion in place of
+  // its unbalanced-force and creep limits (both off).
+  coupling::RigidCylinder cylinder(sys, servo);
+  coupling::StageSettings stage;
+  stage.window = 1000;
+  stage.tolerance = 0.02;
+  stage.unbalanced = std::numeric_limits<double>::infinity();
+  stage.creep_fraction = std::numeric_limits<double>::infinity();
+  stage.servo = servo;
+  coupling::StageObserver quiet;
+  coupling::TriaxialStages stages(sys, top, cylinder, solid_volume(radii), stage, quiet);
   double z_last = 0.0;
-  bool done = false;
-  while (!done) {
-    if (sys.steps_done() >= max_steps)
-      throw std::runtime_error("compaction of the " + std::to_string(sectors) + "-sector wedge not at rest in " +
-                               std::to_string(max_steps) + " steps");
-    double axial = 0.0, radial = 0.0;
-    for (std::uint64_t k = 0; k < window; ++k) {
-      const double r = sys.cylinder_wall().radius();
-      sys.wall(top).set_area(0.5 * angle * r * r);
-      sys.step();
-      axial += sys.wall(top).normal_stress() / window;
-      radial += sys.radial_stress() / window;
-    }
+  const auto at_rest = [&](const coupling::Window &) {
     const double z = sys.coordination_number();
     const EnergyBook e = sys.energy();
-    done = std::abs(axial / confining_stress - 1.0) < 0.02 && std::abs(radial / confining_stress - 1.0) < 0.02 &&
-           e.kinetic() < 1e-2 * (e.elastic_normal + e.elastic_tangential) && std::abs(z - z_last) < 0.005 * z;
+    const bool rest = e.kinetic() < 1e-2 * (e.elastic_normal + e.elastic_tangential) && std::abs(z - z_last) < 0.005 * z;
     z_last = z;
-  }
+    return rest;
+  };
+  const std::uint64_t max_steps = 200000;
+  coupling::Window last;
+  if (!stages.consolidate(confining_stress, true, 1.0, max_steps, last, at_rest))
+    throw std::runtime_error("compaction of the " + std::to_string(sectors) + "-sector wedge not at rest in " +
+                             std::to_string(max_steps) + " steps");
   Compacted c;
   c.R = sys.cylinder_wall().radius();
   c.H = sys.specimen_height();

@@ -39,7 +39,6 @@ template <class Done>
 bool TriaxialStages::run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last) {
   const unsigned int window = settings_.window;
   const std::uint64_t start = sys_.steps_done();
-  const double window_time = window * sys_.time_step();
   double h0 = height(), v0 = lateral_.volume();
   while (sys_.steps_done() - start + window <= max_steps) {
     double axial = 0.0, radial = 0.0;
@@ -48,7 +47,8 @@ bool TriaxialStages::run_windows(Stage stage, std::uint64_t max_steps, Done done
       axial += axial_stress();
       radial += lateral_.radial_stress();
     }
-    const double h = height(), v = lateral_.volume();
+    // The step is known once the system is initialised (its first step).
+    const double h = height(), v = lateral_.volume(), window_time = window * sys_.time_step();
     last = Window{axial / window, radial / window, unbalanced_force_ratio(sys_), porosity(),
                   std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time};
     h0 = h, v0 = v;
@@ -86,7 +86,7 @@ TriaxialStages::Outcome TriaxialStages::compact(double stress, double target_por
 }
 
 bool TriaxialStages::consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps,
-                                 Window &last) {
+                                 Window &last, const std::function<bool(const Window &)> &also) {
   dem::StressServo servo = settings_.servo;
   servo.target_stress = sigma3;
   sys_.wall(top_).set_servo(lateral_.platen_area(), servo);
@@ -94,8 +94,9 @@ bool TriaxialStages::consolidate(double sigma3, bool lateral_servo, double shear
     lateral_.hold(sigma3);
   const double tol = settings_.tolerance, max_rate = settings_.creep_fraction * shear_rate;
   return run_windows(Stage::consolidation, max_steps, [&](const Window &w) {
+    const bool extra = !also || also(w); // every window: `also` may keep a state
     return std::abs(w.axial / sigma3 - 1.0) < tol && (!lateral_servo || std::abs(w.radial / sigma3 - 1.0) < tol) &&
-           w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate;
+           w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate && extra;
   }, last);
 }
 

@@ -15,6 +15,7 @@
 #include "dem/system/dem_system.h"
 
 #include <cstdint>
+#include <functional>
 
 namespace coupling {
 
@@ -69,7 +70,9 @@ public:
   /// windows until both stresses are within the tolerance, the unbalanced force ratio below
   /// its limit and the creep rate below creep_fraction * shear_rate (a loose specimen creeping
   /// with balanced forces would start the shear from a moving state), or max_steps.
-  bool consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps, Window &last);
+  /// `also`, if given, is a further condition on each window (a benchmark's own rest criterion).
+  bool consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps, Window &last,
+                   const std::function<bool(const Window &)> &also = nullptr);
   /// The top platen moves down from rest, its speed rising as a half-cosine to rate H0 at the
   /// axial strain ramp_strain (dem/boundaries/loading_ramp.h), until the axial strain final_strain (from
   /// the height H0 at its start).  Returns the number of steps.
