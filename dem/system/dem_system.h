@@ -87,8 +87,10 @@ public:
   /// stiffness stay.  Existing tangential forces keep their values until capped at the new
   /// mu F_n; clear_tangential_histories() starts them from zero.
   void set_pair_friction(int a, int b, double mu);
-  /// Zeroes every tangential contact history (particle pairs, images, walls): the contacts
-  /// carry on with their normal forces and rebuild their tangential springs from now on.
+  /// Zeroes every tangential contact history the engine keeps (particle pairs, images, plane
+  /// walls, the cylinder): the contacts carry on with their normal forces and rebuild their
+  /// tangential springs from now on.  External boundaries own their histories and clear them
+  /// themselves.
   void clear_tangential_histories();
 
   const MaterialTable &materials() const { return materials_; }
