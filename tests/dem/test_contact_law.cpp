@@ -226,8 +226,9 @@ TEST(ConstantTorqueRolling, TorqueAndItsCap) {
     // Booked: its work while it changes w by expected dt / I* (capped: 1/2 I* w^2, all of it).
     const double work = expected * (w - 0.5 * expected * dt / k.I_eff) * dt;
     EXPECT_NEAR(e.rolling_dissipated, work, 1e-12 * work) << "w = " << w;
-    if (expected < limit)
+    if (expected < limit) {
       EXPECT_NEAR(work, 0.5 * k.I_eff * w * w, 1e-12 * work);
+    }
   }
   EXPECT_LT(k.I_eff * 1e-6 / dt, limit); // the second case was capped
 }
