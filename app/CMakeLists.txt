@@ -33,7 +33,7 @@ target_include_directories(wedge_app SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_include_directories(wedge_app SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(wedge_app PRIVATE ${DEAL_II_USER_DEFINITIONS} ${HDF5_DEFINITIONS}
                                              WEDGE_TRIAX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(wedge_app PUBLIC wedge_coupling wedge_packing wedge_io wedge_dem ${HDF5_C_LIBRARIES} MPI::MPI_C
+target_link_libraries(wedge_app PUBLIC wedge_membrane_coupling wedge_coupling wedge_packing wedge_io wedge_dem ${HDF5_C_LIBRARIES} MPI::MPI_C
   PRIVATE $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEBUG},${DEAL_II_TARGET_RELEASE}>)
 
 add_executable(triaxial main.cpp)

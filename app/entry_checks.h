@@ -11,6 +11,9 @@ namespace app {
 
 /// The outputs the program writes beside Output/Final packing, in the output folder.
 constexpr const char *history_file = "history.csv";
+/// The membrane's snapshots (numbered) and their time series for ParaView.
+constexpr const char *membrane_snapshot_files = "membrane_*.vtu";
+constexpr const char *membrane_series_file = "membrane.pvd";
 constexpr const char *summary_file = "summary.json";
 
 /// Throws EntryError naming the first "Section/Entry" out of its range.

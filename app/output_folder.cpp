@@ -77,9 +77,26 @@ OutputFolder::OutputFolder(std::string path, std::vector<std::string> outputs, b
 
 void OutputFolder::prepare() const {
   fs::create_directories(path_);
-  if (overwrite_)
-    for (const std::string &o : outputs_)
+  if (!overwrite_)
+    return;
+  for (const std::string &o : outputs_) {
+    const std::size_t star = o.find('*');
+    if (star == std::string::npos) {
       fs::remove(file(o));
+      continue;
+    }
+    // "prefix*suffix": a numbered series (membrane_00012.vtu).
+    const std::string prefix = o.substr(0, star), suffix = o.substr(star + 1);
+    std::vector<fs::path> series;
+    for (const fs::directory_entry &e : fs::directory_iterator(path_)) {
+      const std::string name = e.path().filename().string();
+      if (e.is_regular_file() && name.size() >= prefix.size() + suffix.size() && name.rfind(prefix, 0) == 0 &&
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+        series.push_back(e.path());
+    }
+    for (const fs::path &f : series)
+      fs::remove(f);
+  }
 }
 
 } // namespace app

@@ -22,7 +22,8 @@ public:
   /// Joins a file name of the folder.
   std::string file(const std::string &name) const { return path_ + "/" + name; }
   /// Creates the folder and, with overwrite, removes the program's outputs of an earlier run
-  /// (exactly the files `outputs`, nothing else) before any new one is written.
+  /// (exactly the files `outputs`, nothing else; "prefix*suffix" names a numbered series) before
+  /// any new one is written.
   void prepare() const;
 
 private:

@@ -189,17 +189,125 @@ void ContactLawParameters::parse_parameters(ParameterHandler &prm) {
 // ---------------------------------------------------------------------- Lateral boundary
 void LateralBoundaryParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Type", "servo", Patterns::Selection("fixed|servo"),
-                    "The rigid cylinder rho = R: fixed (consolidation and shear at constant R: only the "
-                    "axial stress reaches sigma_3) or a radial stress servo holding sigma_3 throughout.");
-  prm.declare_entry("Friction", "0", Patterns::Double(0, max_double), "Particle-cylinder Coulomb coefficient.");
+  prm.declare_entry("Type", "membrane", Patterns::Selection("membrane|rigid cylinder|fixed cylinder"),
+                    "membrane: the latex membrane of section Membrane under the vacuum sigma_3 (a follower "
+                    "pressure), coupled to the particles as section Coupling says; the specimen is prepared in a "
+                    "rigid mould of radius R, which is then taken off.  rigid cylinder: a rigid cylinder rho = R "
+                    "holding the radial stress sigma_3 (a stress servo).  fixed cylinder: rho = R throughout "
+                    "(only the axial stress reaches sigma_3).");
+  prm.declare_entry("Friction", "0", Patterns::Double(0, max_double),
+                    "Particle-cylinder Coulomb coefficient of the rigid cylinders (the membrane's is "
+                    "Membrane/Contact/Friction).");
   prm.leave_subsection();
 }
 
 void LateralBoundaryParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  type = prm.get("Type") == "fixed" ? LateralKind::fixed : LateralKind::servo;
+  const std::string t = prm.get("Type");
+  type = t == "membrane" ? LateralKind::membrane : t == "rigid cylinder" ? LateralKind::rigid_cylinder
+                                                                         : LateralKind::fixed_cylinder;
   friction = prm.get_double("Friction");
+  prm.leave_subsection();
+}
+
+// ------------------------------------------------------------------------------ Membrane
+void MembraneSectionParameters::declare_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  fem::MaterialParameters::declare_parameters(prm);
+  prm.enter_subsection("Mesh");
+  prm.declare_entry("Element size", "0", Patterns::Double(0, max_double),
+                    "Target edge length of the membrane's cells (m); 0 = twice the largest particle diameter.  "
+                    "The sleeve is the wedge's lateral surface R x H (Geometry), its edges sealed to the platens.");
+  prm.declare_entry("Polynomial degree", "1", Patterns::Integer(1, 2), "Degree of the FE_Q elements (1 or 2).");
+  prm.leave_subsection();
+  prm.enter_subsection("Contact");
+  prm.declare_entry("Friction", "0.3", Patterns::Double(0, max_double),
+                    "Particle-membrane Coulomb coefficient (latex on steel).");
+  prm.declare_entry("Contact modulus", "1e9", Patterns::Double(0, max_double),
+                    "Young's modulus (Pa) of the membrane in the particles' contact law (Hertz-Mindlin or the "
+                    "linear law's stiffnesses of Contact law), a penalty: the latex itself is far softer, its "
+                    "indentation by a sphere is the FE membrane's, at the scale of its cells.  1e9 keeps the "
+                    "overlaps at sigma_3 = 80 kPa near 0.4% of r for 5 mm steel balls; the results do not "
+                    "depend on it (README: penalty stiffness).");
+  prm.leave_subsection();
+  fem::NewtonParameters::declare_parameters(prm);
+  fem::ExplicitParameters::declare_parameters(prm);
+  prm.leave_subsection();
+}
+
+void MembraneSectionParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  material.parse_parameters(prm);
+  prm.enter_subsection("Mesh");
+  element_size = prm.get_double("Element size");
+  degree = static_cast<unsigned int>(prm.get_integer("Polynomial degree"));
+  prm.leave_subsection();
+  prm.enter_subsection("Contact");
+  friction = prm.get_double("Friction");
+  contact_modulus = prm.get_double("Contact modulus");
+  prm.leave_subsection();
+  newton.parse_parameters(prm);
+  explicit_dynamics.parse_parameters(prm);
+  prm.leave_subsection();
+}
+
+void MembraneSectionParameters::validate() const {
+  require_entry(contact_modulus > 0.0, "Membrane/Contact/Contact modulus", contact_modulus, "> 0 (Pa)");
+  // fem's checks name their entries "Membrane/Subsection/Entry": the origin is found from it.
+  try {
+    material.validate();
+    newton.validate();
+    explicit_dynamics.validate();
+  } catch (const dem::InputError &e) {
+    const std::string what = e.what();
+    throw EntryError(what.substr(0, what.find(" = ")), what);
+  }
+}
+
+fem::MembraneParameters MembraneSectionParameters::fem_parameters(double R, double H, unsigned int n,
+                                                                  double element) const {
+  fem::MembraneParameters p;
+  p.mesh.radius = R;
+  p.mesh.height = H;
+  p.mesh.n_wedges = n;
+  p.mesh.element_size = element;
+  p.mesh.degree = degree;
+  p.material = material;
+  p.newton = newton;
+  p.explicit_dynamics = explicit_dynamics;
+  return p;
+}
+
+// ------------------------------------------------------------------------------ Coupling
+void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
+  const coupling::CouplingParameters d;
+  prm.enter_subsection(section);
+  prm.declare_entry("Scheme", "stabilised", Patterns::Selection("stabilised|explicit"),
+                    "stabilised: the membrane quasi-static, solved by Newton at each exchange with the contacts "
+                    "linearised in its tangent (stable at any interval).  explicit: the membrane an explicit "
+                    "dynamic body sub-cycled under the lagged contact loads (unstable once the interval exceeds "
+                    "about 1/omega of a node on its contacts; for comparison).");
+  prm.declare_entry("Interval", std::to_string(d.interval), Patterns::Integer(0),
+                    "DEM steps between exchanges of loads and geometry; 0 = automatic: a twentieth of the period "
+                    "2 pi sqrt(m/k) of the lightest particle on the stiffest membrane contact, capped by the "
+                    "scheme's stable interval.");
+  prm.declare_entry("Resolve tolerance", dealii::Utilities::to_string(d.resolve_tolerance), Patterns::Double(0, 1),
+                    "The stabilised scheme keeps the membrane as it is while its nodal loads changed by less than "
+                    "this (relative, largest entry) and the pressure and the platens did not move.");
+  prm.declare_entry("Maximum motion fraction", dealii::Utilities::to_string(d.max_motion_fraction),
+                    Patterns::Double(0, max_double),
+                    "The run stops (exit 3) when the membrane moves in one interval by more than this fraction "
+                    "of the mean contact overlap: the contacts cannot follow it, the interval is too long.");
+  prm.leave_subsection();
+}
+
+void CouplingSectionParameters::parse_parameters(ParameterHandler &prm) {
+  prm.enter_subsection(section);
+  values.scheme = prm.get("Scheme") == "explicit" ? coupling::SchemeKind::explicit_dynamic
+                                                  : coupling::SchemeKind::stabilised;
+  values.interval = static_cast<unsigned int>(prm.get_integer("Interval"));
+  values.resolve_tolerance = prm.get_double("Resolve tolerance");
+  values.max_motion_fraction = prm.get_double("Maximum motion fraction");
   prm.leave_subsection();
 }
 
@@ -352,6 +460,9 @@ void OutputParameters::declare_parameters(ParameterHandler &prm) {
       "The final packing (positions wrapped into the wedge), a file name in the output directory: "
       ".csv (CSV text) or .h5 / .hdf5 (HDF5), not history.csv or summary.json.  An interrupted run "
       "(SIGINT, SIGTERM) writes the packing it reached.");
+  prm.declare_entry("Membrane snapshot rows", "10", Patterns::Integer(0),
+                    "With the membrane: its deformed shape as membrane_NNNNN.vtu every this many history rows "
+                    "(and at the end of each stage), listed with their times in membrane.pvd; 0 = none.");
   prm.leave_subsection();
 }
 
@@ -360,6 +471,7 @@ void OutputParameters::parse_parameters(ParameterHandler &prm) {
   interval = prm.get_double("Interval");
   unit = prm.get("Interval unit") == "seconds" ? IntervalUnit::seconds : IntervalUnit::steps;
   final_packing = prm.get("Final packing");
+  membrane_rows = static_cast<unsigned int>(prm.get_integer("Membrane snapshot rows"));
   prm.leave_subsection();
 }
 
@@ -402,6 +514,7 @@ void TriaxialParameters::validate() const {
   preparation.validate();
   loading.validate();
   output.validate();
+  membrane.validate();
   if (preparation.method == PreparationMethod::compaction && preparation.target_porosity > 0.0 &&
       particles.source == PackingSource::generation)
     require_entry(preparation.target_porosity < particles.porosity, "Preparation/Target porosity",
@@ -416,6 +529,8 @@ void TriaxialParameters::declare_parameters(ParameterHandler &prm) {
   ParticleParameters::declare_parameters(prm);
   ContactLawParameters::declare_parameters(prm);
   LateralBoundaryParameters::declare_parameters(prm);
+  MembraneSectionParameters::declare_parameters(prm);
+  CouplingSectionParameters::declare_parameters(prm);
   PlatenParameters::declare_parameters(prm);
   PreparationParameters::declare_parameters(prm);
   LoadingParameters::declare_parameters(prm);
@@ -428,6 +543,8 @@ void TriaxialParameters::parse_parameters(ParameterHandler &prm) {
   particles.parse_parameters(prm);
   contact.parse_parameters(prm);
   lateral.parse_parameters(prm);
+  membrane.parse_parameters(prm);
+  coupling.parse_parameters(prm);
   platens.parse_parameters(prm);
   preparation.parse_parameters(prm);
   loading.parse_parameters(prm);

@@ -4,7 +4,9 @@
 // them) and parses them back; validate() checks what a pattern cannot (consistency between
 // entries) and throws dem::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
 // includes deal.II.
+#include "coupling/coupling_parameters.h"
 #include "dem/system/dem_settings.h"
+#include "fem/membrane_parameters.h"
 
 #include <iosfwd>
 #include <string>
@@ -69,13 +71,45 @@ struct ContactLawParameters {
   void parse_parameters(dealii::ParameterHandler &prm);
 };
 
-enum class LateralKind { fixed, servo };
+enum class LateralKind { membrane, rigid_cylinder, fixed_cylinder };
 
-/// The rigid lateral cylinder standing in for the membrane.
+/// What confines the specimen laterally: the latex membrane under the vacuum (section
+/// Membrane, coupled through section Coupling), or a rigid cylinder rho = R, a radial stress
+/// servo (rigid cylinder) or fixed (fixed cylinder).
 struct LateralBoundaryParameters {
   static constexpr const char *section = "Lateral boundary";
-  LateralKind type = LateralKind::servo;
-  double friction = 0.0; ///< particle-wall mu
+  LateralKind type = LateralKind::membrane;
+  double friction = 0.0; ///< particle-cylinder mu (the rigid cylinders; the membrane's: Membrane/Contact)
+
+  bool membrane() const { return type == LateralKind::membrane; }
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+/// The latex membrane: material (fem), mesh, Newton and explicit settings (fem), and its
+/// contact with the particles (a penalty: the DEM's contact law with the modulus below).
+struct MembraneSectionParameters {
+  static constexpr const char *section = "Membrane";
+  fem::MaterialParameters material;
+  fem::NewtonParameters newton;
+  fem::ExplicitParameters explicit_dynamics;
+  double element_size = 0.0;     ///< Mesh/Element size (m); 0 = twice the largest particle diameter
+  unsigned int degree = 1;       ///< Mesh/Polynomial degree
+  double friction = 0.3;         ///< Contact/Friction, particle-membrane mu
+  double contact_modulus = 1e9;  ///< Contact/Contact modulus: E of the membrane in the contact law (Pa)
+
+  /// The fem parameters for a sleeve of radius R and height H in a wedge of n sectors, with
+  /// elements of about `element` (m).
+  fem::MembraneParameters fem_parameters(double R, double H, unsigned int n, double element) const;
+  void validate() const;
+  static void declare_parameters(dealii::ParameterHandler &prm);
+  void parse_parameters(dealii::ParameterHandler &prm);
+};
+
+/// The staggered DEM-membrane coupling (coupling::CouplingParameters).
+struct CouplingSectionParameters {
+  static constexpr const char *section = "Coupling";
+  coupling::CouplingParameters values;
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm);
@@ -138,6 +172,7 @@ struct OutputParameters {
   double interval = 1000;                  ///< between history rows, in `unit`
   IntervalUnit unit = IntervalUnit::steps;
   std::string final_packing = "final_packing.csv"; ///< in the output directory
+  unsigned int membrane_rows = 10; ///< a membrane snapshot (.vtu) every this many history rows; 0: none
 
   void validate() const;
   static void declare_parameters(dealii::ParameterHandler &prm);
@@ -161,6 +196,8 @@ struct TriaxialParameters {
   ParticleParameters particles;
   ContactLawParameters contact;
   LateralBoundaryParameters lateral;
+  MembraneSectionParameters membrane;
+  CouplingSectionParameters coupling;
   PlatenParameters platens;
   PreparationParameters preparation;
   LoadingParameters loading;

@@ -6,8 +6,10 @@
 #include "specimen_packing.h"
 #include "version.h"
 
+#include "coupling/membrane_boundary.h"
 #include "coupling/unbalanced_force.h"
 #include "dem/io/atomic_file.h"
+#include "fem/membrane_output.h"
 
 #include <algorithm>
 #include <chrono>
@@ -39,7 +41,7 @@ TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &outp
   if (!history_)
     throw std::runtime_error("cannot create '" + path + "'");
   std::fprintf(history_, "time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
-                         "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio\n");
+                         "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral\n");
   t_setup_ = seconds_since(start);
 }
 
@@ -58,7 +60,11 @@ void TriaxialRun::make_specimen() {
   const dem::Material solid{"particle", pp.density, pp.youngs_modulus, pp.poisson_ratio};
   // The walls are of the particles' elastic material; only the pair friction differs.
   const int ball = mats.add(solid), cylinder = mats.add(solid), platen = mats.add(solid);
-  ball_ = ball, cylinder_material_ = cylinder, platen_material_ = platen;
+  // The membrane in the contact law: a penalty modulus (Membrane/Contact/Contact modulus).
+  const fem::MaterialParameters &latex = prm_.membrane.material;
+  const int membrane = mats.add(dem::Material{"membrane", latex.density, prm_.membrane.contact_modulus,
+                                              latex.poissons_ratio});
+  ball_ = ball, cylinder_material_ = cylinder, platen_material_ = platen, membrane_material_ = membrane;
   const auto pair = [&](int a, int b, double mu, double mu_rolling) {
     dem::PairProperties p;
     p.friction = mu;
@@ -72,6 +78,7 @@ void TriaxialRun::make_specimen() {
   pair(ball, ball, prm_.contact.friction, prm_.contact.rolling_friction);
   pair(ball, cylinder, prm_.lateral.friction, 0.0);
   pair(ball, platen, prm_.platens.friction, 0.0);
+  pair(ball, membrane, prm_.membrane.friction, 0.0);
 
   dem::DemSettings settings;
   settings.contact_model = prm_.contact.model;
@@ -92,8 +99,10 @@ void TriaxialRun::make_specimen() {
   bottom_ = sys_->add_wall(dem::PlaneWall::fixed(dem::Vec3::Zero(), dem::Vec3::UnitZ(), platen));
   top_ = sys_->add_wall(dem::PlaneWall::servo(dem::Vec3(0, 0, H), -dem::Vec3::UnitZ(), platen,
                                               0.5 * sys_->wedge().angle() * R * R, servo(sigma3)));
-  sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::servo ? dem::CylinderWall::servo(R, cylinder, servo(sigma3))
-                                                                  : dem::CylinderWall::fixed(R, cylinder),
+  // The rigid cylinder, or the mould the membrane's specimen is made in.
+  sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::rigid_cylinder
+                              ? dem::CylinderWall::servo(R, cylinder, servo(sigma3))
+                              : dem::CylinderWall::fixed(R, cylinder),
                           bottom_, top_);
   try {
     sys_->initialize();
@@ -106,22 +115,50 @@ void TriaxialRun::make_specimen() {
                           packing_row_rule(prm_.particles.file) + ")");
   }
   cylinder_ = std::make_unique<coupling::RigidCylinder>(*sys_, servo(sigma3));
-  coupling::StageSettings stage;
-  stage.window = prm_.loading.consolidation_window;
-  stage.tolerance = prm_.loading.consolidation_tolerance;
-  stage.unbalanced = prm_.loading.consolidation_unbalanced;
-  stage.creep_fraction = prm_.loading.consolidation_creep;
-  stage.servo = servo(sigma3);
-  stages_ = std::make_unique<coupling::TriaxialStages>(*sys_, top_, *cylinder_, solid_volume_, stage, *this);
+  lateral_ = cylinder_.get();
+  make_stages();
   interval_steps_ = prm_.output.unit == IntervalUnit::steps
                         ? static_cast<std::uint64_t>(prm_.output.interval)
                         : std::max<std::uint64_t>(1, std::llround(prm_.output.interval / sys_->time_step()));
-  h_ref_ = sys_->specimen_height();
+  h_ref_ = height();
   v_ref_ = volume();
   std::printf("specimen: %zu particles in a %.1f degree wedge, R = %.2f mm, H = %.2f mm, porosity %.4f, "
               "dt = %.3g s\n",
               packing.size(), 180.0 / M_PI * sys_->wedge().angle(), 1e3 * R, 1e3 * H, 1.0 - solid_volume_ / v_ref_,
               sys_->time_step());
+}
+
+void TriaxialRun::make_stages() {
+  coupling::StageSettings stage;
+  stage.window = prm_.loading.consolidation_window;
+  stage.tolerance = prm_.loading.consolidation_tolerance;
+  stage.unbalanced = prm_.loading.consolidation_unbalanced;
+  stage.creep_fraction = prm_.loading.consolidation_creep;
+  stage.servo = servo(prm_.loading.confining_stress);
+  stages_ = std::make_unique<coupling::TriaxialStages>(*sys_, top_, *lateral_, solid_volume_, stage, *this);
+}
+
+void TriaxialRun::attach_membrane() {
+  const auto start = Clock::now();
+  const double R = sys_->cylinder_wall().radius(), H = sys_->specimen_height();
+  sys_->remove_cylinder_wall();
+  const auto &radii = sys_->particles().r;
+  const double largest = 2.0 * *std::max_element(radii.begin(), radii.begin() + sys_->particles().size());
+  const double element = prm_.membrane.element_size > 0.0 ? prm_.membrane.element_size : 2.0 * largest;
+  const unsigned int n = static_cast<unsigned int>(sys_->wedge().sectors());
+  membrane_ = std::make_unique<coupling::MembraneBoundary>(
+      *sys_, bottom_, top_, prm_.membrane.fem_parameters(R, H, n, element), membrane_material_, prm_.coupling.values);
+  lateral_ = membrane_.get();
+  make_stages();
+  const fem::Membrane &m = membrane_->membrane();
+  std::printf("membrane: %u cells (%u x %u, degree %u), %u dofs, E = %g Pa, t = %g mm; the mould taken off; "
+              "coupling: %s scheme, interval %s\n",
+              m.n_cells(), m.parameters().mesh.n_phi(), m.parameters().mesh.n_z(), m.parameters().mesh.degree,
+              static_cast<unsigned int>(m.n_dofs()), m.parameters().material.youngs_modulus,
+              1e3 * m.parameters().material.thickness, membrane_->scheme().name(),
+              prm_.coupling.values.interval > 0 ? (std::to_string(prm_.coupling.values.interval) + " DEM steps").c_str()
+                                                : "automatic");
+  t_setup_ += seconds_since(start);
 }
 
 dem::StressServo TriaxialRun::servo(double stress) const {
@@ -135,6 +172,33 @@ void TriaxialRun::set_frictions(double particles, double platens, double cylinde
   sys_->set_pair_friction(ball_, cylinder_material_, cylinder);
 }
 
+std::pair<double, double> TriaxialRun::love_weber() const {
+  dem::Mat3 sum = dem::Mat3::Zero();
+  for (const dem::Mat3 &m : sys_->particle_stress_moments())
+    sum += m;
+  const dem::Mat3 s = sys_->wedge().cylinder_average(sum) / volume();
+  return {s(2, 2), 0.5 * (s(0, 0) + s(1, 1))};
+}
+
+void TriaxialRun::write_membrane_snapshot(double time) {
+  if (!membrane_ || prm_.output.membrane_rows == 0)
+    return;
+  char name[32];
+  std::snprintf(name, sizeof name, "membrane_%05u.vtu", snapshots_++);
+  fem::write_membrane_vtu(membrane_->membrane_for_output(), dir_ + "/" + name);
+  char entry[160];
+  std::snprintf(entry, sizeof entry, "    <DataSet timestep=\"%.9g\" group=\"\" part=\"0\" file=\"%s\"/>\n", time, name);
+  pvd_entries_ += entry;
+  const std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n" +
+                           pvd_entries_ + "  </Collection>\n</VTKFile>\n";
+  const std::string path = dir_ + "/" + membrane_series_file;
+  dem::write_atomically(path, [&](const std::string &temporary) {
+    std::FILE *f = std::fopen(temporary.c_str(), "w");
+    if (!f || std::fputs(text.c_str(), f) < 0 || std::fclose(f) != 0)
+      throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
+  });
+}
+
 bool TriaxialRun::record_contacts(Stage, bool last) {
   // A signal noticed now makes this step the last (interrupt.h); it records the contacts for
   // the row's contact forces, as the last step of every row does.
@@ -143,7 +207,7 @@ bool TriaxialRun::record_contacts(Stage, bool last) {
 }
 
 void TriaxialRun::after_step(Stage stage) {
-  row_.add(stages_->axial_stress(), cylinder_->radial_stress());
+  row_.add(stages_->axial_stress(), lateral_->radial_stress());
   if (row_.n == interval_steps_) {
     write_row(stage, row_);
     row_ = StressMean();
@@ -171,11 +235,15 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   const auto start = Clock::now();
   const double sa = s.mean_axial(), sr = s.mean_radial(), p = (sa + 2.0 * sr) / 3.0, v = volume();
   const double z = sys_->coordination_number();
-  const double ratio = sa / sr, eps_a = 1.0 - sys_->specimen_height() / h_ref_;
-  std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g\n", sys_->time(),
+  const double ratio = sa / sr, eps_a = 1.0 - height() / h_ref_;
+  const auto [lw_axial, lw_lateral] = love_weber();
+  std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g\n", sys_->time(),
                coupling::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), coupling::unbalanced_force_ratio(*sys_));
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), coupling::unbalanced_force_ratio(*sys_), lw_axial,
+               lw_lateral);
   std::fflush(history_);
+  if (membrane_ && prm_.output.membrane_rows > 0 && ++rows_written_ % prm_.output.membrane_rows == 0)
+    write_membrane_snapshot(sys_->time());
   if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
     std::printf("  shear: axial strain %.2f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, ratio %.3f\n",
                 100.0 * eps_a, sa / 1e3, sr / 1e3, ratio);
@@ -229,19 +297,20 @@ void TriaxialRun::prepare() {
   row_ = StressMean();
   preparation_steps_ = sys_->steps_done();
   prepared_porosity_ = w.porosity;
-  prepared_height_ = sys_->specimen_height();
+  prepared_height_ = height();
   t_preparation_ = seconds_since(start);
   std::printf("prepared after %llu steps (%.2f s): porosity %.4f, H = %.3f mm, sigma_axial = %.2f kPa, unbalanced "
               "force ratio %.2g\n",
               static_cast<unsigned long long>(preparation_steps_), t_preparation_, prepared_porosity_,
-              1e3 * sys_->specimen_height(), w.axial / 1e3, w.unbalanced);
+              1e3 * height(), w.axial / 1e3, w.unbalanced);
 }
 
 void TriaxialRun::consolidate() {
   const auto start = Clock::now();
   const LoadingParameters &l = prm_.loading;
-  const bool servo = prm_.lateral.type == LateralKind::servo;
-  h_ref_ = sys_->specimen_height();
+  // The membrane holds sigma_3 as the vacuum; the rigid cylinder as a stress servo.
+  const bool servo = prm_.lateral.type != LateralKind::fixed_cylinder;
+  h_ref_ = height();
   v_ref_ = volume();
   // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
   // from equilibrium (stress ratio 1 up to the tolerance): see TriaxialStages::consolidate.
@@ -266,7 +335,8 @@ void TriaxialRun::consolidate() {
   std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa, sigma_radial = %.2f kPa, "
               "H = %.3f mm, porosity %.4f, coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
               static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3, w.radial / 1e3,
-              1e3 * sys_->specimen_height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, rate);
+              1e3 * height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, rate);
+  write_membrane_snapshot(sys_->time());
 }
 
 void TriaxialRun::shear() {
@@ -274,7 +344,7 @@ void TriaxialRun::shear() {
   if (row_.n > 0) // the partial interval closes the consolidation
     write_row(Stage::consolidation, row_);
   row_ = StressMean();
-  h_ref_ = sys_->specimen_height();
+  h_ref_ = height();
   v_ref_ = volume();
   sys_->set_local_damping(prm_.numerics.shear_damping);
   const LoadingParameters &l = prm_.loading;
@@ -285,6 +355,7 @@ void TriaxialRun::shear() {
   if (row_.n > 0)
     write_row(Stage::shear, row_);
   t_shear_ = seconds_since(start);
+  write_membrane_snapshot(sys_->time());
   if (ramp_peak_ratio_ > peak_ratio_)
     std::printf("warning: the stress ratio within the start-up ramp (%.3f, Loading/Ramp strain = %g) exceeds the "
                 "peak past it (%.3f): the start-up is not quasi-static; lower Loading/Strain rate or raise "
@@ -315,6 +386,25 @@ void TriaxialRun::write_summary() const {
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
   const auto number_or_null = [](double x) { return std::isnan(x) ? std::string("null") : std::to_string(x); };
   const std::string prepared = number_or_null(prepared_porosity_), prepared_h = number_or_null(prepared_height_);
+  // The lateral boundary: the membrane's discretisation and coupling, or the rigid cylinder.
+  std::string lateral = "\"rigid cylinder\"";
+  double membrane_s = 0.0, coupling_s = 0.0;
+  if (membrane_) {
+    const fem::Membrane &m = membrane_->membrane();
+    const auto &radii = sys_->particles().r;
+    const double r_min = *std::min_element(radii.begin(), radii.begin() + sys_->particles().size());
+    membrane_s = membrane_->membrane_seconds();
+    coupling_s = membrane_->coupling_seconds() + t.external;
+    char text[512];
+    std::snprintf(text, sizeof text,
+                  "{\"type\": \"membrane\", \"cells\": %u, \"dofs\": %u, \"scheme\": \"%s\", "
+                  "\"interval_steps\": %u, \"exchanges\": %lu, \"contacts\": %zu, "
+                  "\"max_overlap_over_radius\": %.6g, \"mean_overlap_over_radius\": %.6g}",
+                  m.n_cells(), static_cast<unsigned int>(m.n_dofs()), membrane_->scheme().name(),
+                  membrane_->interval(), membrane_->exchanges(), membrane_->contacts().n_contacts(),
+                  membrane_->contacts().max_overlap() / r_min, membrane_->contacts().mean_overlap() / r_min);
+    lateral = text;
+  }
   char text[4096];
   std::snprintf(text, sizeof text,
                 "{\n"
@@ -322,6 +412,7 @@ void TriaxialRun::write_summary() const {
                 "  \"completed\": %s,\n"
                 "  \"interrupted\": %s,\n"
                 "  \"n_particles\": %zu,\n"
+                "  \"lateral_boundary\": %s,\n"
                 "  \"wedge_angle_deg\": %.17g,\n"
                 "  \"time_step\": %.17g,\n"
                 "  \"steps\": %llu,\n"
@@ -340,16 +431,18 @@ void TriaxialRun::write_summary() const {
                 "  \"wall_seconds\": %.6g,\n"
                 "  \"particle_steps_per_second\": %.6g,\n"
                 "  \"timing\": {\"setup\": %.6g, \"preparation\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
-                "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g}\n"
+                "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g, \"membrane\": %.6g, "
+                "\"coupling\": %.6g}\n"
                 "}\n",
                 version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(),
+                lateral.c_str(),
                 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(), static_cast<unsigned long long>(sys_->steps_done()),
                 static_cast<unsigned long long>(preparation_steps_), static_cast<unsigned long long>(consolidation_steps_),
                 static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_ - preparation_steps_),
                 prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, prm_.loading.ramp_strain,
                 ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,
                 n * steps / t.total(), t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search,
-                t.forces, t.integration);
+                t.forces - t.external, t.integration, membrane_s, coupling_s);
   const std::string path = dir_ + "/" + summary_file;
   dem::write_atomically(path, [&](const std::string &temporary) {
     std::FILE *f = std::fopen(temporary.c_str(), "w");
@@ -364,17 +457,26 @@ void TriaxialRun::print_timing() const {
   std::printf("peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
               "ratio %.4f)\n",
               peak_ratio_, 100.0 * strain_at_peak_, 100.0 * prm_.loading.ramp_strain, shear_start_ratio_);
+  const double membrane_s = membrane_ ? membrane_->membrane_seconds() : 0.0;
+  const double coupling_s = membrane_ ? membrane_->coupling_seconds() + t.external : 0.0;
   std::printf("timing (s): setup %.2f, preparation %.2f, consolidation %.2f, shear %.2f (of which history output "
-              "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f; %.0f steps, %.3g "
-              "particle-steps/s\n",
-              t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces, t.integration,
-              steps, n * steps / t.total());
+              "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f, membrane %.2f, coupling %.2f "
+              "(contacts %.2f, exchanges %.2f); %.0f steps, %.3g particle-steps/s\n",
+              t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces - t.external,
+              t.integration, membrane_s, coupling_s, t.external, coupling_s - t.external, steps,
+              n * steps / t.total());
+  if (membrane_)
+    std::printf("membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps)\n",
+                100.0 * (membrane_s + coupling_s) / (t_setup_ + t_preparation_ + t_consolidation_ + t_shear_),
+                membrane_->exchanges(), membrane_->interval());
 }
 
 void TriaxialRun::run() {
   catch_interrupts(); // from here on a signal leaves the state reached (interrupt.h)
   try {
     prepare();
+    if (prm_.lateral.membrane())
+      attach_membrane();
     consolidate();
     shear();
   } catch (const RunInterrupted &) {

@@ -1,17 +1,28 @@
 #pragma once
-// One run of `triaxial run`: the DEM-only triaxial test on the periodic wedge (the rigid
-// cylinder, coupling::RigidCylinder, stands in for the membrane).  It makes the specimen from
-// the parameters, drives the stages (coupling::TriaxialStages: optional compaction in the
-// mould, consolidation to sigma_3 until at rest, shear at a constant axial strain rate reached
-// through a smooth start), and writes DIR/history.csv, DIR/summary.json and the final packing;
-// as the stages' observer it keeps the history rows, the progress lines and the interruption.
+// One run of `triaxial run`: the triaxial test on the periodic wedge, confined by the latex
+// membrane (coupling::MembraneBoundary, the default) or a rigid cylinder
+// (coupling::RigidCylinder).  It makes the specimen from the parameters, drives the stages
+// (coupling::TriaxialStages: optional compaction in the mould, consolidation to sigma_3 until at
+// rest, shear at a constant axial strain rate reached through a smooth start), and writes
+// DIR/history.csv, DIR/summary.json, the final packing and, with the membrane, its snapshots
+// (membrane_NNNNN.vtu, membrane.pvd); as the stages' observer it keeps the history rows, the
+// progress lines and the interruption.
+//
+// With the membrane the specimen is made (and prepared, if asked) in a rigid mould of radius R;
+// the mould is then taken off and the membrane, its reference the cylinder R x H between the
+// platens, takes the vacuum sigma_3 as the consolidation starts.
 //
 // Measurements (SI units, compression positive):
-//   sigma_axial  = top platen force / (theta/2 R^2)           (R: current cylinder radius)
-//   sigma_radial = cylinder radial force / (theta R H)         (DemSystem::radial_stress)
-//   axial_strain = 1 - H / H_ref, volumetric_strain = 1 - V / V_ref with V = theta/2 R^2 H;
-//     the reference is the initial specimen during preparation, the prepared one during
-//     consolidation and the consolidated one during shear (strains restart at 0 each stage)
+//   sigma_axial  = top platen force / A, A = V / H the mean cross-section (the rigid cylinder's
+//                  theta/2 R^2)
+//   sigma_radial = the lateral boundary's contact forces along its normal over its current area
+//                  (LateralBoundary::radial_stress)
+//   axial_strain = 1 - H / H_ref, volumetric_strain = 1 - V / V_ref, V the volume the lateral
+//     boundary encloses (the membrane's: SurfaceQueries::enclosed_volume); the reference is the
+//     initial specimen during preparation, the prepared one during consolidation and the
+//     consolidated one during shear (strains restart at 0 each stage)
+//   lw_axial, lw_lateral = the Love-Weber average stress of the specimen over V (DemSystem::
+//     particle_stress_moments, averaged over the full cylinder): sigma_zz and (sigma_xx + sigma_yy)/2
 //   porosity     = 1 - sum(4/3 pi r^3) / V
 //   unbalanced_force_ratio = mean_i |F_i| / mean_c |f_c|: the mean net force on a particle over
 //     the mean contact force (particle and wall contacts), both of the row's last step (local
@@ -23,6 +34,7 @@
 #include "stage_progress.h"
 #include "triaxial_parameters.h"
 
+#include "coupling/lateral_boundary.h"
 #include "coupling/rigid_cylinder.h"
 #include "coupling/triaxial_stages.h"
 #include "dem/system/dem_system.h"
@@ -32,6 +44,11 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
+
+namespace coupling {
+class MembraneBoundary;
+}
 
 namespace app {
 
@@ -59,13 +76,22 @@ private:
 
   void make_specimen();
   void prepare();
+  /// Takes the mould off and puts the membrane on (Lateral boundary/Type = membrane).
+  void attach_membrane();
+  /// The stages with the lateral boundary now in use.
+  void make_stages();
   void consolidate();
   void shear();
   /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
   void set_frictions(double particles, double platens, double cylinder);
   /// Stress servo at `stress` with the Loading entries (gain, speed limit, integral).
   dem::StressServo servo(double stress) const;
-  double volume() const { return cylinder_->volume(); } ///< theta/2 R^2 H (m^3)
+  double volume() const { return lateral_->volume(); } ///< enclosed by the lateral boundary (m^3)
+  double height() const { return stages_->height(); }   ///< between the platens (m)
+  /// The Love-Weber average stress over V of the last (recorded) step: sigma_zz and
+  /// (sigma_xx + sigma_yy) / 2 of the full cylinder's average (Pa).
+  std::pair<double, double> love_weber() const;
+  void write_membrane_snapshot(double time);
 
   // The stages' observer: a history row per output interval (its last step's contacts
   // recorded), a progress line per window when due, a signal ends the stepping after the step.
@@ -80,12 +106,16 @@ private:
   TriaxialParameters prm_;
   std::string dir_;
   std::unique_ptr<dem::DemSystem> sys_;
-  std::unique_ptr<coupling::RigidCylinder> cylinder_;
+  std::unique_ptr<coupling::RigidCylinder> cylinder_;     // the rigid lateral boundary, or the mould
+  std::unique_ptr<coupling::MembraneBoundary> membrane_;
+  coupling::LateralBoundary *lateral_ = nullptr;          // the one in use
   std::unique_ptr<coupling::TriaxialStages> stages_;
   StageProgress progress_;
   bool signalled_ = false; // a signal was seen before the step now running
   std::size_t bottom_ = 0, top_ = 0;
-  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0;
+  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0;
+  unsigned int rows_written_ = 0, snapshots_ = 0;
+  std::string pvd_entries_; // the membrane.pvd series so far
   double solid_volume_ = 0.0;
   double h_ref_ = 0.0, v_ref_ = 0.0;
   std::uint64_t interval_steps_ = 1, preparation_steps_ = 0, consolidation_steps_ = 0;

@@ -1,5 +1,5 @@
-# The test stages and the lateral boundaries (the rigid cylinder now, the membrane next).  No
-# deal.II here yet: the examples and benchmarks link it with the DEM alone.
+# The test stages and the rigid lateral boundaries: DEM only (the examples and benchmarks that
+# need no membrane link this alone, without deal.II's compile cost).
 add_library(wedge_coupling
   rigid_cylinder.cpp
   triaxial_stages.cpp
@@ -7,3 +7,13 @@ add_library(wedge_coupling
 )
 target_include_directories(wedge_coupling PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(wedge_coupling PUBLIC wedge_dem)
+
+# The membrane as the lateral boundary: sphere-membrane contacts, the coupling schemes and
+# MembraneBoundary.  Includes deal.II (through fem/).
+add_library(wedge_membrane_coupling
+  explicit_staggered.cpp
+  membrane_boundary.cpp
+  membrane_contacts.cpp
+  stabilised_staggered.cpp
+)
+target_link_libraries(wedge_membrane_coupling PUBLIC wedge_coupling wedge_fem)

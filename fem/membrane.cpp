@@ -242,11 +242,17 @@ void Membrane::setup_lumped_mass() {
 
 void Membrane::set_loads(const MembraneLoads &loads) {
   require(std::isfinite(loads.pressure), "membrane pressure", loads.pressure, "finite (Pa)");
-  for (const PointForce &f : loads.point_forces) {
-    require(f.cell < n_cells(), "point force cell index", f.cell, "< " + std::to_string(n_cells()));
+  const auto check_point = [&](unsigned int cell, const Point<2> &xi, const char *what) {
+    require(cell < n_cells(), std::string(what) + " cell index", cell, "< " + std::to_string(n_cells()));
     for (unsigned int a = 0; a < 2; ++a)
-      require(f.xi[a] >= 0.0 && f.xi[a] <= 1.0, "point force reference coordinate xi", f.xi[a], "in [0, 1]");
-  }
+      require(xi[a] >= 0.0 && xi[a] <= 1.0, std::string(what) + " reference coordinate xi", xi[a], "in [0, 1]");
+  };
+  for (const PointForce &f : loads.point_forces)
+    check_point(f.cell, f.xi, "point force");
+  for (const PointSpring &k : loads.springs)
+    check_point(k.cell, k.xi, "point spring");
+  require(loads.nodal_forces.size() == 0 || loads.nodal_forces.size() == n_dofs(), "nodal force vector size",
+          loads.nodal_forces.size(), "0 or the number of dofs " + std::to_string(n_dofs()));
   const bool platens_moved = loads.bottom_displacement != loads_.bottom_displacement ||
                              loads.top_displacement != loads_.top_displacement;
   loads_ = loads;
@@ -347,6 +353,7 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
 
   // Point forces enter with a minus sign: r = f_int + f_pressure - f_ext.
   Vector<double> cell_f(nd);
+  std::vector<double> N(nb);
   for (const PointForce &pf : loads_.point_forces) {
     for (unsigned int b = 0; b < nb; ++b) {
       const double Nb = fe_.base_element(0).shape_value(b, pf.xi);
@@ -356,6 +363,35 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
     for (unsigned int k = 0; k < nd; ++k)
       local_dofs[k] = cell_dofs_[pf.cell * nd + k];
     homogeneous_constraints_.distribute_local_to_global(cell_f, local_dofs, r);
+  }
+  if (loads_.nodal_forces.size() > 0) {
+    Vector<double> f(loads_.nodal_forces);
+    homogeneous_constraints_.condense(f); // a constrained dof's force onto its masters
+    r -= f;
+  }
+  // A spring F = -K (u_h(xi) - a) is an external force: r_I -= N_I F, K_IJ += N_I N_J K.
+  for (const PointSpring &k : loads_.springs) {
+    for (unsigned int b = 0; b < nb; ++b)
+      N[b] = fe_.base_element(0).shape_value(b, k.xi);
+    Tensor<1, 3> stretch = -k.anchor;
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i)
+        stretch[i] += N[b] * u[cell_dofs_[(k.cell * nb + b) * 3 + i]];
+    const Tensor<1, 3> F = -(k.stiffness * stretch);
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i)
+        cell_f(b * 3 + i) = -N[b] * F[i];
+    for (unsigned int q = 0; q < nd; ++q)
+      local_dofs[q] = cell_dofs_[k.cell * nd + q];
+    if (K != nullptr) {
+      for (unsigned int b = 0; b < nb; ++b)
+        for (unsigned int i = 0; i < 3; ++i)
+          for (unsigned int dd = 0; dd < nb; ++dd)
+            for (unsigned int j = 0; j < 3; ++j)
+              cell_K(b * 3 + i, dd * 3 + j) = N[b] * N[dd] * k.stiffness[i][j];
+      homogeneous_constraints_.distribute_local_to_global(cell_K, cell_f, local_dofs, *K, r);
+    } else
+      homogeneous_constraints_.distribute_local_to_global(cell_f, local_dofs, r);
   }
 }
 

@@ -5,6 +5,9 @@
 #include <deal.II/grid/tria_accessor.h>
 #include <deal.II/grid/tria_iterator.h>
 
+#include <stdexcept>
+#include <string>
+
 namespace fem {
 
 using namespace dealii;
@@ -13,6 +16,12 @@ SleeveGeometry::SleeveGeometry(const Triangulation<2, 3> &tria)
     : manifold_(dynamic_cast<const ChartManifold<2, 3, 3> &>(tria.get_manifold(sleeve_manifold_id))),
       chart_(tria.n_active_cells()) {
   constexpr double pi = 3.14159265358979323846;
+  // The chart's frame, read off the manifold: the images of (r, phi, z) = (1, 0, 0), (1, pi/2, 0)
+  // and (0, 0, 1) (the last minus the image of the origin, which the check below requires on
+  // the axis).
+  frame_[0] = manifold_.push_forward(Point<3>(1, 0, 0));
+  frame_[1] = manifold_.push_forward(Point<3>(1, 0.5 * pi, 0));
+  frame_[2] = manifold_.push_forward(Point<3>(0, 0, 1)) - manifold_.push_forward(Point<3>(0, 0, 0));
   for (const auto &cell : tria.active_cell_iterators()) {
     auto &chart = chart_[cell->active_cell_index()];
     for (unsigned int v = 0; v < 4; ++v) {
@@ -24,19 +33,22 @@ SleeveGeometry::SleeveGeometry(const Triangulation<2, 3> &tria)
         chart[v][1] += 2.0 * pi;
     }
   }
+  // The closed form must reproduce the manifold (see the header).
+  for (unsigned int c = 0; c < chart_.size(); ++c)
+    for (const Point<2> &xi : {Point<2>(0, 0), Point<2>(1, 0), Point<2>(0, 1), Point<2>(1, 1), Point<2>(0.5, 0.5)}) {
+      const ReferencePoint a = evaluate(c, xi), b = evaluate_inline(c, xi);
+      const double scale = a.X.norm() + a.dX[0].norm() + a.dX[1].norm();
+      const double error = (a.X - b.X).norm() + (a.dX[0] - b.dX[0]).norm() + (a.dX[1] - b.dX[1]).norm();
+      if (!(error <= 1e-13 * scale))
+        throw std::logic_error("SleeveGeometry: the closed-form cylinder differs from the manifold by " +
+                               std::to_string(error) + " m at cell " + std::to_string(c));
+    }
 }
 
 ReferencePoint SleeveGeometry::evaluate(unsigned int cell, const Point<2> &xi) const {
-  // Bilinear weights of vertex v at (v % 2, v / 2) and their derivatives.
-  const double w[4] = {(1 - xi[0]) * (1 - xi[1]), xi[0] * (1 - xi[1]), (1 - xi[0]) * xi[1], xi[0] * xi[1]};
-  const double dw[2][4] = {{-(1 - xi[1]), 1 - xi[1], -xi[1], xi[1]}, {-(1 - xi[0]), -xi[0], 1 - xi[0], xi[0]}};
   Point<3> chart;
   Tensor<1, 3> dchart[2];
-  for (unsigned int v = 0; v < 4; ++v) {
-    chart += w[v] * chart_[cell][v];
-    dchart[0] += dw[0][v] * chart_[cell][v];
-    dchart[1] += dw[1][v] * chart_[cell][v];
-  }
+  interpolate_chart(cell, xi, chart, dchart);
   ReferencePoint p;
   p.X = manifold_.push_forward(chart);
   const DerivativeForm<1, 3, 3> G = manifold_.push_forward_gradient(chart);

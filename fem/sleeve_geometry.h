@@ -8,12 +8,24 @@
 // by 1/R; checked against differences of push_forward), so only the direction of that column
 // is used, with the exact length |dX/dphi| = r.  The test SurfaceQueries.PositionsMatch...
 // checks tangents against differences of positions and the total area against theta R H.
+//
+// Two paths give the same X and dX/dxi.  evaluate() goes through the manifold's virtual
+// push_forward / push_forward_gradient (the assembly's set-up uses it, once per quadrature
+// point).  evaluate_inline() is the closed form of the same chart, for the coupling's queries
+// (every DEM step, many times per particle): with the manifold's frame e_0, e_1 (its phi = 0
+// and phi = pi/2 directions; deal.II 9.4 takes e_0 = (-1, -1, 0)/sqrt 2 for the z axis, so the
+// chart's phi is NOT the azimuth atan2(y, x)) and its axis e_z through the origin,
+//   X = r (cos phi e_0 + sin phi e_1) + z e_z,
+//   dX/dr = cos phi e_0 + sin phi e_1,  dX/dphi = r (-sin phi e_0 + cos phi e_1),  dX/dz = e_z.
+// The constructor checks the two paths against each other at every cell's vertices and centre
+// and throws std::logic_error if they differ by more than 1e-13 R (round-off is ~1e-16 R).
 #include <deal.II/base/point.h>
 #include <deal.II/base/tensor.h>
 #include <deal.II/grid/manifold.h>
 #include <deal.II/grid/tria.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace fem {
@@ -27,11 +39,51 @@ class SleeveGeometry {
 public:
   /// The triangulation must carry the sleeve's CylindricalManifold (make_wedge_surface).
   explicit SleeveGeometry(const dealii::Triangulation<2, 3> &tria);
+  /// Through the manifold (virtual calls).
   ReferencePoint evaluate(unsigned int cell, const dealii::Point<2> &xi) const;
+  /// The closed form: equal to evaluate() to round-off, no virtual calls.
+  ReferencePoint evaluate_inline(unsigned int cell, const dealii::Point<2> &xi) const {
+    dealii::Point<3> chart;
+    dealii::Tensor<1, 3> dchart[2];
+    interpolate_chart(cell, xi, chart, dchart);
+    const double c = std::cos(chart[1]), s = std::sin(chart[1]);
+    const dealii::Tensor<1, 3> e_r = c * frame_[0] + s * frame_[1];
+    const dealii::Tensor<1, 3> r_e_phi = chart[0] * (c * frame_[1] - s * frame_[0]);
+    ReferencePoint p;
+    p.X = dealii::Point<3>(chart[0] * e_r + chart[2] * frame_[2]);
+    for (unsigned int a = 0; a < 2; ++a)
+      p.dX[a] = dchart[a][0] * e_r + dchart[a][1] * r_e_phi + dchart[a][2] * frame_[2];
+    return p;
+  }
+  /// The chart (r, phi, z) of a cell's vertices (m, rad, m), deal.II vertex order, phi
+  /// unwrapped relative to vertex 0.
+  const std::array<dealii::Point<3>, 4> &chart(unsigned int cell) const { return chart_[cell]; }
+  /// The manifold's chart coordinates (r, phi, z) of a point in space, phi in (-pi, pi]:
+  /// the inverse of the closed form, r = |(p.e_0, p.e_1)|, phi = atan2(p.e_1, p.e_0), z = p.e_z.
+  dealii::Point<3> chart_of(const dealii::Point<3> &p) const {
+    const double a = p * frame_[0], b = p * frame_[1];
+    return dealii::Point<3>(std::hypot(a, b), std::atan2(b, a), p * frame_[2]);
+  }
 
 private:
+  /// The bilinear interpolation of the vertex charts (vertex v at (v % 2, v / 2)) and its
+  /// derivatives d chart / d xi_a: the one chart both paths push forward.
+  void interpolate_chart(unsigned int cell, const dealii::Point<2> &xi, dealii::Point<3> &chart,
+                         dealii::Tensor<1, 3> dchart[2]) const {
+    const double w[4] = {(1 - xi[0]) * (1 - xi[1]), xi[0] * (1 - xi[1]), (1 - xi[0]) * xi[1], xi[0] * xi[1]};
+    const double dw[2][4] = {{-(1 - xi[1]), 1 - xi[1], -xi[1], xi[1]}, {-(1 - xi[0]), -xi[0], 1 - xi[0], xi[0]}};
+    chart = dealii::Point<3>();
+    dchart[0] = dchart[1] = dealii::Tensor<1, 3>();
+    for (unsigned int v = 0; v < 4; ++v) {
+      chart += w[v] * chart_[cell][v];
+      dchart[0] += dw[0][v] * chart_[cell][v];
+      dchart[1] += dw[1][v] * chart_[cell][v];
+    }
+  }
+
   const dealii::ChartManifold<2, 3, 3> &manifold_;
   std::vector<std::array<dealii::Point<3>, 4>> chart_; ///< (r, phi, z) of the vertices, phi unwrapped
+  std::array<dealii::Tensor<1, 3>, 3> frame_;          ///< e_0, e_1, e_z of the manifold's chart
 };
 
 } // namespace fem

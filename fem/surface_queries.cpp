@@ -1,77 +1,229 @@
 #include "surface_queries.h"
 
-
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/fe/fe.h>
+#include <deal.II/fe/fe_tools.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace fem {
 
 using namespace dealii;
 
 namespace {
+constexpr double pi = 3.14159265358979323846;
+
+/// Gauss-Newton stops when the next step would move xi by less than this (in the unit cell):
+/// the step not taken bounds the error, ~1e-9 h (h the cell size, ~1e-11 m for 10 mm cells).
+constexpr double xi_tolerance = 1e-9;
+
 std::array<double, 3> to_array(const Point<3> &p) { return {p[0], p[1], p[2]}; }
+
+/// The 1D Lagrange basis on the nodes 0, 1/degree, .., 1 and its derivative at x.
+template <unsigned int degree> void lagrange(double x, double *v, double *d);
+template <> void lagrange<1>(double x, double *v, double *d) {
+  v[0] = 1 - x, v[1] = x;
+  d[0] = -1, d[1] = 1;
+}
+template <> void lagrange<2>(double x, double *v, double *d) {
+  // Nodes 0, 1/2, 1: L_0 = (2x - 1)(x - 1), L_1 = 4x(1 - x), L_2 = x(2x - 1).
+  v[0] = (2 * x - 1) * (x - 1), v[1] = 4 * x * (1 - x), v[2] = x * (2 * x - 1);
+  d[0] = 4 * x - 3, d[1] = 4 - 8 * x, d[2] = 4 * x - 1;
+}
+void lagrange(unsigned int degree, double x, double *v, double *d) {
+  if (degree == 1)
+    lagrange<1>(x, v, d);
+  else
+    lagrange<2>(x, v, d);
+}
 } // namespace
 
 SurfaceQueries::SurfaceQueries(const Membrane &membrane)
-    : membrane_(membrane), base_fe_(membrane.fe().base_element(0)) {
-  nodal_u_.resize(membrane_.n_cells() * membrane_.nodes_per_cell());
+    : membrane_(membrane), geometry_(membrane.geometry()), degree_(membrane.fe().degree),
+      fe_node_(FETools::lexicographic_to_hierarchic_numbering<2>(degree_)) {
+  if (degree_ != 1 && degree_ != 2)
+    throw std::logic_error("SurfaceQueries: FE_Q degree " + std::to_string(degree_) + " (1 or 2 expected)");
+  check_basis();
+  nodal_.resize(membrane_.n_cells() * membrane_.nodes_per_cell());
   boxes_.resize(membrane_.n_cells());
   update();
   tree_.build(boxes_);
 }
 
-void SurfaceQueries::update() {
-  const dealii::Vector<double> &u = membrane_.displacement();
+void SurfaceQueries::check_basis() const {
+  const FiniteElement<2, 3> &fe = membrane_.fe().base_element(0);
+  const unsigned int n = degree_ + 1;
+  for (const Point<2> &xi : {Point<2>(0.2, 0.7), Point<2>(0.9, 0.35), Point<2>(0.5, 0.5), Point<2>(1, 0)}) {
+    double v[2][3], d[2][3];
+    for (unsigned int a = 0; a < 2; ++a)
+      lagrange(degree_, xi[a], v[a], d[a]);
+    double error = 0.0;
+    for (unsigned int j = 0; j < n; ++j)
+      for (unsigned int i = 0; i < n; ++i) {
+        const unsigned int b = fe_node_[j * n + i];
+        const Tensor<1, 2> g = fe.shape_grad(b, xi);
+        error = std::max({error, std::abs(v[0][i] * v[1][j] - fe.shape_value(b, xi)),
+                          std::abs(d[0][i] * v[1][j] - g[0]), std::abs(v[0][i] * d[1][j] - g[1])});
+      }
+    if (!(error <= 1e-13))
+      throw std::logic_error("SurfaceQueries: the inline Lagrange basis differs from FE_Q by " + std::to_string(error));
+  }
+}
+
+void SurfaceQueries::update() { update(membrane_.displacement(), membrane_.displacement(), 0.0); }
+
+void SurfaceQueries::update(const dealii::Vector<double> &u_start, const dealii::Vector<double> &u_end,
+                            double duration) {
+  if (!(duration >= 0.0))
+    throw std::invalid_argument("SurfaceQueries::update: duration " + std::to_string(duration) + " s (>= 0 expected)");
+  const bool moving = duration > 0.0;
+  const dealii::Vector<double> &start = moving ? u_start : u_end;
   const unsigned int nb = membrane_.nodes_per_cell();
+  max_node_motion_ = 0.0;
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
+    for (unsigned int l = 0; l < nb; ++l) {
+      NodalMotion &m = nodal_[c * nb + l];
+      for (unsigned int i = 0; i < 3; ++i) {
+        const global_dof_index k = membrane_.dof(c, fe_node_[l], i);
+        m.start[i] = start[k];
+        m.delta[i] = u_end[k] - start[k];
+      }
+      max_node_motion_ = std::max(max_node_motion_, m.delta.norm());
+    }
+  duration_ = duration;
+  inverse_duration_ = moving ? 1.0 / duration : 0.0;
+  set_time(0.0);
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c) {
-    for (unsigned int b = 0; b < nb; ++b)
-      for (unsigned int i = 0; i < 3; ++i)
-        nodal_u_[c * nb + b][i] = u[membrane_.dof(c, b, i)];
-    boxes_[c] = cell_box(c);
+    const Box a = cell_box(c, 0.0), b = moving ? cell_box(c, 1.0) : a;
+    for (unsigned int d = 0; d < 3; ++d) {
+      boxes_[c].lo[d] = std::min(a.lo[d], b.lo[d]);
+      boxes_[c].hi[d] = std::max(a.hi[d], b.hi[d]);
+    }
   }
   tree_.refit(boxes_);
 }
 
-SurfacePoint SurfaceQueries::evaluate(unsigned int cell, const Point<2> &xi) const {
-  const ReferencePoint r = membrane_.geometry().evaluate(cell, xi);
-  SurfacePoint s;
-  s.position = r.X;
-  s.tangent[0] = r.dX[0];
-  s.tangent[1] = r.dX[1];
-  const unsigned int nb = membrane_.nodes_per_cell();
-  for (unsigned int b = 0; b < nb; ++b) {
-    const Tensor<1, 3> &ub = nodal_u_[cell * nb + b];
-    const Tensor<1, 2> g = base_fe_.shape_grad(b, xi);
-    s.position += base_fe_.shape_value(b, xi) * ub;
-    s.tangent[0] += g[0] * ub;
-    s.tangent[1] += g[1] * ub;
+void SurfaceQueries::set_time(double t) {
+  time_ = std::clamp(t, 0.0, duration_);
+  fraction_ = time_ * inverse_duration_;
+}
+
+template <unsigned int degree>
+void SurfaceQueries::interpolate(unsigned int cell, const Point<2> &xi, double f, SurfacePoint &s) const {
+  // x = X + sum_ij L_i(xi_0) L_j(xi_1) (u_start + f delta)_ij, and its xi derivatives.
+  constexpr unsigned int n = degree + 1;
+  double v0[n], d0[n], v1[n], d1[n];
+  lagrange<degree>(xi[0], v0, d0);
+  lagrange<degree>(xi[1], v1, d1);
+  const ReferencePoint r = geometry_.evaluate_inline(cell, xi);
+  Tensor<1, 3> u, du0, du1;
+  const NodalMotion *node = &nodal_[cell * n * n];
+  for (unsigned int j = 0; j < n; ++j)
+    for (unsigned int i = 0; i < n; ++i) {
+      const Tensor<1, 3> ub = node[j * n + i].start + f * node[j * n + i].delta;
+      u += (v0[i] * v1[j]) * ub;
+      du0 += (d0[i] * v1[j]) * ub;
+      du1 += (v0[i] * d1[j]) * ub;
+    }
+  s.position = r.X + u;
+  s.tangent[0] = r.dX[0] + du0;
+  s.tangent[1] = r.dX[1] + du1;
+}
+
+void SurfaceQueries::interpolate(unsigned int cell, const Point<2> &xi, double f, SurfacePoint &s) const {
+  if (degree_ == 1)
+    interpolate<1>(cell, xi, f, s);
+  else
+    interpolate<2>(cell, xi, f, s);
+}
+
+unsigned int SurfaceQueries::shape_values(const Point<2> &xi, double *N) const {
+  const unsigned int n = degree_ + 1;
+  double v0[3], d0[3], v1[3], d1[3];
+  lagrange(degree_, xi[0], v0, d0);
+  lagrange(degree_, xi[1], v1, d1);
+  for (unsigned int j = 0; j < n; ++j)
+    for (unsigned int i = 0; i < n; ++i)
+      N[fe_node_[j * n + i]] = v0[i] * v1[j];
+  return n * n;
+}
+
+double SurfaceQueries::inner_radius() const {
+  // The distance from the axis to a box is that of its (x, y) rectangle from the origin.
+  double inner = std::numeric_limits<double>::infinity();
+  for (const Box &b : boxes_) {
+    double d2 = 0.0;
+    for (unsigned int k = 0; k < 2; ++k) {
+      const double d = b.lo[k] > 0.0 ? b.lo[k] : (b.hi[k] < 0.0 ? -b.hi[k] : 0.0);
+      d2 += d * d;
+    }
+    inner = std::min(inner, std::sqrt(d2));
   }
+  return inner;
+}
+
+SurfacePoint SurfaceQueries::evaluate(unsigned int cell, const Point<2> &xi) const {
+  SurfacePoint s;
+  interpolate(cell, xi, fraction_, s);
   const Tensor<1, 3> n = cross_product_3d(s.tangent[0], s.tangent[1]);
   s.normal = n / n.norm();
   return s;
 }
 
+Tensor<1, 3> SurfaceQueries::velocity(unsigned int cell, const Point<2> &xi) const {
+  const unsigned int n = degree_ + 1;
+  double v[2][3], d[2][3];
+  for (unsigned int a = 0; a < 2; ++a)
+    lagrange(degree_, xi[a], v[a], d[a]);
+  Tensor<1, 3> w;
+  for (unsigned int j = 0; j < n; ++j)
+    for (unsigned int i = 0; i < n; ++i)
+      w += (v[0][i] * v[1][j]) * nodal_[cell * n * n + j * n + i].delta;
+  return inverse_duration_ * w;
+}
+
 ClosestPoint SurfaceQueries::closest_point_in_cell(unsigned int cell, const Point<3> &p) const {
-  // Start from the best of 3 x 3 samples (guards against the wrong local minimum), then
-  // projected Gauss-Newton on g(xi) = |x(xi) - p|^2 / 2 with the bounds 0 <= xi <= 1: a
-  // coordinate at a bound whose gradient points outward is held, and a step that does not
-  // reduce the distance is halved.
+  // Start from the best of 3 x 3 samples (guards against the wrong local minimum).
   Point<2> xi(0.5, 0.5);
+  SurfacePoint s, trial_s;
   double best = std::numeric_limits<double>::infinity();
   for (unsigned int i = 0; i < 3; ++i)
     for (unsigned int j = 0; j < 3; ++j) {
       const Point<2> trial(0.5 * i, 0.5 * j);
-      const double d2 = (position(cell, trial) - p).norm_square();
+      interpolate(cell, trial, fraction_, trial_s);
+      const double d2 = (trial_s.position - p).norm_square();
       if (d2 < best) {
         best = d2;
         xi = trial;
+        s = trial_s;
       }
     }
-  SurfacePoint s = evaluate(cell, xi);
+  return descend(cell, p, xi, s);
+}
+
+ClosestPoint SurfaceQueries::closest_point_in_cell(unsigned int cell, const Point<3> &p, const Point<2> &start) const {
+  const Point<2> xi(std::clamp(start[0], 0.0, 1.0), std::clamp(start[1], 0.0, 1.0));
+  SurfacePoint s;
+  interpolate(cell, xi, fraction_, s);
+  return descend(cell, p, xi, s);
+}
+
+ClosestPoint SurfaceQueries::descend(unsigned int cell, const Point<3> &p, const Point<2> &xi,
+                                     const SurfacePoint &s) const {
+  return degree_ == 1 ? descend<1>(cell, p, xi, s) : descend<2>(cell, p, xi, s);
+}
+
+template <unsigned int degree>
+ClosestPoint SurfaceQueries::descend(unsigned int cell, const Point<3> &p, Point<2> xi, SurfacePoint s) const {
+  // Projected Gauss-Newton on g(xi) = |x(xi) - p|^2 / 2 with the bounds 0 <= xi <= 1, from xi
+  // (s = x there): a coordinate at a bound whose gradient points outward is held, and a step
+  // that does not reduce the distance is halved.  Converged when the (clamped, possibly halved)
+  // step is below xi_tolerance; it is then not taken, so the last evaluation is the result.
+  double best = (s.position - p).norm_square();
   for (unsigned int it = 0; it < 50; ++it) {
     const Tensor<1, 3> d = s.position - p;
     const double g[2] = {d * s.tangent[0], d * s.tangent[1]};
@@ -90,33 +242,50 @@ ClosestPoint SurfaceQueries::closest_point_in_cell(unsigned int cell, const Poin
       step[a] = -g[a] / H[a][a];
     } else
       break;
+    bool accepted = false;
     double lambda = 1.0;
-    bool moved = false;
     for (unsigned int halving = 0; halving < 20; ++halving, lambda *= 0.5) {
       Point<2> trial;
       for (unsigned int a = 0; a < 2; ++a)
         trial[a] = std::clamp(xi[a] + lambda * step[a], 0.0, 1.0);
-      const SurfacePoint t = evaluate(cell, trial);
+      if (std::max(std::abs(trial[0] - xi[0]), std::abs(trial[1] - xi[1])) < xi_tolerance)
+        break; // converged, or (halved) at the round-off floor of the distance
+      SurfacePoint t;
+      interpolate<degree>(cell, trial, fraction_, t);
       const double d2 = (t.position - p).norm_square();
       if (d2 <= best) {
-        moved = (trial - xi).norm() > 1e-15;
         xi = trial;
         s = t;
         best = d2;
+        accepted = true;
         break;
       }
     }
-    if (!moved)
+    if (!accepted)
       break;
   }
   ClosestPoint r;
   r.cell = cell;
   r.xi = xi;
   r.point = s.position;
-  r.normal = s.normal;
+  const Tensor<1, 3> n = cross_product_3d(s.tangent[0], s.tangent[1]);
+  r.normal = n / n.norm();
   r.distance = std::sqrt(best);
-  r.signed_distance = (p - s.position) * s.normal;
+  r.signed_distance = (p - s.position) * r.normal;
+  r.on_edge = xi[0] <= 0.0 || xi[0] >= 1.0 || xi[1] <= 0.0 || xi[1] >= 1.0;
   return r;
+}
+
+Point<2> SurfaceQueries::reference_guess(unsigned int cell, const Point<3> &p) const {
+  // The cells of make_wedge_surface are rectangles of the chart: phi = phi_0 + xi_0 (phi_1 -
+  // phi_0), z = z_0 + xi_1 (z_2 - z_0), vertex v at (v % 2, v / 2).  p's phi is taken within
+  // half a turn of the cell's centre.
+  const std::array<Point<3>, 4> &v = geometry_.chart(cell);
+  const Point<3> c = geometry_.chart_of(p);
+  const double centre = 0.5 * (v[0][1] + v[3][1]);
+  const double phi = c[1] - 2.0 * pi * std::round((c[1] - centre) / (2.0 * pi));
+  return Point<2>(std::clamp((phi - v[0][1]) / (v[1][1] - v[0][1]), 0.0, 1.0),
+                  std::clamp((c[2] - v[0][2]) / (v[2][2] - v[0][2]), 0.0, 1.0));
 }
 
 ClosestPoint SurfaceQueries::closest_point(const Point<3> &p) const {
@@ -142,17 +311,20 @@ std::vector<unsigned int> SurfaceQueries::cells_near(const Point<3> &p, double r
   return tree_.cells_near(to_array(p), radius);
 }
 
-Box SurfaceQueries::cell_box(unsigned int cell) const {
-  // Box of a k x k grid of surface points, widened by 1/8 of the largest sample spacing s:
-  // an arc of curvature kappa <= 1/s deviates from its chord by at most s^2 kappa / 8 <= s/8.
-  const unsigned int k = membrane_.fe().degree + 3;
+Box SurfaceQueries::cell_box(unsigned int cell, double f) const {
+  // Box of a k x k grid of surface points at the fraction f of the motion, widened by 1/8 of
+  // the largest sample spacing s: an arc of curvature kappa <= 1/s deviates from its chord by
+  // at most s^2 kappa / 8 <= s/8.
+  const unsigned int k = degree_ + 3;
   Box box;
   box.lo.fill(std::numeric_limits<double>::infinity());
   box.hi.fill(-std::numeric_limits<double>::infinity());
   std::vector<Point<3>> x(k * k);
+  SurfacePoint s;
   for (unsigned int j = 0; j < k; ++j)
     for (unsigned int i = 0; i < k; ++i) {
-      x[j * k + i] = position(cell, Point<2>(double(i) / (k - 1), double(j) / (k - 1)));
+      interpolate(cell, Point<2>(double(i) / (k - 1), double(j) / (k - 1)), f, s);
+      x[j * k + i] = s.position;
       for (unsigned int d = 0; d < 3; ++d) {
         box.lo[d] = std::min(box.lo[d], x[j * k + i][d]);
         box.hi[d] = std::max(box.hi[d], x[j * k + i][d]);
@@ -171,13 +343,27 @@ Box SurfaceQueries::cell_box(unsigned int cell) const {
   return box;
 }
 
-double SurfaceQueries::enclosed_volume() const {
-  // V = 1/2 sum_cells int_unit (x, y, 0) . (dx/dxi_0 x dx/dxi_1) dxi (oriented outward).
-  const QGauss<2> quadrature(membrane_.fe().degree + 2);
-  double volume = 0.0;
+double SurfaceQueries::area() const {
+  // A = sum_cells int_unit |dx/dxi_0 x dx/dxi_1| dxi.
+  const QGauss<2> quadrature(degree_ + 2);
+  double a = 0.0;
+  SurfacePoint s;
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
     for (unsigned int q = 0; q < quadrature.size(); ++q) {
-      const SurfacePoint s = evaluate(c, quadrature.point(q));
+      interpolate(c, quadrature.point(q), fraction_, s);
+      a += quadrature.weight(q) * cross_product_3d(s.tangent[0], s.tangent[1]).norm();
+    }
+  return a;
+}
+
+double SurfaceQueries::enclosed_volume() const {
+  // V = 1/2 sum_cells int_unit (x, y, 0) . (dx/dxi_0 x dx/dxi_1) dxi (oriented outward).
+  const QGauss<2> quadrature(degree_ + 2);
+  double volume = 0.0;
+  SurfacePoint s;
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
+    for (unsigned int q = 0; q < quadrature.size(); ++q) {
+      interpolate(c, quadrature.point(q), fraction_, s);
       const Tensor<1, 3> n_area = cross_product_3d(s.tangent[0], s.tangent[1]);
       volume += 0.5 * quadrature.weight(q) * (s.position[0] * n_area[0] + s.position[1] * n_area[1]);
     }

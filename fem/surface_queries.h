@@ -2,11 +2,23 @@
 // Geometry of the deformed membrane for the coupling: positions and tangents at any
 // (cell, reference point), the closest point of the surface to a point in space with the
 // outward normal, a bounding-box hierarchy over cells (refitted, not rebuilt, when the
-// membrane moves), and the volume enclosed by the membrane, the two radial planes and the
-// platens.
+// membrane moves), the deformed area and the volume enclosed by the membrane, the two radial
+// planes and the platens.
 //
-// The surface is x(xi) = X(xi) + u_h(xi): X the exact cylinder (SleeveGeometry, the same
-// reference geometry as the assembly's), u_h the FE displacement.
+// A moving surface.  Between two membrane states the surface moves linearly in time:
+//   x(xi, t) = X(xi) + u_start(xi) + (t / T) (u_end(xi) - u_start(xi)),   0 <= t <= T,
+// X the exact cylinder (SleeveGeometry, the same reference geometry as the assembly's), u the
+// FE interpolant of the nodal displacements.  set_time(t) selects the t every query uses; the
+// velocity dx/dt = (u_end - u_start)(xi) / T is the same at every t.  T = 0 is a static surface
+// at u_end.  The boxes enclose the whole motion: x(xi, t) is a convex combination of x(xi, 0)
+// and x(xi, T), so the union of the boxes of the two end states contains it at every t.
+//
+// Speed.  The coupling asks for ~600 closest points every DEM step, so evaluate() is plain
+// arithmetic: the cylinder in closed form (SleeveGeometry::evaluate_inline) and the
+// tensor-product Lagrange basis of FE_Q(degree) on the equidistant nodes 0, 1/degree, .., 1
+// with the nodal displacements stored in lexicographic order (FE_Q's own numbering is
+// hierarchic: vertices, lines, interior).  The constructor checks that basis against
+// FE_Q::shape_value / shape_grad and throws std::logic_error on a difference > 1e-13.
 //
 // Enclosed volume by the divergence theorem with the field w = (x, y, 0)/2, div w = 1:
 //   V = closed-surface integral of w . n da.  On the platens n = +-e_z, so w . n = 0; on a
@@ -37,33 +49,80 @@ struct ClosestPoint {
   Tensor<1, 3> normal;          ///< unit outward normal there
   double distance = 0.0;        ///< |p - point| (m)
   double signed_distance = 0.0; ///< (p - point) . normal (m): > 0 outside the membrane
+  bool on_edge = false;         ///< xi ended clamped on the cell's boundary (a coordinate 0 or 1)
 };
 
 class SurfaceQueries {
 public:
-  /// Builds the per-cell charts and the box hierarchy at the membrane's current displacement.
+  /// Builds the per-cell data and the box hierarchy, static at the membrane's displacement.
   explicit SurfaceQueries(const Membrane &membrane);
 
-  /// Re-reads the membrane's displacement and refits the boxes (O(n_cells), no rebuild).
+  /// Static at the membrane's current displacement: update(u, u, 0) with u = displacement().
   void update();
+  /// The surface moving linearly from u_start (t = 0) to u_end (t = duration, s); duration 0:
+  /// static at u_end.  Refits the boxes over the whole motion (O(n_cells), no rebuild) and
+  /// selects t = 0.
+  void update(const dealii::Vector<double> &u_start, const dealii::Vector<double> &u_end, double duration);
+  /// Selects the time (s) of every later query, clamped to [0, duration].
+  void set_time(double t);
+  double time() const { return time_; }
+  double duration() const { return duration_; }
+  /// max over nodes of |u_end - u_start| (m); 0 for a static surface.
+  double max_node_motion() const { return max_node_motion_; }
 
   SurfacePoint evaluate(unsigned int cell, const Point<2> &xi) const;
   Point<3> position(unsigned int cell, const Point<2> &xi) const { return evaluate(cell, xi).position; }
+  /// dx/dt (m/s): the interpolated (u_end - u_start) / duration; zero when static.
+  Tensor<1, 3> velocity(unsigned int cell, const Point<2> &xi) const;
+
   /// The closest point of one cell to p (projected Gauss-Newton from the best of 3x3 samples).
   ClosestPoint closest_point_in_cell(unsigned int cell, const Point<3> &p) const;
+  /// The same Gauss-Newton warm-started at `start` (the previous step's xi, or
+  /// reference_guess): no sampling, so it finds the local minimum nearest to `start`.
+  ClosestPoint closest_point_in_cell(unsigned int cell, const Point<3> &p, const Point<2> &start) const;
+  /// The (phi, z) of p mapped into the cell's chart, clamped to [0, 1]^2: a start for the above.
+  Point<2> reference_guess(unsigned int cell, const Point<3> &p) const;
   /// The closest point of the whole surface (branch and bound over the box hierarchy).
   ClosestPoint closest_point(const Point<3> &p) const;
   /// Cells whose bounding box lies within `radius` of p (the coupling's broad phase).
   std::vector<unsigned int> cells_near(const Point<3> &p, double radius) const;
+
+  /// The shape function values N_b(xi) of a cell's nodes b in the membrane's numbering
+  /// (Membrane::dof(cell, b, i)) into N; returns the number of nodes.  For spreading a point
+  /// force f_b = N_b F without deal.II's virtual shape functions.
+  unsigned int shape_values(const Point<2> &xi, double *N) const;
+  /// A lower bound of the distance (m) from the z axis to any point of the surface over the
+  /// whole motion (from the boxes): spheres farther inside cannot touch it.
+  double inner_radius() const;
+
+  /// Deformed area (m^2) at the selected time: Gauss quadrature of |dx/dxi_0 x dx/dxi_1|.
+  double area() const;
   /// Volume enclosed by the membrane, the radial planes and the platens (m^3).
   double enclosed_volume() const;
 
 private:
-  Box cell_box(unsigned int cell) const;
+  /// Nodal displacement at t = 0 and its change over the motion (m).
+  struct NodalMotion {
+    Tensor<1, 3> start, delta;
+  };
+  /// Position and tangents (no normal) at the fraction f = t / duration of the motion.
+  template <unsigned int degree> void interpolate(unsigned int cell, const Point<2> &xi, double f, SurfacePoint &s) const;
+  void interpolate(unsigned int cell, const Point<2> &xi, double f, SurfacePoint &s) const;
+  template <unsigned int degree>
+  ClosestPoint descend(unsigned int cell, const Point<3> &p, Point<2> xi, SurfacePoint s) const;
+  ClosestPoint descend(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s) const;
+  void check_basis() const;
+  Box cell_box(unsigned int cell, double f) const;
 
   const Membrane &membrane_;
-  const dealii::FiniteElement<2, 3> &base_fe_;
-  std::vector<Tensor<1, 3>> nodal_u_;           ///< displacement of (cell, node)
+  const SleeveGeometry &geometry_;
+  unsigned int degree_;
+  std::vector<unsigned int> fe_node_;     ///< lexicographic node -> FE_Q node
+  std::vector<NodalMotion> nodal_;        ///< per (cell, lexicographic node)
+  double duration_ = 0.0, time_ = 0.0;
+  double fraction_ = 0.0;                 ///< time_ / duration_ (0 when static)
+  double inverse_duration_ = 0.0;         ///< 1 / duration_ (0 when static)
+  double max_node_motion_ = 0.0;
   std::vector<Box> boxes_;
   CellBoxTree tree_;
 };

@@ -42,6 +42,7 @@ function(wedge_add_fem_test name source tier)
 endfunction()
 
 wedge_add_fem_test(test_fem_membrane fem/test_membrane_unit.cpp unit)
+wedge_add_fem_test(test_fem_surface_queries fem/test_surface_queries.cpp unit)
 wedge_add_fem_test(test_fem_validation fem/test_membrane_validation.cpp validation)
 
 # dem: packing files.

@@ -11,7 +11,7 @@
 //    owned particle and the turn each particle id was given (WedgeHistoryCarry's turns), so
 //    that the body's tangential histories (it owns them) follow their particles;
 //  * inside every force evaluation, after the particle pairs and the built-in surfaces, before
-//    the images are folded back: find_contacts(view, out), then receive_reactions(out, forces).
+//    the images are folded back: find_contacts(view, out), then receive_reactions(out, reactions).
 //    The view shows the owned rows [0, size()) and the image rows [size(), n_rows()) with the
 //    owner row and the turn k of each image (an image row is the owner turned by R^k); the body
 //    appends one ExternalContact per *physical* contact with overlap > 0 (a particle near a
@@ -20,8 +20,9 @@
 //    frame), which the body keeps and zeroes when a contact ends.  DemSystem computes each force
 //    with the run's contact law (ContactLaw::force, as for the walls: R* = r, m* = m), adds it to
 //    the row (an image's force is folded to its owner with the others), watches the overlap,
-//    records the contact (stress moments) and books its work in the energy tally; forces[q] is
-//    the force on the particle of contacts[q] (N, the row's frame): the body takes minus it.
+//    records the contact (stress moments) and books its work in the energy tally; reactions[q]
+//    is the force on the particle of contacts[q] (N, the row's frame): the body takes minus it,
+//    with the contact's stiffnesses (a coupling scheme linearises the contacts with them).
 // Virtual calls: three per body per step (none per contact).
 #include "dem/particles/particle_store.h"
 #include "dem/periodic/periodic_wedge.h"
@@ -37,6 +38,13 @@ struct ExternalContact {
   std::uint32_t row;      ///< owned [0, size()) or image [size(), n_rows()) particle row
   SurfaceContact contact; ///< normal into the particle, overlap > 0, body velocity there
   Vec3 *history;          ///< the body's tangential force history of this contact
+};
+
+/// The force of one external contact and its linearisation.
+struct ExternalReaction {
+  Vec3 force;                        ///< on the particle (N), in the row's frame
+  double normal_stiffness = 0.0;     ///< dF_n/d(overlap) of the elastic normal force (N/m)
+  double tangential_stiffness = 0.0; ///< k_t while the contact sticks, 0 while it slides (N/m)
 };
 
 /// The particles as an external body sees them in a force evaluation.
@@ -66,7 +74,8 @@ public:
   virtual double displacement_since_build() const = 0;
   virtual void on_rebuild(const RebuildMap &map) = 0;
   virtual void find_contacts(const ParticleView &view, std::vector<ExternalContact> &contacts) = 0;
-  virtual void receive_reactions(const std::vector<ExternalContact> &contacts, const std::vector<Vec3> &forces) = 0;
+  virtual void receive_reactions(const std::vector<ExternalContact> &contacts,
+                                 const std::vector<ExternalReaction> &reactions) = 0;
 };
 
 } // namespace dem

@@ -210,17 +210,26 @@ void surface_forces(ParticleStore &p, const PairConstantsTable &pc, Surface &sur
 }
 
 /// Forces of the contacts an external boundary found (ExternalBoundary::find_contacts), on
-/// owned or image rows; the force on the particle of each contact goes to `forces`.
+/// owned or image rows; the force on the particle of each contact and its stiffnesses go to
+/// `reactions`.  A contact slides when its tangential force sits at the Coulomb cap mu F_n
+/// (to 1e-9 relative: the cap is applied by scaling).
 template <class Law, class Tally>
 void external_forces(ParticleStore &p, const PairConstantsTable &pc, const std::vector<ExternalContact> &contacts,
-                     int material, std::size_t index, double dt, std::vector<Vec3> &forces, Tally &tally,
-                     OverlapWatch &watch, ContactRecord *record) {
-  forces.resize(contacts.size());
-  SurfaceReaction unused;
+                     int material, std::size_t index, double dt, std::vector<ExternalReaction> &reactions,
+                     Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+  reactions.resize(contacts.size());
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const ExternalContact &c = contacts[q];
-    forces[q] = surface_contact<Law>(p, pc, c.row, c.contact, material, dt, *c.history, tally, unused);
-    see_surface_contact(c.row, p.r[c.row], c.contact, forces[q], index, dt, tally, watch, record);
+    SurfaceReaction one;
+    ExternalReaction &r = reactions[q];
+    r.force = surface_contact<Law>(p, pc, c.row, c.contact, material, dt, *c.history, tally, one);
+    r.normal_stiffness = one.stiffness;
+    const PairConstants &k = pc(p.material[c.row], material);
+    const double cap = k.friction * r.force.dot(c.contact.normal);
+    r.tangential_stiffness = c.history->norm() < (1.0 - 1e-9) * cap
+                                 ? Law::tangential_stiffness(k, c.contact.overlap, p.r[c.row])
+                                 : 0.0;
+    see_surface_contact(c.row, p.r[c.row], c.contact, r.force, index, dt, tally, watch, record);
   }
 }
 

@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <type_traits>
 #include <cmath>
 #include <sstream>
@@ -270,6 +271,13 @@ void DemSystem::set_cylinder_wall(const CylinderWall &wall, std::size_t bottom_w
   rebuild_pending_ = true;
 }
 
+void DemSystem::remove_cylinder_wall() {
+  if (!externals_.empty())
+    throw std::logic_error("DemSystem::remove_cylinder_wall: the external boundaries' surface indices follow it");
+  cylinder_.reset();
+  rebuild_pending_ = true;
+}
+
 double DemSystem::specimen_height() const {
   const PlaneWall &b = walls_.at(cylinder_bottom_), &t = walls_.at(cylinder_top_);
   return (t.point() - b.point()).dot(b.normal());
@@ -312,15 +320,18 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
   for_each_surface([&](auto &surface, std::size_t index) {
     surface_forces<Law>(p_, pair_constants_, surface, index, dt_, tally, watch, record);
   });
+  const auto external_start = std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < externals_.size(); ++k) {
     ExternalBoundary &b = *externals_[k];
     const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_};
     external_contacts_.clear();
     b.find_contacts(view, external_contacts_);
     external_forces<Law>(p_, pair_constants_, external_contacts_, b.material(), n_builtin_surfaces() + k, dt_,
-                         external_forces_, tally, watch, record);
-    b.receive_reactions(external_contacts_, external_forces_);
+                         external_reactions_, tally, watch, record);
+    b.receive_reactions(external_contacts_, external_reactions_);
   }
+  if (!externals_.empty())
+    times_.external += std::chrono::duration<double>(std::chrono::steady_clock::now() - external_start).count();
   if (periodic)
     images_.fold_forces(p_, wedge_);
   if (settings_.local_damping > 0.0)

@@ -68,6 +68,9 @@ public:
   /// plane walls bottom_wall and top_wall (the platens), measured along the bottom's normal.
   /// It is reported as wall n_walls() in instability messages.
   void set_cylinder_wall(const CylinderWall &wall, std::size_t bottom_wall, std::size_t top_wall);
+  /// Removes the cylindrical wall (a mould taken off once the membrane holds the specimen); only
+  /// before any external boundary is added (their surface indices follow the cylinder's).
+  void remove_cylinder_wall();
   bool has_cylinder_wall() const { return cylinder_.has_value(); }
   CylinderWall &cylinder_wall() { return cylinder_.value(); }
   const CylinderWall &cylinder_wall() const { return cylinder_.value(); }
@@ -204,7 +207,7 @@ private:
   std::vector<std::size_t> thread_bounds_; // particle blocks of the threads, cut at rebuilds
   std::vector<std::shared_ptr<ExternalBoundary>> externals_;
   std::vector<ExternalContact> external_contacts_; // of the boundary being evaluated
-  std::vector<Vec3> external_forces_;
+  std::vector<ExternalReaction> external_reactions_;
   bool record_contacts_ = false;
   ContactRecord record_;
   std::vector<ContactRecord> thread_records_;

@@ -6,7 +6,8 @@ namespace dem {
 
 struct PhaseTimes {
   double search = 0.0;      ///< neighbour-list rebuilds and wall candidate lists (s)
-  double forces = 0.0;      ///< contact and body forces (s)
+  double forces = 0.0;      ///< contact and body forces (s), external boundaries included
+  double external = 0.0;    ///< of `forces`: the external boundaries' contacts (the membrane's) (s)
   double integration = 0.0; ///< velocity Verlet kicks and drift, wall motion (s)
   double total() const { return search + forces + integration; }
 };

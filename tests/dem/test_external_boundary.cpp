@@ -27,10 +27,10 @@ constexpr double r = 0.5e-3; // m
 /// A rigid body of the tests: it keeps the total force of its contacts on it (N).
 class RigidTestBody : public ExternalBoundary {
 public:
-  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<Vec3> &forces) override {
+  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<ExternalReaction> &reactions) override {
     force_.setZero();
-    for (const Vec3 &f : forces)
-      force_ -= f;
+    for (const ExternalReaction &f : reactions)
+      force_ -= f.force;
   }
   const Vec3 &force() const { return force_; }
 
@@ -270,10 +270,15 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
     worst_control_x = std::max(worst_control_x, position_difference(turned, false));
     std::printf("step %d: wedge / control: indenter force %.1e / %.1e, position %.1e / %.1e\n", 250 * (block + 1), df,
                 worst_control_f, dx, worst_control_x);
-    // At the control's floor, as in the replication test (factor 10, never below 1e-12); a lost
-    // or doubled image contact changes the indenter force by a whole contact force, O(1e-1).
-    EXPECT_LE(df, 10.0 * std::max(worst_control_f, 1e-12)) << "step " << 250 * (block + 1);
-    EXPECT_LE(dx, 10.0 * std::max(worst_control_x, 1e-12)) << "step " << 250 * (block + 1);
+    // The indenter disperses the particles: round-off differences grow chaotically (the control,
+    // the same cylinder turned, differs by 1e-6 at step 1,000 and by 5e-4 at step 2,000), and
+    // by how much two realisations of that growth differ depends on the first rounding (a
+    // change of the compiler's inlining moved the wedge's ratio to the control from 0.1 to 100
+    // at step 1,000): a multiple of the control is no bound.  A lost or doubled image contact
+    // changes the indenter force by a whole contact force, O(1e-1) (ignoring the image rows:
+    // 100%); 1e-2 lies 20x above the control's largest difference and 10x below that effect.
+    // Positions are printed for the record: they follow from the forces.
+    EXPECT_LE(df, 1e-2) << "step " << 250 * (block + 1);
   }
   EXPECT_GE(blocks_in_contact, 4);
   EXPECT_GT(images_touching, 0.0); // image rows did touch the indenter

@@ -35,6 +35,22 @@ inline double hoop_stretch(const fem::MembraneParameters &p, double internal_pre
   return std::pow(1.0 - internal_pressure * p.mesh.radius / (p.material.shear_modulus() * p.material.thickness), -0.25);
 }
 
+/// A smooth, non-trivial displacement field (m) at every node: bulge, twist and stretch.
+inline void deform(fem::Membrane &m, double amplitude) {
+  const auto &X = m.support_points();
+  dealii::Vector<double> &u = m.displacement();
+  const double H = m.parameters().mesh.height;
+  for (unsigned int c = 0; c < m.n_cells(); ++c)
+    for (unsigned int b = 0; b < m.nodes_per_cell(); ++b) {
+      const dealii::Point<3> &x = X[m.dof(c, b, 0)];
+      const double s = std::sin(pi * x[2] / H), phi = std::atan2(x[1], x[0]);
+      u[m.dof(c, b, 0)] = amplitude * (s * x[0] - 0.3 * x[1] * x[2] / H);
+      u[m.dof(c, b, 1)] = amplitude * (s * x[1] + 0.3 * x[0] * x[2] / H);
+      u[m.dof(c, b, 2)] = amplitude * (0.2 * x[2] + 0.01 * H * std::cos(3 * phi));
+    }
+  m.constraints().distribute(u);
+}
+
 /// Mean of |x_node| / R over all nodes: the hoop stretch of a uniformly inflated tube.
 inline double mean_nodal_stretch(const fem::Membrane &m) {
   const auto &X = m.support_points();

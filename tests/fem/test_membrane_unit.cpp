@@ -44,22 +44,6 @@ SymmetricTensor<2, 2> sym(double a, double b, double c) {
   t[0][1] = c;
   return t;
 }
-
-/// A smooth, non-trivial displacement field (m) at every node: bulge, twist and stretch.
-void deform(Membrane &m, double amplitude) {
-  const auto &X = m.support_points();
-  Vector<double> &u = m.displacement();
-  const double H = m.parameters().mesh.height;
-  for (unsigned int c = 0; c < m.n_cells(); ++c)
-    for (unsigned int b = 0; b < m.nodes_per_cell(); ++b) {
-      const Point<3> &x = X[m.dof(c, b, 0)];
-      const double s = std::sin(scenes::pi * x[2] / H), phi = std::atan2(x[1], x[0]);
-      u[m.dof(c, b, 0)] = amplitude * (s * x[0] - 0.3 * x[1] * x[2] / H);
-      u[m.dof(c, b, 1)] = amplitude * (s * x[1] + 0.3 * x[0] * x[2] / H);
-      u[m.dof(c, b, 2)] = amplitude * (0.2 * x[2] + 0.01 * H * std::cos(3 * phi));
-    }
-  m.constraints().distribute(u);
-}
 } // namespace
 
 // ---------------------------------------------------------------------------- material
@@ -220,7 +204,7 @@ TEST(EnclosedVolume, UndeformedAndPrescribedDeformations) {
 // the assembly's MappingManifold does: to round-off, at every quadrature point.
 TEST(SurfaceQueries, PositionsMatchTheAssemblyGeometry) {
   Membrane m(scenes::tube(4, 3, 2, 2, EdgeCondition::free));
-  deform(m, 0.1);
+  scenes::deform(m, 0.1);
   SurfaceQueries q(m);
   const dealii::QGauss<2> quadrature(3);
   double area = 0.0;
@@ -253,7 +237,7 @@ TEST(SurfaceQueries, PositionsMatchTheAssemblyGeometry) {
 // point of a dense sampling of the surface is closer (the local solver finds the minimum).
 TEST(SurfaceQueries, ClosestPointMatchesBruteForce) {
   Membrane m(scenes::tube(4, 6, 6, 2, EdgeCondition::free));
-  deform(m, 0.1);
+  scenes::deform(m, 0.1);
   SurfaceQueries q(m);
   q.update();
   std::mt19937 rng(3);
@@ -290,7 +274,7 @@ TEST(SurfaceQueries, ClosestPointMatchesBruteForce) {
 // rotated onto masters) the axial force and the moment about the axis are preserved.
 TEST(PointForces, ConserveForceAndMoment) {
   Membrane m(scenes::tube(4, 3, 3, 2, EdgeCondition::free));
-  deform(m, 0.05);
+  scenes::deform(m, 0.05);
   const auto &X = m.support_points();
   const Vector<double> &u = m.displacement();
   const PointForce pf{5, Point<2>(0.3, 0.8), Tensor<1, 3>({1.5, -2.0, 0.7})};
@@ -338,7 +322,7 @@ TEST(MembraneTangent, MatchesFiniteDifferences) {
     MembraneParameters p = scenes::tube(4, 3, 3, 2, EdgeCondition::sliding_radially);
     p.material.model = model;
     Membrane m(p);
-    deform(m, 0.15);
+    scenes::deform(m, 0.15);
     MembraneLoads loads;
     loads.pressure = -20e3; // 20 kPa internal, deliberately large: the pressure terms count
     m.set_loads(loads);

@@ -1,0 +1,24 @@
+#pragma once
+// The settings of the DEM-membrane coupling (MembraneBoundary), without deal.II: the app's
+// parameter declarations read their defaults from here.
+namespace coupling {
+
+enum class SchemeKind { stabilised, explicit_dynamic };
+
+struct CouplingParameters {
+  SchemeKind scheme = SchemeKind::stabilised;
+  /// DEM steps per exchange; 0 = automatic: a twentieth of the period of a particle on a
+  /// membrane contact, 2 pi sqrt(m / k_n), capped by the scheme's stable interval.
+  unsigned int interval = 0;
+  /// The stabilised scheme re-solves the membrane only when its nodal loads changed by more
+  /// than this (relative, max norm) or the pressure or the platens moved.
+  double resolve_tolerance = 1e-3;
+  /// Largest membrane motion in one interval, as a fraction of the mean contact overlap.
+  double max_motion_fraction = 0.5;
+  /// The speed (m/s) at which the vacuum draws a membrane node that touches no particle
+  /// towards the specimen (a viscous drag p A_node / speed on the free nodes only: a membrane
+  /// under pressure without support has no equilibrium for the quasi-static scheme).
+  double approach_speed = 0.05;
+};
+
+} // namespace coupling

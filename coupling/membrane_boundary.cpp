@@ -1,0 +1,231 @@
+#include "membrane_boundary.h"
+
+#include "explicit_staggered.h"
+#include "stabilised_staggered.h"
+
+#include "fem/fem_error.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace coupling {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+} // namespace
+
+MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen,
+                                   fem::MembraneParameters membrane, int material, const CouplingParameters &coupling)
+    : sys_(sys), bottom_(bottom_platen), top_(top_platen), parameters_(coupling) {
+  if (sys_.has_cylinder_wall())
+    throw std::logic_error("MembraneBoundary: remove the cylinder wall (the mould) first");
+  if (!(sys_.time_step() > 0.0))
+    throw std::logic_error("MembraneBoundary: initialise the DemSystem first (its step and skin)");
+  z_bottom0_ = sys_.wall(bottom_).point().z();
+  z_top0_ = sys_.wall(top_).point().z();
+  if (std::abs(z_bottom0_) > 1e-9 * (z_top0_ - z_bottom0_))
+    throw std::logic_error("MembraneBoundary: the bottom platen must be at z = 0 (the membrane's reference)");
+  membrane.mesh.height = z_top0_ - z_bottom0_;
+  membrane.mesh.n_wedges = static_cast<unsigned int>(sys_.wedge().sectors());
+  membrane_ = std::make_unique<fem::Membrane>(membrane);
+  surface_ = std::make_unique<fem::SurfaceQueries>(*membrane_);
+  contacts_ = std::make_shared<MembraneContacts>(*membrane_, *surface_, material, sys_.skin());
+  sys_.add_external_boundary(contacts_);
+  sys_.invalidate_neighbours();
+  if (parameters_.scheme == SchemeKind::stabilised)
+    scheme_ = std::make_unique<StabilisedStaggered>(*membrane_, membrane.newton, parameters_.resolve_tolerance);
+  else
+    scheme_ = std::make_unique<ExplicitStaggered>(membrane.explicit_dynamics);
+  v0_ = v1_ = surface_->enclosed_volume();
+  a0_ = a1_ = surface_->area();
+  interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
+  // The nodes that can move (x dof not constrained), each with the cells around it.
+  const fem::Membrane &m = *membrane_;
+  std::vector<int> entry(m.n_dofs(), -1);
+  for (unsigned int c = 0; c < m.n_cells(); ++c)
+    for (unsigned int b = 0; b < m.nodes_per_cell(); ++b) {
+      const auto dof = m.dof(c, b, 0);
+      if (m.homogeneous_constraints().is_constrained(dof))
+        continue;
+      if (entry[dof] < 0) {
+        entry[dof] = static_cast<int>(nodes_.size());
+        nodes_.push_back({c, b, dof, {}});
+      }
+      nodes_[entry[dof]].cells.push_back(c);
+    }
+}
+
+void MembraneBoundary::add_free_node_drag(fem::MembraneLoads &loads, double interval) const {
+  // A node without a contact in any cell around it is held by a viscous drag c (u - u_now)/T,
+  // c = p A_node / v: free, it approaches the specimen at the speed v; a node with contacts
+  // around it has none (their springs hold it), so the drag never acts against the particles.
+  const fem::Membrane &m = *membrane_;
+  std::vector<char> touched(m.n_cells(), 0);
+  for (const fem::PointSpring &s : loads.springs)
+    touched[s.cell] = 1;
+  const auto &points = m.fe().base_element(0).get_unit_support_points();
+  const double rho_t = m.parameters().material.density * m.parameters().material.thickness;
+  const dealii::Vector<double> &u = m.displacement();
+  for (const FreeNode &n : nodes_) {
+    if (std::any_of(n.cells.begin(), n.cells.end(), [&](unsigned int c) { return touched[c] != 0; }))
+      continue;
+    const double area = m.lumped_mass()[n.dof] / rho_t; // int N_I dA (m^2)
+    const double c = pressure_ * area / parameters_.approach_speed / interval;
+    fem::PointSpring s;
+    s.cell = n.cell;
+    s.xi = points[n.node];
+    for (unsigned int i = 0; i < 3; ++i) {
+      s.stiffness[i][i] = c;
+      s.anchor[i] = u[m.dof(n.cell, n.node, i)];
+    }
+    loads.springs.push_back(s);
+  }
+}
+
+double MembraneBoundary::height() const {
+  const dem::PlaneWall &b = sys_.wall(bottom_), &t = sys_.wall(top_);
+  return (t.point() - b.point()).dot(b.normal());
+}
+
+double MembraneBoundary::area() const {
+  const double s = static_cast<double>(steps_in_interval_) / interval_;
+  return a0_ + s * (a1_ - a0_);
+}
+
+double MembraneBoundary::volume() const {
+  const double s = static_cast<double>(steps_in_interval_) / interval_;
+  return v0_ + s * (v1_ - v0_);
+}
+
+double MembraneBoundary::radial_stress() const { return contacts_->normal_force() / area(); }
+
+void MembraneBoundary::hold(double stress) {
+  pressure_ = stress;
+  fixed_ = false;
+  steps_in_interval_ = interval_; // exchange before the next step
+}
+
+void MembraneBoundary::update() {
+  if (!started_ || steps_in_interval_ >= interval_)
+    exchange();
+  ++steps_in_interval_;
+  // The forces of the coming step are evaluated at its end.
+  surface_->set_time(steps_in_interval_ * sys_.time_step());
+}
+
+unsigned int MembraneBoundary::choose_interval() const {
+  if (parameters_.interval > 0)
+    return parameters_.interval;
+  const double k = contacts_->max_stiffness();
+  if (!(k > 0.0))
+    return interval_; // no contact yet: as before
+  // A twentieth of the period 2 pi sqrt(m/k) of the lightest particle on the stiffest contact.
+  double m = std::numeric_limits<double>::infinity();
+  const dem::ParticleStore &p = sys_.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    m = std::min(m, p.m[i]);
+  const double accurate = 2.0 * M_PI * std::sqrt(m / k) / 20.0;
+  const double stable = scheme_->stable_interval(*membrane_, k);
+  const double steps = std::floor(std::min(accurate, stable) / sys_.time_step());
+  return static_cast<unsigned int>(std::clamp(steps, 1.0, 1e6));
+}
+
+void MembraneBoundary::exchange() {
+  const auto start = Clock::now();
+  const double dt = sys_.time_step();
+  ContactLoads gathered = contacts_->take_loads();
+  started_ = true;
+  steps_in_interval_ = 0;
+  ++exchanges_;
+  const dealii::Vector<double> &u = membrane_->displacement();
+  if (fixed_ || pressure_ == 0.0) {
+    // A mould, or no vacuum yet: the membrane keeps its shape.
+    interval_ = parameters_.interval > 0 ? parameters_.interval : 100;
+    surface_->update(u, u, interval_ * dt);
+    contacts_->surface_moved(0.0);
+    v0_ = v1_, a0_ = a1_;
+    coupling_seconds_ += seconds_since(start);
+    return;
+  }
+  interval_ = choose_interval();
+  fem::MembraneLoads loads;
+  loads.pressure = pressure_;
+  loads.bottom_displacement = sys_.wall(bottom_).point().z() - z_bottom0_;
+  loads.top_displacement = sys_.wall(top_).point().z() - z_top0_;
+  loads.nodal_forces = std::move(gathered.nodal_forces);
+  loads.springs = std::move(gathered.springs);
+  add_free_node_drag(loads, interval_ * dt);
+  double total = 0.0;
+  for (const double f : loads.nodal_forces)
+    total += f * f;
+  u_previous_ = u;
+
+  const auto solve = Clock::now();
+  try {
+    scheme_->advance(*membrane_, loads, interval_ * dt);
+  } catch (const fem::ConvergenceError &e) {
+    fail(std::string("the membrane could not follow its loads (") + scheme_->name() + " scheme): " + e.what());
+  } catch (const fem::MaterialBreakdown &e) {
+    fail(std::string("the membrane collapsed (") + e.what() + ")");
+  }
+  const double membrane_time = seconds_since(solve);
+  membrane_seconds_ += membrane_time;
+  for (const double x : membrane_->displacement())
+    if (!std::isfinite(x))
+      fail("the membrane's displacement is no longer finite");
+
+  surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
+  const double motion = surface_->max_node_motion();
+  contacts_->surface_moved(motion);
+  const double overlap = contacts_->mean_overlap();
+  if (exchanges_ > 10 && overlap > 0.0 && motion > parameters_.max_motion_fraction * overlap) {
+    std::ostringstream s;
+    s << "the coupling interval of " << interval_ << " DEM steps is too long: the membrane moved " << motion
+      << " m in one interval, more than " << parameters_.max_motion_fraction << " of the mean contact overlap ("
+      << overlap << " m); the contact forces cannot follow it (shorten Coupling/Interval, or use 0 = automatic)";
+    fail(s.str());
+  }
+  watch_oscillation(std::sqrt(total));
+  v0_ = v1_, a0_ = a1_;
+  surface_->set_time(interval_ * dt);
+  v1_ = surface_->enclosed_volume();
+  a1_ = surface_->area();
+  surface_->set_time(0.0);
+  coupling_seconds_ += seconds_since(start) - membrane_time;
+}
+
+void MembraneBoundary::watch_oscillation(double total_load) {
+  // A growing oscillation of the exchanged loads: the increments alternate in sign and grow,
+  // eight exchanges in a row, to more than 10% of the load.
+  loads_history_.push_back(total_load);
+  if (loads_history_.size() > 10)
+    loads_history_.pop_front();
+  if (loads_history_.size() < 10)
+    return;
+  bool growing = true;
+  for (std::size_t k = 2; k < loads_history_.size() && growing; ++k) {
+    const double d1 = loads_history_[k] - loads_history_[k - 1], d0 = loads_history_[k - 1] - loads_history_[k - 2];
+    growing = d1 * d0 < 0.0 && std::abs(d1) > std::abs(d0);
+  }
+  const double last = std::abs(loads_history_.back() - loads_history_[loads_history_.size() - 2]);
+  if (growing && last > 0.1 * loads_history_.back()) {
+    std::ostringstream s;
+    s << "the loads exchanged with the membrane oscillate with a growing amplitude (" << last << " N, "
+      << scheme_->name() << " scheme, interval " << interval_
+      << " DEM steps): the coupling is unstable (shorten Coupling/Interval or use Coupling/Scheme = stabilised)";
+    fail(s.str());
+  }
+}
+
+void MembraneBoundary::fail(const std::string &what) const {
+  std::ostringstream s;
+  s << "numerical instability at step " << sys_.steps_done() << " (t = " << sys_.time() << " s): " << what;
+  throw dem::NumericalInstability(s.str());
+}
+
+} // namespace coupling

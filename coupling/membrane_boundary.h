@@ -1,0 +1,117 @@
+#pragma once
+// The latex membrane as the lateral boundary of a triaxial specimen: the deal.II membrane
+// (fem::Membrane) on the wedge's lateral surface, its contacts with the particles
+// (MembraneContacts, a dem::ExternalBoundary of the DemSystem), and the staggered coupling
+// (a CouplingScheme) that exchanges loads and geometry every `interval` DEM steps.
+//
+// Call protocol: construct once the specimen stands between its platens (the bottom platen at
+// z = 0, the top at z = H: the membrane's reference is the cylinder R x H, its edges sealed to
+// the platens and following them; the DemSystem must have no cylinder wall: the membrane
+// replaces the mould); then the test stages call update() before every DEM step (exchanges
+// happen there), and hold() / fix() between stages.
+//
+// Exchange (every m steps, m = CouplingParameters::interval or automatic): the contacts'
+// averaged loads and springs, the vacuum and the platens' displacements go to the scheme; the
+// surface then moves linearly from the old state to the new one over the next m steps.  The
+// first exchange happens at the first step (the membrane starts in its reference state).
+//
+// Measurements (compression positive):
+//   radial_stress = sum_c F_c . n_c / A      (contact forces on the membrane along its outward
+//                                            normal over its current area A, last evaluation)
+//   volume        = the volume the membrane encloses with the radial planes and the platens
+//                   (SurfaceQueries::enclosed_volume, linear in time between exchanges)
+//   platen_area   = volume / H               (the mean cross-section, the laboratory's area
+//                                            correction A0 (1 - eps_v) / (1 - eps_a))
+// Failures stop the run with dem::NumericalInstability naming the step and time (exit 3 in
+// `triaxial`): the membrane's Newton failing, a non-finite membrane state, the exchanged loads
+// oscillating with a growing amplitude, or the membrane moving in one interval by more than
+// `max_motion_fraction` of the mean contact overlap (the interval too long for the contacts
+// to follow: the lag would be silently wrong).
+#include "coupling_parameters.h"
+#include "coupling_scheme.h"
+#include "lateral_boundary.h"
+#include "membrane_contacts.h"
+
+#include "dem/system/dem_system.h"
+#include "fem/membrane.h"
+#include "fem/membrane_parameters.h"
+#include "fem/surface_queries.h"
+
+#include <deque>
+#include <memory>
+#include <string>
+
+namespace coupling {
+
+class MembraneBoundary : public LateralBoundary {
+public:
+  /// `membrane`'s Mesh/radius, height and n_wedges are overwritten from the system (the
+  /// platens and the wedge); `material` is the membrane's material in the system's table.
+  MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen,
+                   fem::MembraneParameters membrane, int material, const CouplingParameters &coupling);
+
+  // --- LateralBoundary -------------------------------------------------------------------
+  double radial_stress() const override;
+  double platen_area() const override { return volume() / height(); }
+  double volume() const override;
+  void hold(double stress) override;
+  void fix() override { fixed_ = true; }
+  void update() override;
+
+  // --- the coupling, for measurements and output ----------------------------------------
+  double height() const; ///< distance between the platens (m)
+  const fem::Membrane &membrane() const { return *membrane_; }
+  /// For output: writing a snapshot refreshes the membrane's stress cache (its state stays).
+  fem::Membrane &membrane_for_output() { return *membrane_; }
+  const fem::SurfaceQueries &surface() const { return *surface_; }
+  const MembraneContacts &contacts() const { return *contacts_; }
+  MembraneContacts &contacts() { return *contacts_; }
+  const CouplingScheme &scheme() const { return *scheme_; }
+  /// The interval in use (DEM steps), decided at the first exchange under pressure.
+  unsigned int interval() const { return interval_; }
+  unsigned long exchanges() const { return exchanges_; }
+  /// Wall time (s) in the membrane's advance, and in the exchange around it (loads, surface
+  /// update, volume and area); the contact search is timed by the DEM (external boundaries).
+  double membrane_seconds() const { return membrane_seconds_; }
+  double coupling_seconds() const { return coupling_seconds_; }
+  /// The membrane's current area (m^2), linear in time between exchanges.
+  double area() const;
+
+private:
+  void exchange();
+  /// The interval for the contacts now (automatic) or the one set.
+  unsigned int choose_interval() const;
+  /// Throws dem::NumericalInstability with the step, time and `what`.
+  [[noreturn]] void fail(const std::string &what) const;
+  void watch_oscillation(double total_load);
+  /// Drag springs on the nodes no contact supports (CouplingParameters::approach_speed).
+  void add_free_node_drag(fem::MembraneLoads &loads, double interval) const;
+
+  dem::DemSystem &sys_;
+  std::size_t bottom_, top_;
+  CouplingParameters parameters_;
+  std::unique_ptr<fem::Membrane> membrane_;
+  std::unique_ptr<fem::SurfaceQueries> surface_;
+  std::shared_ptr<MembraneContacts> contacts_;
+  std::unique_ptr<CouplingScheme> scheme_;
+  double z_bottom0_ = 0.0, z_top0_ = 0.0;
+  double pressure_ = 0.0;
+  bool fixed_ = false;
+  unsigned int interval_ = 1, steps_in_interval_ = 0;
+  bool started_ = false;
+  unsigned long exchanges_ = 0;
+  // volume and area at the start and the end of the current interval
+  double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0;
+  double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;
+  std::deque<double> loads_history_; // total normal load of the last exchanges (N)
+  dealii::Vector<double> u_previous_;
+  /// Every unconstrained node once: a (cell, node) of it, its x dof, the cells around it.
+  struct FreeNode {
+    unsigned int cell, node;
+    dealii::types::global_dof_index dof;
+    std::vector<unsigned int> cells;
+  };
+  std::vector<FreeNode> nodes_;
+};
+
+} // namespace coupling

@@ -1,0 +1,213 @@
+#include "membrane_contacts.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace coupling {
+
+using dealii::Point;
+using dealii::Tensor;
+
+namespace {
+Point<3> point(const dem::Vec3 &x) { return Point<3>(x[0], x[1], x[2]); }
+dem::Vec3 vec(const Tensor<1, 3> &t) { return dem::Vec3(t[0], t[1], t[2]); }
+} // namespace
+
+MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::SurfaceQueries &surface, int material,
+                                   double skin)
+    : membrane_(membrane), surface_(surface), material_(material), skin_(skin) {
+  impulse_.reinit(membrane_.n_dofs());
+}
+
+MembraneContacts::Touch &MembraneContacts::touch(std::int64_t id) {
+  if (static_cast<std::size_t>(id) >= touch_.size())
+    touch_.resize(static_cast<std::size_t>(id) + 1);
+  return touch_[static_cast<std::size_t>(id)];
+}
+
+void MembraneContacts::on_rebuild(const dem::RebuildMap &map) {
+  // A particle turned back into the wedge by R^m is seen where it was through the row of turn
+  // k - m: the warm start follows it; its history (mesh frame) stays as it is.
+  n_sectors_ = map.wedge.sectors();
+  if (!map.turn_of_id.empty())
+    for (std::size_t id = 0; id < touch_.size() && id < map.turn_of_id.size(); ++id)
+      if (touch_[id].turn >= 0)
+        touch_[id].turn = ((touch_[id].turn - map.turn_of_id[id]) % n_sectors_ + n_sectors_) % n_sectors_;
+  moved_since_build_ = interval_motion_;
+  stale_ = true;
+}
+
+void MembraneContacts::surface_moved(double distance) {
+  interval_motion_ = distance;
+  moved_since_build_ += distance;
+}
+
+void MembraneContacts::build_candidates(const dem::ParticleView &view) {
+  // A sphere can reach the surface before the next rebuild only if its gap is below the skin
+  // now: the DEM rebuilds once particle and surface have together closed the skin.  Spheres
+  // well inside the inner radius of the surface's boxes are skipped without a tree search.
+  const dem::ParticleStore &p = view.particles;
+  const double inner = surface_.inner_radius();
+  rows_.clear();
+  cells_.clear();
+  cells_begin_.assign(1, 0);
+  for (std::uint32_t row = 0; row < p.n_rows(); ++row) {
+    const double reach = p.r[row] + skin_;
+    const dem::Vec3 &x = p.x[row];
+    if (std::hypot(x[0], x[1]) + reach < inner)
+      continue;
+    const std::vector<unsigned int> near = surface_.cells_near(point(x), reach);
+    if (near.empty())
+      continue;
+    rows_.push_back(row);
+    cells_.insert(cells_.end(), near.begin(), near.end());
+    cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
+  }
+  stale_ = false;
+}
+
+MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id,
+                                                   int turn) const {
+  const std::uint32_t row = rows_[q];
+  const Point<3> x = point(view.particles.x[row]);
+  const unsigned int *begin = &cells_[cells_begin_[q]], *end = &cells_[cells_begin_[q + 1]];
+  RowHit hit{row, {}};
+  hit.point.distance = std::numeric_limits<double>::infinity();
+  // The last step's cell first: inside it (not on its boundary) its closest point is the
+  // surface's, the sphere having moved by a fraction of the cell.
+  const Touch *last = static_cast<std::size_t>(id) < touch_.size() ? &touch_[static_cast<std::size_t>(id)] : nullptr;
+  if (last && last->turn == turn && std::find(begin, end, last->cell) != end) {
+    hit.point = surface_.closest_point_in_cell(last->cell, x, last->xi);
+    if (!hit.point.on_edge)
+      return hit;
+  }
+  for (const unsigned int *c = begin; c != end; ++c) {
+    if (last && last->turn == turn && *c == last->cell)
+      continue;
+    const fem::ClosestPoint cp = surface_.closest_point_in_cell(*c, x, surface_.reference_guess(*c, x));
+    if (cp.distance < hit.point.distance)
+      hit.point = cp;
+  }
+  return hit;
+}
+
+void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
+  if (stale_)
+    build_candidates(view);
+  const dem::ParticleStore &p = view.particles;
+  const std::size_t owned = p.size();
+  dt_ = view.dt;
+  if (best_.size() < touch_.size() || best_.empty())
+    best_.resize(std::max<std::size_t>(touch_.size(), 1), RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
+  seen_ids_.clear();
+
+  // The nearest point of each candidate row; of a particle's rows the nearest wins.
+  for (std::uint32_t q = 0; q < rows_.size(); ++q) {
+    const std::uint32_t row = rows_[q];
+    const std::int64_t id = p.id[row];
+    const int turn = row < owned ? 0 : view.image_turn[row - owned];
+    const RowHit hit = nearest(view, q, id, turn);
+    if (!(p.r[row] + hit.point.signed_distance > 0.0))
+      continue; // no overlap (a point outside the membrane has signed distance > 0)
+    if (static_cast<std::size_t>(id) >= best_.size())
+      best_.resize(static_cast<std::size_t>(id) + 1, RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
+    RowHit &b = best_[static_cast<std::size_t>(id)];
+    if (b.row == std::numeric_limits<std::uint32_t>::max()) {
+      seen_ids_.push_back(id);
+      b = hit;
+    } else if (hit.point.signed_distance < b.point.signed_distance ||
+               (hit.point.signed_distance == b.point.signed_distance && hit.row < b.row))
+      b = hit; // deeper; ties to the lower row (the owner): the same contact every time
+  }
+  // Contacts in id order (deterministic whatever the rows' order), histories by id.
+  std::sort(seen_ids_.begin(), seen_ids_.end());
+  contacts.clear();
+  last_.clear();
+  touching_.assign(touch_.size(), 0);
+  for (const std::int64_t id : seen_ids_) {
+    RowHit &b = best_[static_cast<std::size_t>(id)];
+    const std::uint32_t row = b.row;
+    const int turn = row < owned ? 0 : view.image_turn[row - owned];
+    Touch &t = touch(id);
+    if (touching_.size() < touch_.size())
+      touching_.resize(touch_.size(), 0);
+    touching_[static_cast<std::size_t>(id)] = 1;
+    t.cell = b.point.cell;
+    t.xi = b.point.xi;
+    t.turn = turn;
+    dem::SurfaceContact sc;
+    sc.normal = -vec(b.point.normal); // from the surface into the sphere (inward)
+    sc.overlap = p.r[row] + b.point.signed_distance;
+    sc.velocity = vec(surface_.velocity(b.point.cell, b.point.xi));
+    sc.feature = static_cast<int>(b.point.cell);
+    contacts.push_back({row, sc, &t.history});
+    last_.push_back({b.point.cell, b.point.xi, b.point.normal});
+    b.row = std::numeric_limits<std::uint32_t>::max();
+  }
+  // A contact that ended forgets its tangential force and its place.
+  for (std::size_t id = 0; id < touch_.size(); ++id)
+    if (!touching_[id] && touch_[id].turn >= 0) {
+      touch_[id].turn = -1;
+      touch_[id].history.setZero();
+    }
+}
+
+void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact> &contacts,
+                                         const std::vector<dem::ExternalReaction> &reactions) {
+  // The reaction -F of each contact to the nodes, f_I += N_I(xi) (-F) dt; the springs of this
+  // evaluation replace the last ones.
+  double N[9];
+  springs_.resize(contacts.size());
+  normal_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
+  for (std::size_t q = 0; q < contacts.size(); ++q) {
+    const Last &c = last_[q];
+    const dem::Vec3 &F = reactions[q].force;
+    const unsigned int nb = surface_.shape_values(c.xi, N);
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i)
+        impulse_[membrane_.dof(c.cell, b, i)] -= N[b] * F[i] * dt_;
+    normal_force_ -= F[0] * c.normal[0] + F[1] * c.normal[1] + F[2] * c.normal[2];
+    max_overlap_ = std::max(max_overlap_, contacts[q].contact.overlap);
+    sum_overlap_ += contacts[q].contact.overlap;
+
+    fem::PointSpring &s = springs_[q];
+    s.cell = c.cell;
+    s.xi = c.xi;
+    const double kn = reactions[q].normal_stiffness, kt = reactions[q].tangential_stiffness;
+    max_stiffness_ = std::max(max_stiffness_, kn);
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j)
+        s.stiffness[i][j] = (kn - kt) * c.normal[i] * c.normal[j] + (i == j ? kt : 0.0);
+  }
+  elapsed_ += dt_;
+}
+
+ContactLoads MembraneContacts::take_loads() {
+  ContactLoads loads;
+  loads.elapsed = elapsed_;
+  loads.nodal_forces = impulse_;
+  if (elapsed_ > 0.0)
+    loads.nodal_forces /= elapsed_;
+  // Relaxed where the membrane is now: the spring only answers a change of the membrane.
+  const dealii::Vector<double> &u = membrane_.displacement();
+  double N[9];
+  loads.springs = springs_;
+  for (fem::PointSpring &s : loads.springs) {
+    const unsigned int nb = surface_.shape_values(s.xi, N);
+    s.anchor = Tensor<1, 3>();
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i)
+        s.anchor[i] += N[b] * u[membrane_.dof(s.cell, b, i)];
+  }
+  impulse_ = 0.0;
+  elapsed_ = 0.0;
+  return loads;
+}
+
+void MembraneContacts::clear_histories() {
+  for (Touch &t : touch_)
+    t.history.setZero();
+}
+
+} // namespace coupling

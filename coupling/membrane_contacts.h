@@ -1,0 +1,128 @@
+#pragma once
+// The membrane as a DEM boundary (dem::ExternalBoundary): the contacts of the spheres with the
+// deformed, curved membrane surface (fem::SurfaceQueries), their tangential histories, and
+// the reactions gathered for the membrane as nodal impulses.
+//
+// One contact per particle: the closest point of the whole surface near the sphere.  At every
+// neighbour rebuild each row (owned and image) whose sphere could reach the surface before
+// the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
+// cells_near); each step the closest point is searched in the cell of the last step's contact
+// first, warm-started at its reference point, and in the other candidates only when that
+// point lies on the cell's boundary (the minimum lies beyond it) or there is no last contact.
+// A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
+//
+// The periodic seam: the mesh covers the wedge only.  A particle near the plane phi = 0 meets
+// the part of the membrane across it as the mesh near phi = theta, through its image row (the
+// owner turned by R^k, placed where that part of the mesh is).  Of all rows of a particle the
+// one whose closest point is nearest gives the contact; the reaction lands on the nodes of the
+// mesh where it is, in the mesh's frame, and the DEM folds the force on the image back to its
+// owner.  The histories are kept per particle id in the mesh's frame (the frame of the row the
+// contact is seen through): a particle turned back into the wedge at a rebuild keeps touching
+// the same place of the mesh, so its history needs no rotation.
+//
+// The relative velocity uses the surface's velocity at the contact point (the membrane moves
+// linearly between exchanges, SurfaceQueries::set_time).
+//
+// Reactions: every step each contact's reaction -F (N, on the membrane) is spread with the
+// shape functions, f_I += N_I(xi) (-F) dt, into a nodal impulse (N s) per dof of the raw
+// (unconstrained) vector; take_loads() divides by the time accumulated: the averaged nodal
+// loads of the interval (impulse / time), and it returns the linearised contacts of the last
+// step (PointSpring: K = k_n n n + k_t (I - n n), k_t only while the contact sticks).
+#include "dem/boundaries/external_boundary.h"
+
+#include "fem/membrane.h"
+#include "fem/surface_queries.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace coupling {
+
+/// What the contacts gave the membrane over an interval.
+struct ContactLoads {
+  dealii::Vector<double> nodal_forces;   ///< impulse / time per raw dof (N)
+  std::vector<fem::PointSpring> springs; ///< of the last force evaluation, relaxed at u_h(xi) now
+  double elapsed = 0.0;                  ///< the time they were gathered over (s)
+};
+
+class MembraneContacts : public dem::ExternalBoundary {
+public:
+  /// `surface` must follow the membrane (the coupling updates it at each exchange); `skin` is
+  /// the DEM's neighbour skin (m); `material` the membrane's material in the DEM's table.
+  MembraneContacts(const fem::Membrane &membrane, const fem::SurfaceQueries &surface, int material, double skin);
+
+  // --- dem::ExternalBoundary -----------------------------------------------------------
+  int material() const override { return material_; }
+  double displacement_since_build() const override { return moved_since_build_; }
+  void on_rebuild(const dem::RebuildMap &map) override;
+  void find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) override;
+  void receive_reactions(const std::vector<dem::ExternalContact> &contacts,
+                         const std::vector<dem::ExternalReaction> &reactions) override;
+
+  // --- the coupling's side ---------------------------------------------------------------
+  /// The surface moved (an exchange updated it): by at most `distance` (m) over the coming
+  /// interval, on top of what it moved since the last rebuild.
+  void surface_moved(double distance);
+  /// The averaged loads since the last call, and the springs of the last evaluation; restarts
+  /// the accumulation.
+  ContactLoads take_loads();
+  /// Sum over the contacts of the last evaluation of the force on the membrane along its
+  /// outward normal (N).
+  double normal_force() const { return normal_force_; }
+  std::size_t n_contacts() const { return last_.size(); }
+  /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
+  double max_overlap() const { return max_overlap_; }
+  double mean_overlap() const { return last_.empty() ? 0.0 : sum_overlap_ / last_.size(); }
+  /// The largest normal contact stiffness of the last evaluation (N/m).
+  double max_stiffness() const { return max_stiffness_; }
+  /// Zeroes every tangential history (a new stage's friction starts from zero).
+  void clear_histories();
+
+private:
+  /// What a particle id's contact was at the last step: where on the mesh, through which turn.
+  struct Touch {
+    dem::Vec3 history = dem::Vec3::Zero(); ///< tangential force on the particle, mesh frame (N)
+    unsigned int cell = 0;
+    dealii::Point<2> xi;
+    int turn = -1; ///< k of the row it was seen through (0: the owner); -1: no contact
+  };
+  /// The nearest point of a row's candidate cells.
+  struct RowHit {
+    std::uint32_t row;
+    fem::ClosestPoint point;
+  };
+  void build_candidates(const dem::ParticleView &view);
+  RowHit nearest(const dem::ParticleView &view, std::uint32_t row, std::int64_t id, int turn) const;
+  Touch &touch(std::int64_t id);
+
+  const fem::Membrane &membrane_;
+  const fem::SurfaceQueries &surface_;
+  int material_;
+  double skin_;
+  double moved_since_build_ = 0.0;
+  double interval_motion_ = 0.0; // the surface's motion over the current interval (m)
+  bool stale_ = true;            // candidates to be rebuilt at the next evaluation
+  int n_sectors_ = 1;
+
+  // Candidates: rows, each with its cells (CSR).
+  std::vector<std::uint32_t> rows_;
+  std::vector<std::uint32_t> cells_begin_;
+  std::vector<unsigned int> cells_;
+
+  std::vector<Touch> touch_;           // by particle id
+  std::vector<RowHit> best_;           // per particle id this step (row = none when absent)
+  std::vector<std::int64_t> seen_ids_; // ids with a hit this step
+  std::vector<char> touching_;         // per id: in contact this step
+  struct Last {
+    unsigned int cell;
+    dealii::Point<2> xi;
+    dealii::Tensor<1, 3> normal; // outward (membrane)
+  };
+  std::vector<Last> last_;            // the contacts of the last evaluation, in contact order
+  dealii::Vector<double> impulse_;    // N s per raw dof
+  std::vector<fem::PointSpring> springs_;
+  double elapsed_ = 0.0, dt_ = 0.0;
+  double normal_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
+};
+
+} // namespace coupling

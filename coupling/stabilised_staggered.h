@@ -1,0 +1,42 @@
+#pragma once
+// Scheme 2, stabilised staggered: the membrane is quasi-static (its inertia is negligible
+// against the particles': a node weighs ~3e-5 kg, a 5 mm steel ball 5e-4 kg) and each exchange
+// solves its equilibrium with Newton (fem::QuasiStaticSolver) under the vacuum, the platen
+// displacements, the averaged contact loads F and the contacts linearised about the state the
+// particles left them in:
+//   r(u) = f_int(u) + f_p(u) - sum_c N_c [F_c - K_c (u_h(xi_c) - u_h^0(xi_c))] = 0,
+//   K_c = k_n n n + k_t (I - n n)   (k_t while the contact sticks),
+// so the membrane moves as it would against particles held still, not as if the contact loads
+// stayed whatever it does.  Without the springs the latex (E t ~ 420 N/m) is far softer than
+// its contacts (~1e5 N/m each): a lagged load moves it by (F - p A)/(E t) per exchange, hundreds
+// of times the overlap it came from, and the loads of the next interval overshoot (the
+// explicit scheme's instability, at any interval).  With them the membrane's motion per
+// exchange is the imbalance over the contact stiffness, what the particles' overlaps can absorb.
+// Not re-solved while the loads changed by less than `tolerance` (relative, max norm of the
+// nodal loads, pressure and platen displacements unchanged): the membrane then stays put.
+#include "coupling_scheme.h"
+
+#include "fem/quasi_static_solver.h"
+
+namespace coupling {
+
+class StabilisedStaggered : public CouplingScheme {
+public:
+  StabilisedStaggered(fem::Membrane &membrane, const fem::NewtonParameters &newton, double tolerance)
+      : solver_(membrane, newton), tolerance_(tolerance) {}
+  const char *name() const override { return "stabilised"; }
+  ExchangeReport advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
+  double stable_interval(const fem::Membrane &, double) const override;
+  /// Exchanges that solved, and that kept the membrane as it was.
+  unsigned long solves() const { return solves_; }
+  unsigned long skipped() const { return skipped_; }
+
+private:
+  fem::QuasiStaticSolver solver_;
+  double tolerance_;
+  fem::MembraneLoads solved_; // the loads of the last solve
+  bool has_solved_ = false;
+  unsigned long solves_ = 0, skipped_ = 0;
+};
+
+} // namespace coupling
