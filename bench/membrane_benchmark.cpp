@@ -3,18 +3,27 @@
 // 50k DOFs (Q1 and Q2).  Scene: the quarter wedge of the O'Sullivan & Cui specimen,
 // R = 50.5 mm, H = 200 mm, latex E = 1.4 MPa, t0 = 0.3 mm, sealed to the platens, inflated
 // by 1 kPa (the Newton solve; the tube's limit pressure is mu t0 / R = 2.8 kPa) -- near-square cells.
+// Then the coupling's per-call geometry cost (SurfaceQueries): ns per evaluate and per
+// closest point in a cell, warm-started from the previous DEM step's xi after a 1 um move (the
+// coupling's case), from reference_guess, and robust (3x3 sampling); 10^6 calls each, on a
+// deformed 8 x 16-cell membrane of degree 1 and 2, with the deal.II-based evaluation
+// (manifold push_forward + FE_Q shape functions, the former evaluate) for comparison.
 // Usage: membrane_benchmark [--quick]   (--quick: 1k DOFs only)
-// Prints one line per case, then the figures as JSON (last line of stdout).
+// Prints the query costs (one line per degree, then as JSON), then one line per assembly
+// case, then the assembly figures as JSON (last line of stdout).
 #include "fem/explicit_dynamic_solver.h"
 #include "fem/membrane.h"
 #include "fem/quasi_static_solver.h"
+#include "fem/surface_queries.h"
 
+#include <deal.II/fe/fe.h>
 #include <deal.II/lac/sparse_direct.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <random>
 #include <string>
 
 using namespace fem;
@@ -26,6 +35,90 @@ template <typename F> double seconds_per_call(F &&f, int repeats) {
     f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
 }
+/// ns per call of the queries on a deformed membrane of the given degree, as a JSON object.
+std::string query_costs(unsigned int degree) {
+  constexpr int calls = 1000000, particles = 600;
+  MembraneParameters p;
+  p.mesh.radius = 0.0505;
+  p.mesh.height = 0.2;
+  p.mesh.n_wedges = 4;
+  p.mesh.degree = degree;
+  p.mesh.cells_around = 8;
+  p.mesh.cells_along_height = 16;
+  Membrane m(p);
+  // Bulge (2 mm at mid-height), twist and axial stretch: a smooth, generic deformed state.
+  const auto &X = m.support_points();
+  for (unsigned int i = 0; i < m.n_dofs(); i += 3) {
+    const double s = std::sin(3.14159265358979323846 * X[i][2] / p.mesh.height), z = X[i][2] / p.mesh.height;
+    m.displacement()[i] = 0.04 * s * X[i][0] - 0.01 * z * X[i][1];
+    m.displacement()[i + 1] = 0.04 * s * X[i][1] + 0.01 * z * X[i][0];
+    m.displacement()[i + 2] = 0.01 * X[i][2];
+  }
+  SurfaceQueries q(m);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> U(0, 1);
+  struct Particle {
+    unsigned int cell;
+    Point<3> x;
+    Point<2> xi;
+  };
+  std::vector<Particle> ps(particles);
+  for (Particle &a : ps) { // sphere centres 0.5 to 1.5 mm inside the membrane
+    a.cell = static_cast<unsigned int>(U(rng) * m.n_cells());
+    const SurfacePoint s = q.evaluate(a.cell, Point<2>(U(rng), U(rng)));
+    a.x = s.position - (0.5e-3 + 1e-3 * U(rng)) * s.normal;
+    a.xi = q.closest_point_in_cell(a.cell, a.x).xi;
+  }
+  std::vector<Tensor<1, 3>> moves(particles);
+  for (Tensor<1, 3> &v : moves) {
+    v = Tensor<1, 3>({U(rng) - 0.5, U(rng) - 0.5, U(rng) - 0.5});
+    v *= 1e-6 / v.norm();
+  }
+  double sink = 0.0;
+  auto ns_per_call = [&](auto &&call) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (int k = 0; k < calls; ++k)
+      sink += call(ps[k % particles], k);
+    return 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / calls;
+  };
+  const double evaluate_ns = ns_per_call([&](const Particle &a, int) { return q.evaluate(a.cell, a.xi).position[0]; });
+  const auto &fe = m.fe().base_element(0);
+  const double dealii_ns = ns_per_call([&](const Particle &a, int) {
+    const ReferencePoint r = m.geometry().evaluate(a.cell, a.xi);
+    Point<3> x = r.X;
+    Tensor<1, 3> t0 = r.dX[0], t1 = r.dX[1];
+    for (unsigned int b = 0; b < m.nodes_per_cell(); ++b) {
+      Tensor<1, 3> ub;
+      for (unsigned int i = 0; i < 3; ++i)
+        ub[i] = m.displacement()[m.dof(a.cell, b, i)];
+      x += fe.shape_value(b, a.xi) * ub;
+      t0 += fe.shape_grad(b, a.xi)[0] * ub;
+      t1 += fe.shape_grad(b, a.xi)[1] * ub;
+    }
+    return x[0] + cross_product_3d(t0, t1)[0];
+  });
+  // Each particle moves 1 um (alternately back and forth) per step and is projected from its
+  // previous xi: the coupling's steady state.
+  const double warm_ns = ns_per_call([&](Particle &a, int k) {
+    a.x += ((k / particles) % 2 ? -1.0 : 1.0) * moves[k % particles];
+    const ClosestPoint c = q.closest_point_in_cell(a.cell, a.x, a.xi);
+    a.xi = c.xi;
+    return c.distance;
+  });
+  const double guess_ns = ns_per_call([&](const Particle &a, int) {
+    return q.closest_point_in_cell(a.cell, a.x, q.reference_guess(a.cell, a.x)).distance;
+  });
+  const double robust_ns = ns_per_call([&](const Particle &a, int) { return q.closest_point_in_cell(a.cell, a.x).distance; });
+  std::printf("queries Q%u, %u cells: evaluate %.1f ns (deal.II-based %.1f ns); closest point in cell: warm %.1f ns, "
+              "from reference_guess %.1f ns, robust %.1f ns   [%g]\n",
+              degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, guess_ns, robust_ns, sink * 1e-300);
+  char entry[256];
+  std::snprintf(entry, sizeof entry,
+                "{\"degree\":%u,\"cells\":%u,\"evaluate_ns\":%.1f,\"dealii_evaluate_ns\":%.1f,"
+                "\"closest_warm_ns\":%.1f,\"closest_guess_ns\":%.1f,\"closest_robust_ns\":%.1f}",
+                degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, guess_ns, robust_ns);
+  return entry;
+}
 } // namespace
 
 int main(int argc, char **argv) {
@@ -34,6 +127,8 @@ int main(int argc, char **argv) {
     std::fprintf(stderr, "usage: membrane_benchmark [--quick]\n");
     return 2;
   }
+  const std::string q1 = query_costs(1), q2 = query_costs(2);
+  std::printf("[%s,%s]\n", q1.c_str(), q2.c_str());
   // A DEM step for the steel spheres of the validation tests: 0.2 T_R, T_R ~ 2.7 us.
   const double dem_step = 0.2 * 2.7e-6;
   std::string json = "[";

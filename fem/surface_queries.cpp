@@ -17,9 +17,11 @@ using namespace dealii;
 namespace {
 constexpr double pi = 3.14159265358979323846;
 
-/// Gauss-Newton stops when the next step would move xi by less than this (in the unit cell):
-/// the step not taken bounds the error, ~1e-9 h (h the cell size, ~1e-11 m for 10 mm cells).
-constexpr double xi_tolerance = 1e-9;
+/// Gauss-Newton stops when the next step would move xi by less than this (in the unit cell).
+/// The step not taken is the error left: < 1e-7 h (h the cell size), ~1 nm for 10 mm cells,
+/// where the distance, stationary at the minimum, is off by ~|dx|^2 / (2d) < 1e-15 m for
+/// d >= 0.5 mm (a sphere's centre).  One more digit costs one more evaluation per call.
+constexpr double xi_tolerance = 1e-7;
 
 std::array<double, 3> to_array(const Point<3> &p) { return {p[0], p[1], p[2]}; }
 
@@ -223,7 +225,11 @@ ClosestPoint SurfaceQueries::descend(unsigned int cell, const Point<3> &p, Point
   // (s = x there): a coordinate at a bound whose gradient points outward is held, and a step
   // that does not reduce the distance is halved.  Converged when the (clamped, possibly halved)
   // step is below xi_tolerance; it is then not taken, so the last evaluation is the result.
+  // The descent test allows the round-off of d^2 = |x - p|^2: x - p carries ~eps (|x| + |p|),
+  // so d^2 carries ~2 eps (|x| + |p|) d; without this allowance steps near the minimum are
+  // rejected at random and halved for nothing.
   double best = (s.position - p).norm_square();
+  const double noise = 8 * std::numeric_limits<double>::epsilon() * (s.position.norm() + p.norm());
   for (unsigned int it = 0; it < 50; ++it) {
     const Tensor<1, 3> d = s.position - p;
     const double g[2] = {d * s.tangent[0], d * s.tangent[1]};
@@ -253,7 +259,7 @@ ClosestPoint SurfaceQueries::descend(unsigned int cell, const Point<3> &p, Point
       SurfacePoint t;
       interpolate<degree>(cell, trial, fraction_, t);
       const double d2 = (t.position - p).norm_square();
-      if (d2 <= best) {
+      if (d2 <= best + noise * std::sqrt(best)) {
         xi = trial;
         s = t;
         best = d2;

@@ -79,11 +79,10 @@ TEST(SurfaceQueries, InlineEvaluateEqualsDealII) {
 
 // The warm-started Gauss-Newton finds what the robust (3 x 3 sampled) one finds, from the
 // cheap reference guess and from the previous step's xi after a 1 um move, and nothing of a
-// 41 x 41 sampling of the cell is closer.  Both stop when the untaken step is < 1e-9 in xi
-// (< 2e-11 m here, cells <= 15 mm), but near the minimum the squared distance d^2 changes by
-// only |dx|^2, so the descent test d^2(trial) <= d^2 resolves |dx| only down to
-// sqrt(eps) d ~ 1.5e-8 x 3 mm ~ 5e-11 m: the points agree to 5e-10 m.  The distance is
-// stationary at the minimum (or at a bound along a held coordinate): it agrees to 1e-12 m.
+// 41 x 41 sampling of the cell is closer.  Both stop when the untaken step, the error left,
+// is < 1e-7 in xi, i.e. < 1e-7 |dx/dxi| < 1.5e-9 m here (cells <= 15 mm): the points agree to
+// 3e-9 m and the normals to kappa 3e-9 m (kappa < 100 / m).  The distance is stationary at the
+// minimum (or at a bound along a held coordinate), so it agrees to ~|dx|^2 / (2d): 1e-12 m.
 TEST(SurfaceQueries, WarmStartClosestPointMatchesRobust) {
   for (unsigned int degree : {1u, 2u}) {
     Membrane m(scenes::tube(4, 6, 6, degree, EdgeCondition::free));
@@ -106,10 +105,11 @@ TEST(SurfaceQueries, WarmStartClosestPointMatchesRobust) {
       const ClosestPoint warm1 = q.closest_point_in_cell(c, p1, robust.xi);
       for (const auto &[w, r, x] : {std::tuple{guessed, robust, p}, std::tuple{warm1, robust1, p1}}) {
         EXPECT_NEAR(w.distance, r.distance, 1e-12);
-        EXPECT_LE(w.point.distance(r.point), 5e-10);
-        EXPECT_LE((w.normal - r.normal).norm(), 5e-8); // |dn| <= kappa |dx|, kappa < 100 / m
+        EXPECT_LE(w.point.distance(r.point), 3e-9);
+        EXPECT_LE((w.normal - r.normal).norm(), 3e-7);
         EXPECT_EQ(w.on_edge, r.on_edge);
-        EXPECT_NEAR(w.signed_distance, r.signed_distance, 1e-12);
+        // (p - x) . n: off an edge minimum p - x is not along n, so |dn| d + |dx| ~ 4e-9 m.
+        EXPECT_NEAR(w.signed_distance, r.signed_distance, 4e-9);
         double sampled = std::numeric_limits<double>::infinity();
         for (int i = 0; i <= 40; ++i)
           for (int j = 0; j <= 40; ++j)
