@@ -15,9 +15,11 @@ struct CouplingParameters {
   double resolve_tolerance = 1e-3;
   /// Largest membrane motion in one interval, as a fraction of the mean contact overlap.
   double max_motion_fraction = 0.5;
-  /// The speed (m/s) at which the vacuum draws a membrane node that touches no particle
-  /// towards the specimen (a viscous drag p A_node / speed on the free nodes only: a membrane
-  /// under pressure without support has no equilibrium for the quasi-static scheme).
+  /// The fastest a membrane node moves (m/s), as the servo walls' speed limit: an exchange that
+  /// would move the membrane by more than approach_speed * T is scaled back to it (the next
+  /// exchanges carry on from there).  It is also the speed at which the vacuum draws a node no
+  /// particle supports towards the specimen (a viscous drag p A_node / speed on those nodes
+  /// only: a membrane under pressure without support has no quasi-static equilibrium).
   double approach_speed = 0.05;
 };
 

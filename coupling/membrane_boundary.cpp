@@ -6,6 +6,8 @@
 #include "fem/fem_error.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -165,6 +167,12 @@ void MembraneBoundary::exchange() {
     total += f * f;
   u_previous_ = u;
 
+  if (std::getenv("WEDGE_DEBUG_COUPLING"))
+    std::fprintf(stderr, "exchange %lu step %llu: interval %u, contact springs %zu, all springs %zu, |F| %g N, drag nodes %zu\n",
+                 exchanges_, (unsigned long long)sys_.steps_done(), interval_, contacts_->n_contacts(), loads.springs.size(),
+                 std::sqrt(total), loads.springs.size() - contacts_->n_contacts());
+  if (std::getenv("WEDGE_DEBUG_COUPLING"))
+    std::fprintf(stderr, "   max overlap %g mean %g normal force %g\n", contacts_->max_overlap(), contacts_->mean_overlap(), contacts_->normal_force());
   const auto solve = Clock::now();
   try {
     scheme_->advance(*membrane_, loads, interval_ * dt);
@@ -179,6 +187,24 @@ void MembraneBoundary::exchange() {
     if (!std::isfinite(x))
       fail("the membrane's displacement is no longer finite");
 
+  // The speed limit: the whole increment scaled back (its direction kept).
+  {
+    dealii::Vector<double> &u_new = membrane_->displacement();
+    double largest = 0.0;
+    for (dealii::types::global_dof_index k = 0; k + 2 < u_new.size(); k += 3) {
+      double d2 = 0.0;
+      for (unsigned int i = 0; i < 3; ++i)
+        d2 += (u_new[k + i] - u_previous_[k + i]) * (u_new[k + i] - u_previous_[k + i]);
+      largest = std::max(largest, d2);
+    }
+    const double limit = parameters_.approach_speed * interval_ * dt;
+    if (std::sqrt(largest) > limit) {
+      const double s = limit / std::sqrt(largest);
+      for (dealii::types::global_dof_index k = 0; k < u_new.size(); ++k)
+        u_new[k] = u_previous_[k] + s * (u_new[k] - u_previous_[k]);
+      membrane_->constraints().distribute(u_new); // the platen values exactly
+    }
+  }
   surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
   const double motion = surface_->max_node_motion();
   contacts_->surface_moved(motion);

@@ -64,6 +64,11 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     cells_.insert(cells_.end(), near.begin(), near.end());
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
   }
+  // Every id gets its record now: the contacts point at the histories, which must not move.
+  for (std::uint32_t row = 0; row < p.n_rows(); ++row)
+    touch(p.id[row]);
+  if (best_.size() < touch_.size())
+    best_.resize(touch_.size(), RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
   stale_ = false;
 }
 
@@ -98,8 +103,6 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   const dem::ParticleStore &p = view.particles;
   const std::size_t owned = p.size();
   dt_ = view.dt;
-  if (best_.size() < touch_.size() || best_.empty())
-    best_.resize(std::max<std::size_t>(touch_.size(), 1), RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
   seen_ids_.clear();
 
   // The nearest point of each candidate row; of a particle's rows the nearest wins.
@@ -110,8 +113,6 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     const RowHit hit = nearest(view, q, id, turn);
     if (!(p.r[row] + hit.point.signed_distance > 0.0))
       continue; // no overlap (a point outside the membrane has signed distance > 0)
-    if (static_cast<std::size_t>(id) >= best_.size())
-      best_.resize(static_cast<std::size_t>(id) + 1, RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
     RowHit &b = best_[static_cast<std::size_t>(id)];
     if (b.row == std::numeric_limits<std::uint32_t>::max()) {
       seen_ids_.push_back(id);
@@ -129,9 +130,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     RowHit &b = best_[static_cast<std::size_t>(id)];
     const std::uint32_t row = b.row;
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
-    Touch &t = touch(id);
-    if (touching_.size() < touch_.size())
-      touching_.resize(touch_.size(), 0);
+    Touch &t = touch_[static_cast<std::size_t>(id)];
     touching_[static_cast<std::size_t>(id)] = 1;
     t.cell = b.point.cell;
     t.xi = b.point.xi;
