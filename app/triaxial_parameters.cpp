@@ -297,7 +297,8 @@ void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Maximum motion fraction", dealii::Utilities::to_string(d.max_motion_fraction),
                     Patterns::Double(0, max_double),
                     "The run stops (exit 3) when the membrane moves in one interval by more than this fraction "
-                    "of the mean contact overlap: the contacts cannot follow it, the interval is too long.");
+                    "of the largest contact overlap, five exchanges in a row: the contacts cannot follow it, the "
+                    "interval is too long.");
   prm.leave_subsection();
 }
 

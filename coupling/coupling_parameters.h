@@ -13,13 +13,12 @@ struct CouplingParameters {
   /// The stabilised scheme re-solves the membrane only when its nodal loads changed by more
   /// than this (relative, max norm) or the pressure or the platens moved.
   double resolve_tolerance = 1e-3;
-  /// Largest membrane motion in one interval, as a fraction of the mean contact overlap.
+  /// Largest membrane motion in one interval, as a fraction of the largest contact overlap.
   double max_motion_fraction = 0.5;
   /// The fastest a membrane node moves (m/s), as the servo walls' speed limit: an exchange that
   /// would move the membrane by more than approach_speed * T is scaled back to it (the next
-  /// exchanges carry on from there).  It is also the speed at which the vacuum draws a node no
-  /// particle supports towards the specimen (a viscous drag p A_node / speed on those nodes
-  /// only: a membrane under pressure without support has no quasi-static equilibrium).
+  /// exchanges carry on from there): the vacuum draws the membrane onto a specimen at most
+  /// this fast.
   double approach_speed = 0.05;
 };
 

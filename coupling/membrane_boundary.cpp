@@ -46,6 +46,8 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
   v0_ = v1_ = surface_->enclosed_volume();
   a0_ = a1_ = surface_->area();
   interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
+  const dem::ParticleStore &p = sys_.particles();
+  r_min_ = *std::min_element(p.r.begin(), p.r.begin() + p.size());
   // The nodes that can move (x dof not constrained), each with the cells around it.
   const fem::Membrane &m = *membrane_;
   std::vector<int> entry(m.n_dofs(), -1);
@@ -62,27 +64,45 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     }
 }
 
-void MembraneBoundary::add_free_node_drag(fem::MembraneLoads &loads, double interval) const {
-  // A node without a contact in any cell around it is held by a viscous drag c (u - u_now)/T,
-  // c = p A_node / v: free, it approaches the specimen at the speed v; a node with contacts
-  // around it has none (their springs hold it), so the drag never acts against the particles.
+void MembraneBoundary::add_support_floor(fem::MembraneLoads &loads) const {
+  // A node whose contacts hold it with less than k* = p A_node / (0.1 r) (the stiffness that
+  // carries its share of the vacuum within a tenth of a particle radius) gets a spring of the
+  // difference, relaxed where it is: a node no particle supports, or whose contacts have just
+  // begun (a Hertz contact's stiffness 2 E* sqrt(r delta) vanishes with the overlap), then moves
+  // by at most 0.1 r per exchange instead of collapsing under the pressure (a membrane under
+  // pressure without support has no equilibrium).  Consolidated, the contacts hold every node
+  // far above k* (each ~1e5-1e6 N/m against k* ~ 3e4 N/m for 5 mm balls at 80 kPa): no floor,
+  // no bias.
   const fem::Membrane &m = *membrane_;
-  std::vector<char> touched(m.n_cells(), 0);
-  for (const fem::PointSpring &s : loads.springs)
-    touched[s.cell] = 1;
+  const std::size_t n_contacts = loads.springs.size();
+  std::vector<double> support(m.n_dofs(), 0.0);
+  double N[9];
+  for (std::size_t c = 0; c < n_contacts; ++c) {
+    const fem::PointSpring &s = loads.springs[c];
+    const double kn = s.stiffness[0][0] + s.stiffness[1][1] + s.stiffness[2][2]; // trace: k_n + 2 k_t
+    const unsigned int nb = surface_->shape_values(s.xi, N);
+    for (unsigned int b = 0; b < nb; ++b) {
+      // A periodic image node's support belongs to its master node (dofs come in x, y, z).
+      auto dof = m.dof(s.cell, b, 0);
+      if (const auto *entries = m.homogeneous_constraints().get_constraint_entries(dof);
+          entries != nullptr && !entries->empty())
+        dof = entries->front().first - entries->front().first % 3;
+      support[dof] += N[b] * kn;
+    }
+  }
   const auto &points = m.fe().base_element(0).get_unit_support_points();
   const double rho_t = m.parameters().material.density * m.parameters().material.thickness;
   const dealii::Vector<double> &u = m.displacement();
   for (const FreeNode &n : nodes_) {
-    if (std::any_of(n.cells.begin(), n.cells.end(), [&](unsigned int c) { return touched[c] != 0; }))
-      continue;
     const double area = m.lumped_mass()[n.dof] / rho_t; // int N_I dA (m^2)
-    const double c = pressure_ * area / parameters_.approach_speed / interval;
+    const double needed = pressure_ * area / (0.1 * r_min_);
+    if (support[n.dof] >= needed)
+      continue;
     fem::PointSpring s;
     s.cell = n.cell;
     s.xi = points[n.node];
     for (unsigned int i = 0; i < 3; ++i) {
-      s.stiffness[i][i] = c;
+      s.stiffness[i][i] = needed - support[n.dof];
       s.anchor[i] = u[m.dof(n.cell, n.node, i)];
     }
     loads.springs.push_back(s);
@@ -161,7 +181,7 @@ void MembraneBoundary::exchange() {
   loads.top_displacement = sys_.wall(top_).point().z() - z_top0_;
   loads.nodal_forces = std::move(gathered.nodal_forces);
   loads.springs = std::move(gathered.springs);
-  add_free_node_drag(loads, interval_ * dt);
+  add_support_floor(loads);
   double total = 0.0;
   for (const double f : loads.nodal_forces)
     total += f * f;
@@ -208,12 +228,16 @@ void MembraneBoundary::exchange() {
   surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
   const double motion = surface_->max_node_motion();
   contacts_->surface_moved(motion);
-  const double overlap = contacts_->mean_overlap();
-  if (exchanges_ > 10 && overlap > 0.0 && motion > parameters_.max_motion_fraction * overlap) {
+  // Too long an interval: five exchanges in a row moving the membrane by more than the fraction
+  // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).
+  const double overlap = contacts_->max_overlap();
+  too_fast_ = overlap > 0.0 && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
+  if (too_fast_ >= 5) {
     std::ostringstream s;
     s << "the coupling interval of " << interval_ << " DEM steps is too long: the membrane moved " << motion
-      << " m in one interval, more than " << parameters_.max_motion_fraction << " of the mean contact overlap ("
-      << overlap << " m); the contact forces cannot follow it (shorten Coupling/Interval, or use 0 = automatic)";
+      << " m in one interval, more than " << parameters_.max_motion_fraction << " of the largest contact overlap ("
+      << overlap << " m), five exchanges in a row; the contact forces cannot follow it (shorten Coupling/Interval, "
+      << "or use 0 = automatic)";
     fail(s.str());
   }
   watch_oscillation(std::sqrt(total));

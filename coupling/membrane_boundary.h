@@ -25,8 +25,8 @@
 // Failures stop the run with dem::NumericalInstability naming the step and time (exit 3 in
 // `triaxial`): the membrane's Newton failing, a non-finite membrane state, the exchanged loads
 // oscillating with a growing amplitude, or the membrane moving in one interval by more than
-// `max_motion_fraction` of the mean contact overlap (the interval too long for the contacts
-// to follow: the lag would be silently wrong).
+// `max_motion_fraction` of the largest contact overlap five exchanges in a row (the interval
+// too long for the contacts to follow: the lag would be silently wrong).
 #include "coupling_parameters.h"
 #include "coupling_scheme.h"
 #include "lateral_boundary.h"
@@ -84,8 +84,8 @@ private:
   /// Throws dem::NumericalInstability with the step, time and `what`.
   [[noreturn]] void fail(const std::string &what) const;
   void watch_oscillation(double total_load);
-  /// Drag springs on the nodes no contact supports (CouplingParameters::approach_speed).
-  void add_free_node_drag(fem::MembraneLoads &loads, double interval) const;
+  /// Springs on the nodes the contacts support too weakly (see the definition).
+  void add_support_floor(fem::MembraneLoads &loads) const;
 
   dem::DemSystem &sys_;
   std::size_t bottom_, top_;
@@ -96,10 +96,12 @@ private:
   std::unique_ptr<CouplingScheme> scheme_;
   double z_bottom0_ = 0.0, z_top0_ = 0.0;
   double pressure_ = 0.0;
+  double r_min_ = 0.0; // smallest particle radius (m)
   bool fixed_ = false;
   unsigned int interval_ = 1, steps_in_interval_ = 0;
   bool started_ = false;
   unsigned long exchanges_ = 0;
+  unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
   // volume and area at the start and the end of the current interval
   double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0;
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;

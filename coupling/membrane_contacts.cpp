@@ -18,6 +18,31 @@ MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::Sur
                                    double skin)
     : membrane_(membrane), surface_(surface), material_(material), skin_(skin) {
   impulse_.reinit(membrane_.n_dofs());
+  corners_.resize(membrane_.triangulation().n_vertices());
+  for (const auto &cell : membrane_.triangulation().active_cell_iterators()) {
+    const unsigned int c = cell->active_cell_index();
+    for (unsigned int v = 0; v < 4; ++v)
+      corners_[cell->vertex_index(v)].emplace_back(c, v);
+  }
+  cell_size_.resize(membrane_.n_cells());
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
+    cell_size_[c] = {surface_.position(c, Point<2>(1, 0.5)).distance(surface_.position(c, Point<2>(0, 0.5))),
+                     surface_.position(c, Point<2>(0.5, 1)).distance(surface_.position(c, Point<2>(0.5, 0)))};
+  kink_ = largest_kink();
+}
+
+double MembraneContacts::largest_kink() const {
+  // Corner v of a quad sits at xi = (v % 2, v / 2).
+  double largest = 0.0;
+  for (const auto &at : corners_)
+    for (std::size_t i = 0; i < at.size(); ++i)
+      for (std::size_t j = i + 1; j < at.size(); ++j) {
+        const auto corner = [](unsigned int v) { return Point<2>(v % 2, v / 2); };
+        const Tensor<1, 3> a = surface_.evaluate(at[i].first, corner(at[i].second)).normal,
+                           b = surface_.evaluate(at[j].first, corner(at[j].second)).normal;
+        largest = std::max(largest, std::atan2(cross_product_3d(a, b).norm(), a * b));
+      }
+  return largest;
 }
 
 MembraneContacts::Touch &MembraneContacts::touch(std::int64_t id) {
@@ -39,6 +64,7 @@ void MembraneContacts::on_rebuild(const dem::RebuildMap &map) {
 }
 
 void MembraneContacts::surface_moved(double distance) {
+  kink_ = largest_kink();
   interval_motion_ = distance;
   moved_since_build_ += distance;
 }
@@ -84,17 +110,33 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
   const Touch *last = static_cast<std::size_t>(id) < touch_.size() ? &touch_[static_cast<std::size_t>(id)] : nullptr;
   if (last && last->turn == turn && std::find(begin, end, last->cell) != end) {
     hit.point = surface_.closest_point_in_cell(last->cell, x, last->xi);
-    if (!hit.point.on_edge)
+    const double margin = 2.0 * view.particles.r[row] * std::sin(kink_) + 1e-9;
+    if (!hit.point.on_edge && to_boundary(last->cell, hit.point.xi) > margin)
       return hit;
   }
+  const bool searched = last && last->turn == turn && hit.point.distance < std::numeric_limits<double>::infinity();
   for (const unsigned int *c = begin; c != end; ++c) {
-    if (last && last->turn == turn && *c == last->cell)
+    if (searched && *c == last->cell)
       continue;
     const fem::ClosestPoint cp = surface_.closest_point_in_cell(*c, x, surface_.reference_guess(*c, x));
     if (cp.distance < hit.point.distance)
       hit.point = cp;
   }
   return hit;
+}
+
+double MembraneContacts::overlap(const RowHit &hit, double radius) {
+  // The centre inside (signed distance <= 0): r - |x - x_c|; beyond the surface: r + |x - x_c|.
+  return hit.point.signed_distance <= 0.0 ? radius - hit.point.distance : radius + hit.point.distance;
+}
+
+dem::Vec3 MembraneContacts::inward_normal(const RowHit &hit, const dem::Vec3 &x) {
+  // From the closest point to the centre: the surface's normal where the point lies inside a
+  // cell, the direction to the edge or vertex where the sphere touches a kink (continuous as
+  // the sphere rolls over it); the inward surface normal for a centre beyond the surface.
+  if (hit.point.signed_distance > 0.0 || !(hit.point.distance > 0.0))
+    return -vec(hit.point.normal);
+  return (x - vec(hit.point.point)) / hit.point.distance;
 }
 
 void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
@@ -111,15 +153,15 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     const std::int64_t id = p.id[row];
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
     const RowHit hit = nearest(view, q, id, turn);
-    if (!(p.r[row] + hit.point.signed_distance > 0.0))
-      continue; // no overlap (a point outside the membrane has signed distance > 0)
+    if (!(overlap(hit, p.r[row]) > 0.0))
+      continue;
     RowHit &b = best_[static_cast<std::size_t>(id)];
     if (b.row == std::numeric_limits<std::uint32_t>::max()) {
       seen_ids_.push_back(id);
       b = hit;
-    } else if (hit.point.signed_distance < b.point.signed_distance ||
-               (hit.point.signed_distance == b.point.signed_distance && hit.row < b.row))
-      b = hit; // deeper; ties to the lower row (the owner): the same contact every time
+    } else if (hit.point.distance < b.point.distance ||
+               (hit.point.distance == b.point.distance && hit.row < b.row))
+      b = hit; // nearer; ties to the lower row (the owner): the same contact every time
   }
   // Contacts in id order (deterministic whatever the rows' order), histories by id.
   std::sort(seen_ids_.begin(), seen_ids_.end());
@@ -136,8 +178,8 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     t.xi = b.point.xi;
     t.turn = turn;
     dem::SurfaceContact sc;
-    sc.normal = -vec(b.point.normal); // from the surface into the sphere (inward)
-    sc.overlap = p.r[row] + b.point.signed_distance;
+    sc.normal = inward_normal(b, p.x[row]);
+    sc.overlap = overlap(b, p.r[row]);
     sc.velocity = vec(surface_.velocity(b.point.cell, b.point.xi));
     sc.feature = static_cast<int>(b.point.cell);
     contacts.push_back({row, sc, &t.history});

@@ -7,8 +7,12 @@
 // neighbour rebuild each row (owned and image) whose sphere could reach the surface before
 // the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
 // cells_near); each step the closest point is searched in the cell of the last step's contact
-// first, warm-started at its reference point, and in the other candidates only when that
-// point lies on the cell's boundary (the minimum lies beyond it) or there is no last contact.
+// first, warm-started at its reference point, and in the other candidates when that point
+// lies on the cell's boundary (the minimum lies beyond it), or near it, or there is no last
+// contact.  Near it: the surface has kinks at the edges (u_h is only continuous there), and a
+// sphere over a kink of angle alpha has a second local minimum in the neighbour cell while
+// its foot lies within d sin(alpha) (d <= r its distance) of the edge; within twice that margin
+// (alpha the largest kink at a vertex, measured at each exchange) every candidate is searched.
 // A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
 //
 // The periodic seam: the mesh covers the wedge only.  A particle near the plane phi = 0 meets
@@ -33,6 +37,7 @@
 #include "fem/membrane.h"
 #include "fem/surface_queries.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -93,7 +98,17 @@ private:
   };
   void build_candidates(const dem::ParticleView &view);
   RowHit nearest(const dem::ParticleView &view, std::uint32_t row, std::int64_t id, int turn) const;
+  /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
+  /// surface into the sphere at centre x.
+  static double overlap(const RowHit &hit, double radius);
+  static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);
+  /// The largest angle (rad) between the normals of the cells meeting at a vertex.
+  double largest_kink() const;
+  /// Distance (m) from a cell point to the cell's boundary, in the reference cell sizes.
+  double to_boundary(unsigned int cell, const dealii::Point<2> &xi) const {
+    return std::min(std::min(xi[0], 1.0 - xi[0]) * cell_size_[cell][0], std::min(xi[1], 1.0 - xi[1]) * cell_size_[cell][1]);
+  }
 
   const fem::Membrane &membrane_;
   const fem::SurfaceQueries &surface_;
@@ -103,6 +118,9 @@ private:
   double interval_motion_ = 0.0; // the surface's motion over the current interval (m)
   bool stale_ = true;            // candidates to be rebuilt at the next evaluation
   int n_sectors_ = 1;
+  double kink_ = 0.0;                                    // largest_kink() at the last exchange
+  std::vector<std::array<double, 2>> cell_size_;         // reference edge lengths (m)
+  std::vector<std::vector<std::pair<unsigned int, unsigned int>>> corners_; // per vertex: (cell, corner)
 
   // Candidates: rows, each with its cells (CSR).
   std::vector<std::uint32_t> rows_;

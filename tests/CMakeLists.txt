@@ -45,6 +45,17 @@ wedge_add_fem_test(test_fem_membrane fem/test_membrane_unit.cpp unit)
 wedge_add_fem_test(test_fem_surface_queries fem/test_surface_queries.cpp unit)
 wedge_add_fem_test(test_fem_validation fem/test_membrane_validation.cpp validation)
 
+# coupling: the membrane as the DEM's lateral boundary (deal.II through fem/).
+function(wedge_add_coupling_test name source tier)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE wedge_membrane_coupling GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_LIST tests)
+  set_tests_properties(${tests} PROPERTIES LABELS "${tier};coupling" TIMEOUT 600)
+endfunction()
+
+wedge_add_coupling_test(test_coupling_membrane_contacts coupling/test_membrane_contacts.cpp unit)
+
 # dem: packing files.
 wedge_add_test(test_dem_packing_csv dem/test_packing_csv.cpp unit dem)
 

@@ -1,0 +1,240 @@
+// The sphere-membrane contact (coupling::MembraneContacts) on a deformed, curved membrane: one
+// contact per sphere wherever it is, its overlap (hence its force) continuous across element
+// edges, vertices and the periodic seam, and the reactions conserved on the way to the nodes.
+#include "coupling/membrane_contacts.h"
+
+#include "dem/periodic/periodic_wedge.h"
+#include "fem/membrane.h"
+#include "fem/surface_queries.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+namespace {
+
+using dealii::Point;
+using dealii::Tensor;
+
+constexpr double R = 0.05, H = 0.1, r = 2.5e-3, a = 0.2e-3; // m
+constexpr double overlap0 = 20e-6;                       // m, a contact at sigma_3 ~ 80 kPa
+
+/// A 90 degree wedge of 4 x 5 cells (edges at every 22.5 degrees and 20 mm), bulged by
+/// u_r = a (1 + 0.3 cos 4 phi) sin(pi z / H): bilinear between the nodes, so the surface has
+/// kinks at the edges where a sphere rolls over them.  The spheres follow the smooth bulge; the
+/// FE surface departs from it by up to a pi^2 h^2 / (8 H^2) = 10 um between the nodes, half the
+/// overlap of 20 um, so every sphere stays in contact.
+fem::MembraneParameters wedge_parameters() {
+  fem::MembraneParameters p;
+  p.mesh.radius = R;
+  p.mesh.height = H;
+  p.mesh.n_wedges = 4;
+  p.mesh.cells_around = 4;
+  p.mesh.cells_along_height = 5;
+  return p;
+}
+
+double bulge(double phi, double z) { return a * (1.0 + 0.3 * std::cos(4.0 * phi)) * std::sin(M_PI * z / H); }
+
+void deform(fem::Membrane &m) {
+  dealii::Vector<double> &u = m.displacement();
+  const auto &X = m.support_points();
+  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3) {
+    const double phi = std::atan2(X[k][1], X[k][0]), ur = bulge(phi, X[k][2]);
+    u[k] = ur * std::cos(phi);
+    u[k + 1] = ur * std::sin(phi);
+    u[k + 2] = 0.0;
+  }
+  m.constraints().distribute(u);
+}
+
+/// One sphere at the physical angle psi (may be < 0: across the seam) and height z, a distance
+/// R + u_r(psi, z) - r + overlap0 from the axis; stored as the wedge stores it: the owner turned
+/// into [0, theta], with the image that lies on the other side of the nearer periodic plane.
+struct Scene {
+  dem::ParticleStore particles;
+  std::vector<std::uint32_t> owner;
+  std::vector<int> turn;
+  double owner_angle = 0.0; // phi of the owner row
+};
+
+Scene sphere_at(const dem::PeriodicWedge &wedge, double psi, double z) {
+  const double theta = wedge.angle(), rho = R + bulge(psi, z) - r + overlap0;
+  const double phi = psi < 0.0 ? psi + theta : psi;
+  Scene s;
+  s.owner_angle = phi;
+  s.particles.add(dem::Vec3(rho * std::cos(phi), rho * std::sin(phi), z), r, 7800.0, 0, 0);
+  const int k = phi < 0.5 * theta ? 1 : wedge.sectors() - 1; // the image across the nearer plane
+  s.particles.append_image(0, wedge.rotation(k));
+  s.owner = {0};
+  s.turn = {k};
+  return s;
+}
+
+struct Sample {
+  std::size_t contacts;
+  double overlap;
+  dem::Vec3 normal; // in the physical frame (the sphere at psi)
+};
+
+/// As the DEM does after a rebuild (the sphere moved by more than the skin): new candidates.
+void rebuilt(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, const Scene &s) {
+  const std::vector<std::uint32_t> same{0};
+  const std::vector<int> no_turns;
+  mc.on_rebuild(dem::RebuildMap{same, no_turns, s.particles, wedge});
+}
+
+Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, double psi, double z) {
+  Scene s = sphere_at(wedge, psi, z);
+  rebuilt(mc, wedge, s);
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+  std::vector<dem::ExternalContact> contacts;
+  mc.find_contacts(view, contacts);
+  Sample out{contacts.size(), 0.0, dem::Vec3::Zero()};
+  if (contacts.empty())
+    return out;
+  const dem::ExternalContact &c = contacts.front();
+  const dem::Vec3 &x = s.particles.x[c.row];
+  // Turn the normal from the row's frame to the frame where the sphere is at psi.
+  const double turn = psi - std::atan2(x[1], x[0]);
+  out.overlap = c.contact.overlap;
+  out.normal = Eigen::AngleAxisd(turn, dem::Vec3::UnitZ()) * c.contact.normal;
+  // Reactions handed back as the DEM would, so that the boundary's bookkeeping runs too.
+  mc.receive_reactions(contacts, {dem::ExternalReaction{-1.0 * c.contact.normal, 1e5, 0.0}});
+  return out;
+}
+
+/// Walks the sphere along (psi(t), z(t)), t in [0, 1], in `n` steps: one contact everywhere,
+/// and the force F = k overlap^(3/2) n (Hertz, the normal in the sphere's frame) changes by
+/// less than 1% of |F| from step to step.  Where the walk crosses a valley of the surface (a
+/// crease seen from inside) the nearest point passes from one face to the other at equal
+/// distance: |F| stays continuous and n turns at once by the crease's angle (~5e-3 rad here).
+double walk(const char *what, double psi0, double psi1, double z0, double z1, int n) {
+  fem::Membrane m(wedge_parameters());
+  deform(m);
+  fem::SurfaceQueries q(m);
+  coupling::MembraneContacts mc(m, q, 1, 1e-3);
+  const dem::PeriodicWedge wedge(4);
+  Sample last{};
+  double worst = 0.0, worst_t = 0.0, worst_turn = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double t = static_cast<double>(k) / n;
+    const Sample s = touch(mc, wedge, psi0 + t * (psi1 - psi0), z0 + t * (z1 - z0));
+    EXPECT_EQ(s.contacts, 1u) << what << " at t = " << t;
+    EXPECT_GT(s.overlap, 0.5 * overlap0) << what << " at t = " << t;
+    if (k > 0 && s.contacts == 1 && last.contacts == 1) {
+      const dem::Vec3 F = std::pow(s.overlap, 1.5) * s.normal, F_last = std::pow(last.overlap, 1.5) * last.normal;
+      const double step = (F - F_last).norm() / F_last.norm();
+      if (step > worst)
+        worst = step, worst_t = t;
+      worst_turn = std::max(worst_turn, (s.normal - last.normal).norm());
+    }
+    last = s;
+  }
+  std::printf("%s: largest force step %.2e of |F| (at t = %.4f), largest turn of the normal %.2e rad, %d steps\n",
+              what, worst, worst_t, worst_turn, n);
+  EXPECT_LT(worst, 0.01) << what;
+  return worst;
+}
+
+} // namespace
+
+// Edges at phi = 22.5, 45, 67.5 degrees: a sphere rolling around at z = 0.3 H crosses three.
+// The path moves 10 um per step: the smooth change of the force per step is below 0.3% (the
+// overlap's steepest slope, at the nodes, is 4 x 10 um / 20 mm; with 1,600 steps the smooth
+// steps reached 1.1% at a vertex), while a second contact at an edge would double the force
+// (+100%) and a missed nearer point across a kink jump it by the kink's share (~1-5%).
+TEST(MembraneContacts, OneContactContinuousAcrossEdges) {
+  walk("around, across 3 edges", 0.02, 0.5 * M_PI - 0.02, 0.3 * H, 0.3 * H, 8000);
+}
+
+// The diagonal through the vertices (22.5 deg, 20 mm), (45 deg, 40 mm), (67.5 deg, 60 mm).
+TEST(MembraneContacts, OneContactContinuousAcrossVertices) {
+  const double dphi = M_PI / 8.0, dz = 0.2 * H;
+  walk("diagonal, across 3 vertices", dphi - 0.4 * dphi, 3 * dphi + 0.4 * dphi, dz - 0.4 * dz, 3 * dz + 0.4 * dz,
+       8000);
+}
+
+// Across the periodic plane phi = 0: the part of the membrane at psi < 0 is the mesh near
+// phi = theta, seen through the image row; the owner sees the mesh at phi >= 0.  One contact
+// (the nearer of the two), continuous.
+TEST(MembraneContacts, OneContactContinuousAcrossThePeriodicSeam) {
+  walk("across the seam phi = 0", -0.2, 0.2, 0.55 * H, 0.55 * H, 8000);
+}
+
+// The reaction of a contact reaches the nodes as f_I = N_I(xi) (-F) dt / T: the nodal loads
+// of an interval sum to minus the mean of the reactions (partition of unity), and their
+// moment about the axis is that of the reactions applied at the interpolated points x_h(xi)
+// (the exact cylinder between the nodes differs from x_h by O(h^2), 0.3% of R here).
+TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
+  fem::Membrane m(wedge_parameters());
+  deform(m);
+  fem::SurfaceQueries q(m);
+  coupling::MembraneContacts mc(m, q, 1, 1e-3);
+  const dem::PeriodicWedge wedge(4);
+  dem::Vec3 sum = dem::Vec3::Zero(), total = dem::Vec3::Zero();
+  double moment = 0.0, Mz = 0.0;
+  const int steps = 7;
+  for (int k = 0; k < steps; ++k) {
+    // A sphere through its image (k odd: near phi = theta) or its owner; a tangential force too.
+    Scene s = sphere_at(wedge, k % 2 ? -0.05 - 0.01 * k : 0.3 + 0.1 * k, 0.2 * H + 0.1 * k * H);
+    rebuilt(mc, wedge, s);
+    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+    std::vector<dem::ExternalContact> contacts;
+    mc.find_contacts(view, contacts);
+    ASSERT_EQ(contacts.size(), 1u);
+    const dem::Vec3 F = 2.0 * contacts[0].contact.normal + dem::Vec3(0.3, -0.2, 0.5 + 0.1 * k); // on the particle
+    mc.receive_reactions(contacts, {dem::ExternalReaction{F, 1e5, 0.0}});
+    // One step's loads: the mean over one step is the step's reaction; the contact's point is
+    // its spring's.
+    const coupling::ContactLoads loads = mc.take_loads();
+    EXPECT_NEAR(loads.elapsed, 1e-7, 1e-22);
+    ASSERT_EQ(loads.springs.size(), 1u);
+    double N[9];
+    const unsigned int nb = q.shape_values(loads.springs[0].xi, N);
+    Tensor<1, 3> xh;
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i) {
+        const auto dof = m.dof(loads.springs[0].cell, b, i);
+        xh[i] += N[b] * (m.support_points()[dof][i] + m.displacement()[dof]);
+      }
+    sum -= F;
+    moment -= xh[0] * F[1] - xh[1] * F[0];
+    for (dealii::types::global_dof_index d = 0; d < m.n_dofs(); d += 3) {
+      const Point<3> x = m.support_points()[d] + Point<3>(m.displacement()[d], m.displacement()[d + 1],
+                                                          m.displacement()[d + 2]);
+      total += dem::Vec3(loads.nodal_forces[d], loads.nodal_forces[d + 1], loads.nodal_forces[d + 2]);
+      Mz += x[0] * loads.nodal_forces[d + 1] - x[1] * loads.nodal_forces[d];
+    }
+  }
+  // Round-off: ~1e-16 of forces of ~2 N summed over 7 contacts x 4 nodes (the moment: 50 ulps).
+  EXPECT_LT((total - sum).norm(), 1e-14);
+  EXPECT_NEAR(Mz, moment, 1e-16 * 50 * std::abs(moment));
+  // Taken: the next interval starts from zero.
+  EXPECT_EQ(mc.take_loads().nodal_forces.l2_norm(), 0.0);
+
+  // Over an interval of three steps the loads are the impulse over the time, the mean force
+  // (not the last step's): forces 1, 2 and 6 N give 3 N.
+  Scene s = sphere_at(wedge, 0.4, 0.5 * H);
+  rebuilt(mc, wedge, s);
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+  for (const double f : {1.0, 2.0, 6.0}) {
+    std::vector<dem::ExternalContact> contacts;
+    mc.find_contacts(view, contacts);
+    ASSERT_EQ(contacts.size(), 1u);
+    mc.receive_reactions(contacts, {dem::ExternalReaction{f * contacts[0].contact.normal, 1e5, 0.0}});
+  }
+  const coupling::ContactLoads loads = mc.take_loads();
+  EXPECT_NEAR(loads.elapsed, 3e-7, 1e-21);
+  double magnitude2 = 0.0;
+  for (unsigned int i = 0; i < 3; ++i) {
+    double component = 0.0;
+    for (dealii::types::global_dof_index d = i; d < m.n_dofs(); d += 3)
+      component += loads.nodal_forces[d];
+    magnitude2 += component * component;
+  }
+  EXPECT_NEAR(std::sqrt(magnitude2), 3.0, 1e-14);
+}
