@@ -14,6 +14,7 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -522,6 +523,17 @@ void TriaxialParameters::validate() const {
                   preparation.target_porosity,
                   "below Particles/Porosity = " + std::to_string(particles.porosity) +
                       " (compaction densifies the generated packing)");
+  // A membrane finer than the contact spacing has shapes (between the contacts' points) that no
+  // particle holds: its quasi-static equilibrium is then singular (measured: 5 mm cells on 5 mm
+  // balls fail, 10 mm cells work).  Known before the packing only for generated sizes.
+  if (lateral.membrane() && membrane.element_size > 0.0 && particles.source != PackingSource::file) {
+    const double d = particles.size_kind == SizeKind::uniform
+                         ? particles.max_diameter
+                         : *std::max_element(particles.diameters.begin(), particles.diameters.end());
+    require_entry(membrane.element_size >= 1.5 * d, "Membrane/Mesh/Element size", membrane.element_size,
+                  ">= 1.5 x the largest particle diameter (" + std::to_string(1.5 * d) +
+                      " m), or 0 (twice it): a membrane finer than its contacts has shapes no particle holds");
+  }
   check_specimen_capacity(*this);
 }
 

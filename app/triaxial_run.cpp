@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -58,12 +59,15 @@ void TriaxialRun::make_specimen() {
   dem::MaterialTable mats;
   const ParticleParameters &pp = prm_.particles;
   const dem::Material solid{"particle", pp.density, pp.youngs_modulus, pp.poisson_ratio};
-  // The walls are of the particles' elastic material; only the pair friction differs.
-  const int ball = mats.add(solid), cylinder = mats.add(solid), platen = mats.add(solid);
-  // The membrane in the contact law: a penalty modulus (Membrane/Contact/Contact modulus).
+  // The walls are of the particles' elastic material (the membrane's mould excepted); only the
+  // pair friction differs.
+  const int ball = mats.add(solid), platen = mats.add(solid);
+  // The membrane in the contact law: a penalty modulus (Membrane/Contact/Contact modulus).  Its
+  // mould has the membrane's stiffness (and the lateral friction): the specimen consolidated in
+  // it presses on the membrane, when the mould is taken off, with the overlaps of sigma_3.
   const fem::MaterialParameters &latex = prm_.membrane.material;
-  const int membrane = mats.add(dem::Material{"membrane", latex.density, prm_.membrane.contact_modulus,
-                                              latex.poissons_ratio});
+  const dem::Material penalty{"membrane", latex.density, prm_.membrane.contact_modulus, latex.poissons_ratio};
+  const int membrane = mats.add(penalty), cylinder = mats.add(prm_.lateral.membrane() ? penalty : solid);
   ball_ = ball, cylinder_material_ = cylinder, platen_material_ = platen, membrane_material_ = membrane;
   const auto pair = [&](int a, int b, double mu, double mu_rolling) {
     dem::PairProperties p;
@@ -141,6 +145,13 @@ void TriaxialRun::make_stages() {
 void TriaxialRun::attach_membrane() {
   const auto start = Clock::now();
   const double R = sys_->cylinder_wall().radius(), H = sys_->specimen_height();
+  if (std::getenv("WEDGE_DEBUG_COUPLING")) {
+    std::size_t n = 0;
+    for (std::uint32_t i : sys_->cylinder_wall().candidates)
+      n += sys_->cylinder_wall().gap(sys_->particles().x[i], sys_->particles().r[i]) < 0.0;
+    std::fprintf(stderr, "mould: %zu contacts, radial force %g N, R %g H %g\n", n,
+                 sys_->radial_stress() * sys_->wedge().angle() * R * H, R, H);
+  }
   sys_->remove_cylinder_wall();
   const auto &radii = sys_->particles().r;
   const double largest = 2.0 * *std::max_element(radii.begin(), radii.begin() + sys_->particles().size());
@@ -305,22 +316,14 @@ void TriaxialRun::prepare() {
               1e3 * height(), w.axial / 1e3, w.unbalanced);
 }
 
-void TriaxialRun::consolidate() {
-  const auto start = Clock::now();
+coupling::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
   const LoadingParameters &l = prm_.loading;
-  // The membrane holds sigma_3 as the vacuum; the rigid cylinder as a stress servo.
-  const bool servo = prm_.lateral.type != LateralKind::fixed_cylinder;
-  h_ref_ = height();
-  v_ref_ = volume();
-  // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
-  // from equilibrium (stress ratio 1 up to the tolerance): see TriaxialStages::consolidate.
   const double s3 = l.confining_stress, tol = l.consolidation_tolerance;
   coupling::Window w;
-  const bool done = stages_->consolidate(s3, servo, l.strain_rate, l.consolidation_max_steps, w);
-  const double rate = w.creep_rate;
-  t_consolidation_ = seconds_since(start);
+  const bool done = stages_->consolidate(s3, lateral_servo, l.strain_rate, l.consolidation_max_steps, w);
   if (!done)
-    throw std::runtime_error("consolidation did not reach Loading/Confining stress = " + fmt(s3) +
+    throw std::runtime_error("consolidation" + std::string(membrane_ ? " under the membrane" : "") +
+                             " did not reach Loading/Confining stress = " + fmt(s3) +
                              " Pa within Loading/Consolidation tolerance = " + fmt(tol) +
                              " and Loading/Consolidation unbalanced force ratio = " +
                              fmt(l.consolidation_unbalanced) + " and Loading/Consolidation creep fraction = " +
@@ -328,14 +331,37 @@ void TriaxialRun::consolidate() {
                              std::to_string(l.consolidation_max_steps) + ": last window sigma_axial = " +
                              fmt(w.axial) + " Pa, sigma_radial = " + fmt(w.radial) +
                              " Pa, unbalanced force ratio " + fmt(w.unbalanced) + ", creep rate " +
-                             fmt(rate) + " 1/s");
+                             fmt(w.creep_rate) + " 1/s");
+  return w;
+}
+
+void TriaxialRun::consolidate() {
+  const auto start = Clock::now();
+  h_ref_ = height();
+  v_ref_ = volume();
+  // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
+  // from equilibrium (stress ratio 1 up to the tolerance): see TriaxialStages::consolidate.
+  // The rigid cylinder holds sigma_3 as a stress servo (fixed: not at all).  The membrane's
+  // specimen is consolidated in its mould first, the mould a servo at sigma_3 (the vacuum
+  // applied with the mould still on), then the mould is taken off and the membrane holds the
+  // vacuum until the specimen is at rest again: the membrane starts on a specimen that presses
+  // on it with sigma_3 everywhere, not on a loose packing it would have to be drawn onto.
+  coupling::Window w = consolidate_stage(prm_.lateral.type != LateralKind::fixed_cylinder);
+  if (prm_.lateral.membrane()) {
+    std::printf("consolidated in the mould after %llu steps: sigma_axial = %.2f kPa, sigma_radial = %.2f kPa\n",
+                static_cast<unsigned long long>(sys_->steps_done() - preparation_steps_), w.axial / 1e3,
+                w.radial / 1e3);
+    attach_membrane();
+    w = consolidate_stage(true);
+  }
+  t_consolidation_ = seconds_since(start);
   consolidation_steps_ = sys_->steps_done() - preparation_steps_;
   consolidated_porosity_ = stages_->porosity();
   shear_start_ratio_ = w.axial / w.radial;
   std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa, sigma_radial = %.2f kPa, "
               "H = %.3f mm, porosity %.4f, coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
               static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3, w.radial / 1e3,
-              1e3 * height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, rate);
+              1e3 * height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, w.creep_rate);
   write_membrane_snapshot(sys_->time());
 }
 
@@ -475,8 +501,6 @@ void TriaxialRun::run() {
   catch_interrupts(); // from here on a signal leaves the state reached (interrupt.h)
   try {
     prepare();
-    if (prm_.lateral.membrane())
-      attach_membrane();
     consolidate();
     shear();
   } catch (const RunInterrupted &) {

@@ -8,9 +8,10 @@
 // (membrane_NNNNN.vtu, membrane.pvd); as the stages' observer it keeps the history rows, the
 // progress lines and the interruption.
 //
-// With the membrane the specimen is made (and prepared, if asked) in a rigid mould of radius R;
-// the mould is then taken off and the membrane, its reference the cylinder R x H between the
-// platens, takes the vacuum sigma_3 as the consolidation starts.
+// With the membrane the specimen is made (and prepared, if asked) in a rigid mould of radius R
+// and consolidated in it, the mould a stress servo at sigma_3; the mould is then taken off and
+// the membrane, its reference the mould's cylinder R' x H between the platens, holds the vacuum
+// sigma_3 while the consolidation goes on to rest.
 //
 // Measurements (SI units, compression positive):
 //   sigma_axial  = top platen force / A, A = V / H the mean cross-section (the rigid cylinder's
@@ -81,6 +82,8 @@ private:
   /// The stages with the lateral boundary now in use.
   void make_stages();
   void consolidate();
+  /// One consolidation with the lateral boundary now in use; throws if it fails.
+  coupling::Window consolidate_stage(bool lateral_servo);
   void shear();
   /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
   void set_frictions(double particles, double platens, double cylinder);

@@ -4,6 +4,7 @@
 #include "stabilised_staggered.h"
 
 #include "fem/fem_error.h"
+#include "fem/wedge_surface_mesh.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -43,8 +44,16 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     scheme_ = std::make_unique<StabilisedStaggered>(*membrane_, membrane.newton, parameters_.resolve_tolerance);
   else
     scheme_ = std::make_unique<ExplicitStaggered>(membrane.explicit_dynamics);
+  // The cells with no vertex on a platen edge.
+  middle_.assign(membrane_->n_cells(), 1);
+  for (const auto &cell : membrane_->triangulation().active_cell_iterators())
+    for (const unsigned int f : cell->face_indices())
+      if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == fem::WedgeBoundary::bottom ||
+                                           cell->face(f)->boundary_id() == fem::WedgeBoundary::top))
+        middle_[cell->active_cell_index()] = 0;
   v0_ = v1_ = surface_->enclosed_volume();
   a0_ = a1_ = surface_->area();
+  m0_ = m1_ = middle_area();
   interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
   const dem::ParticleStore &p = sys_.particles();
   r_min_ = *std::min_element(p.r.begin(), p.r.begin() + p.size());
@@ -124,7 +133,18 @@ double MembraneBoundary::volume() const {
   return v0_ + s * (v1_ - v0_);
 }
 
-double MembraneBoundary::radial_stress() const { return contacts_->normal_force() / area(); }
+double MembraneBoundary::middle_area() const {
+  double a = 0.0;
+  for (unsigned int c = 0; c < membrane_->n_cells(); ++c)
+    if (middle_[c])
+      a += surface_->cell_area(c);
+  return a;
+}
+
+double MembraneBoundary::radial_stress() const {
+  const double s = static_cast<double>(steps_in_interval_) / interval_;
+  return contacts_->normal_force(middle_) / (m0_ + s * (m1_ - m0_));
+}
 
 void MembraneBoundary::hold(double stress) {
   pressure_ = stress;
@@ -165,12 +185,13 @@ void MembraneBoundary::exchange() {
   steps_in_interval_ = 0;
   ++exchanges_;
   const dealii::Vector<double> &u = membrane_->displacement();
-  if (fixed_ || pressure_ == 0.0) {
-    // A mould, or no vacuum yet: the membrane keeps its shape.
-    interval_ = parameters_.interval > 0 ? parameters_.interval : 100;
+  if (fixed_ || pressure_ == 0.0 || gathered.elapsed == 0.0) {
+    // A mould, or no vacuum yet, or no contact loads gathered yet (the first step under the
+    // vacuum): the membrane keeps its shape; it is first solved with the loads of an interval.
+    interval_ = fixed_ || pressure_ == 0.0 ? (parameters_.interval > 0 ? parameters_.interval : 100) : 1;
     surface_->update(u, u, interval_ * dt);
     contacts_->surface_moved(0.0);
-    v0_ = v1_, a0_ = a1_;
+    v0_ = v1_, a0_ = a1_, m0_ = m1_;
     coupling_seconds_ += seconds_since(start);
     return;
   }
@@ -241,10 +262,11 @@ void MembraneBoundary::exchange() {
     fail(s.str());
   }
   watch_oscillation(std::sqrt(total));
-  v0_ = v1_, a0_ = a1_;
+  v0_ = v1_, a0_ = a1_, m0_ = m1_;
   surface_->set_time(interval_ * dt);
   v1_ = surface_->enclosed_volume();
   a1_ = surface_->area();
+  m1_ = middle_area();
   surface_->set_time(0.0);
   coupling_seconds_ += seconds_since(start) - membrane_time;
 }

@@ -17,7 +17,12 @@
 //
 // Measurements (compression positive):
 //   radial_stress = sum_c F_c . n_c / A      (contact forces on the membrane along its outward
-//                                            normal over its current area A, last evaluation)
+//                   normal over the current area A, last evaluation, of the cells that do not
+//                   touch a platen: the sealed edges carry the vacuum on the strips next to the
+//                   platens, where no sphere can press (a sphere's contact lies at least r
+//                   above a platen), so over the whole membrane the contacts carry less than
+//                   sigma_3 (-4% with H = 100 mm, h = 10 mm) although the specimen's middle
+//                   carries it; the whole membrane's figure is radial_stress_all())
 //   volume        = the volume the membrane encloses with the radial planes and the platens
 //                   (SurfaceQueries::enclosed_volume, linear in time between exchanges)
 //   platen_area   = volume / H               (the mean cross-section, the laboratory's area
@@ -76,9 +81,13 @@ public:
   double coupling_seconds() const { return coupling_seconds_; }
   /// The membrane's current area (m^2), linear in time between exchanges.
   double area() const;
+  /// The contact forces along the normal over the whole membrane's area (Pa).
+  double radial_stress_all() const { return contacts_->normal_force() / area(); }
 
 private:
   void exchange();
+  /// The area of the cells away from the platens now (m^2).
+  double middle_area() const;
   /// The interval for the contacts now (automatic) or the one set.
   unsigned int choose_interval() const;
   /// Throws dem::NumericalInstability with the step, time and `what`.
@@ -102,8 +111,10 @@ private:
   bool started_ = false;
   unsigned long exchanges_ = 0;
   unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
-  // volume and area at the start and the end of the current interval
-  double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0;
+  // volume, area, and area of the cells away from the platens at the start and the end of the
+  // current interval
+  double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0, m0_ = 0.0, m1_ = 0.0;
+  std::vector<char> middle_; // per cell: touches no platen
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;
   std::deque<double> loads_history_; // total normal load of the last exchanges (N)
   dealii::Vector<double> u_previous_;

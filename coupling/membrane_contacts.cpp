@@ -200,6 +200,7 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
   // evaluation replace the last ones.
   double N[9];
   springs_.resize(contacts.size());
+  last_normal_.resize(contacts.size());
   normal_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const Last &c = last_[q];
@@ -208,7 +209,8 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
     for (unsigned int b = 0; b < nb; ++b)
       for (unsigned int i = 0; i < 3; ++i)
         impulse_[membrane_.dof(c.cell, b, i)] -= N[b] * F[i] * dt_;
-    normal_force_ -= F[0] * c.normal[0] + F[1] * c.normal[1] + F[2] * c.normal[2];
+    last_normal_[q] = -(F[0] * c.normal[0] + F[1] * c.normal[1] + F[2] * c.normal[2]);
+    normal_force_ += last_normal_[q];
     max_overlap_ = std::max(max_overlap_, contacts[q].contact.overlap);
     sum_overlap_ += contacts[q].contact.overlap;
 
@@ -222,6 +224,14 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
         s.stiffness[i][j] = (kn - kt) * c.normal[i] * c.normal[j] + (i == j ? kt : 0.0);
   }
   elapsed_ += dt_;
+}
+
+double MembraneContacts::normal_force(const std::vector<char> &cells) const {
+  double f = 0.0;
+  for (std::size_t q = 0; q < last_.size(); ++q)
+    if (cells[last_[q].cell])
+      f += last_normal_[q];
+  return f;
 }
 
 ContactLoads MembraneContacts::take_loads() {

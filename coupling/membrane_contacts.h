@@ -74,6 +74,8 @@ public:
   /// Sum over the contacts of the last evaluation of the force on the membrane along its
   /// outward normal (N).
   double normal_force() const { return normal_force_; }
+  /// The same over the contacts in the cells marked in `cells` (N).
+  double normal_force(const std::vector<char> &cells) const;
   std::size_t n_contacts() const { return last_.size(); }
   /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
   double max_overlap() const { return max_overlap_; }
@@ -137,6 +139,7 @@ private:
     dealii::Tensor<1, 3> normal; // outward (membrane)
   };
   std::vector<Last> last_;            // the contacts of the last evaluation, in contact order
+  std::vector<double> last_normal_;   // their normal forces on the membrane (N)
   dealii::Vector<double> impulse_;    // N s per raw dof
   std::vector<fem::PointSpring> springs_;
   double elapsed_ = 0.0, dt_ = 0.0;

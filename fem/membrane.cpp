@@ -365,8 +365,13 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
     homogeneous_constraints_.distribute_local_to_global(cell_f, local_dofs, r);
   }
   if (loads_.nodal_forces.size() > 0) {
+    // A constrained dof's force onto its masters; its own row, as every constrained row of r,
+    // stays zero (what condense leaves there is set to zero explicitly).
     Vector<double> f(loads_.nodal_forces);
-    homogeneous_constraints_.condense(f); // a constrained dof's force onto its masters
+    homogeneous_constraints_.condense(f);
+    for (global_dof_index k = 0; k < n_dofs(); ++k)
+      if (homogeneous_constraints_.is_constrained(k))
+        f[k] = 0.0;
     r -= f;
   }
   // A spring F = -K (u_h(xi) - a) is an external force: r_I -= N_I F, K_IJ += N_I N_J K.

@@ -350,15 +350,21 @@ Box SurfaceQueries::cell_box(unsigned int cell, double f) const {
 }
 
 double SurfaceQueries::area() const {
-  // A = sum_cells int_unit |dx/dxi_0 x dx/dxi_1| dxi.
+  double a = 0.0;
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
+    a += cell_area(c);
+  return a;
+}
+
+double SurfaceQueries::cell_area(unsigned int cell) const {
+  // int_unit |dx/dxi_0 x dx/dxi_1| dxi.
   const QGauss<2> quadrature(degree_ + 2);
   double a = 0.0;
   SurfacePoint s;
-  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
-    for (unsigned int q = 0; q < quadrature.size(); ++q) {
-      interpolate(c, quadrature.point(q), fraction_, s);
-      a += quadrature.weight(q) * cross_product_3d(s.tangent[0], s.tangent[1]).norm();
-    }
+  for (unsigned int q = 0; q < quadrature.size(); ++q) {
+    interpolate(cell, quadrature.point(q), fraction_, s);
+    a += quadrature.weight(q) * cross_product_3d(s.tangent[0], s.tangent[1]).norm();
+  }
   return a;
 }
 

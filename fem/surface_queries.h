@@ -97,6 +97,8 @@ public:
 
   /// Deformed area (m^2) at the selected time: Gauss quadrature of |dx/dxi_0 x dx/dxi_1|.
   double area() const;
+  /// The deformed area of one cell (m^2) at the selected time.
+  double cell_area(unsigned int cell) const;
   /// Volume enclosed by the membrane, the radial planes and the platens (m^3).
   double enclosed_volume() const;
 
