@@ -224,12 +224,12 @@ void MembraneSectionParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection("Contact");
   prm.declare_entry("Friction", "0.3", Patterns::Double(0, max_double),
                     "Particle-membrane Coulomb coefficient (latex on steel).");
-  prm.declare_entry("Contact modulus", "1e9", Patterns::Double(0, max_double),
+  prm.declare_entry("Contact modulus", "2e9", Patterns::Double(0, max_double),
                     "Young's modulus (Pa) of the membrane in the particles' contact law (Hertz-Mindlin or the "
                     "linear law's stiffnesses of Contact law), a penalty: the latex itself is far softer, its "
-                    "indentation by a sphere is the FE membrane's, at the scale of its cells.  1e9 keeps the "
-                    "overlaps at sigma_3 = 80 kPa near 0.4% of r for 5 mm steel balls; the results do not "
-                    "depend on it (README: penalty stiffness).");
+                    "indentation by a sphere is the FE membrane's, at the scale of its cells.  2e9 keeps the "
+                    "deepest overlap at sigma_3 = 80 kPa below 1% of r (0.3% on average) for steel balls; the "
+                    "results do not depend on it (README: penalty stiffness).");
   prm.leave_subsection();
   fem::NewtonParameters::declare_parameters(prm);
   fem::ExplicitParameters::declare_parameters(prm);
@@ -293,13 +293,18 @@ void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
                     "2 pi sqrt(m/k) of the lightest particle on the stiffest membrane contact, capped by the "
                     "scheme's stable interval.");
   prm.declare_entry("Resolve tolerance", dealii::Utilities::to_string(d.resolve_tolerance), Patterns::Double(0, 1),
-                    "The stabilised scheme keeps the membrane as it is while its nodal loads changed by less than "
-                    "this (relative, largest entry) and the pressure and the platens did not move.");
+                    "The stabilised scheme keeps the membrane as it is while it balances its new loads to this "
+                    "(out-of-balance nodal force over the largest nodal load) and the platens did not move.");
   prm.declare_entry("Maximum motion fraction", dealii::Utilities::to_string(d.max_motion_fraction),
                     Patterns::Double(0, max_double),
                     "The run stops (exit 3) when the membrane moves in one interval by more than this fraction "
                     "of the largest contact overlap, five exchanges in a row: the contacts cannot follow it, the "
                     "interval is too long.");
+  prm.declare_entry("Membrane speed limit", dealii::Utilities::to_string(d.approach_speed),
+                    Patterns::Double(0, max_double),
+                    "The fastest a membrane node moves towards or away from the axis (m/s): an exchange that would "
+                    "move it farther in one interval is scaled back (as the servo walls' Loading/Servo speed).  "
+                    "Along the axis the membrane follows the platens.");
   prm.leave_subsection();
 }
 
@@ -310,6 +315,7 @@ void CouplingSectionParameters::parse_parameters(ParameterHandler &prm) {
   values.interval = static_cast<unsigned int>(prm.get_integer("Interval"));
   values.resolve_tolerance = prm.get_double("Resolve tolerance");
   values.max_motion_fraction = prm.get_double("Maximum motion fraction");
+  values.approach_speed = prm.get_double("Membrane speed limit");
   prm.leave_subsection();
 }
 

@@ -96,7 +96,7 @@ struct MembraneSectionParameters {
   double element_size = 0.0;     ///< Mesh/Element size (m); 0 = twice the largest particle diameter
   unsigned int degree = 1;       ///< Mesh/Polynomial degree
   double friction = 0.3;         ///< Contact/Friction, particle-membrane mu
-  double contact_modulus = 1e9;  ///< Contact/Contact modulus: E of the membrane in the contact law (Pa)
+  double contact_modulus = 2e9;  ///< Contact/Contact modulus: E of the membrane in the contact law (Pa)
 
   /// The fem parameters for a sleeve of radius R and height H in a wedge of n sectors, with
   /// elements of about `element` (m).

@@ -59,15 +59,14 @@ void TriaxialRun::make_specimen() {
   dem::MaterialTable mats;
   const ParticleParameters &pp = prm_.particles;
   const dem::Material solid{"particle", pp.density, pp.youngs_modulus, pp.poisson_ratio};
-  // The walls are of the particles' elastic material (the membrane's mould excepted); only the
-  // pair friction differs.
-  const int ball = mats.add(solid), platen = mats.add(solid);
-  // The membrane in the contact law: a penalty modulus (Membrane/Contact/Contact modulus).  Its
-  // mould has the membrane's stiffness (and the lateral friction): the specimen consolidated in
-  // it presses on the membrane, when the mould is taken off, with the overlaps of sigma_3.
+  // The walls are of the particles' elastic material; only the pair friction differs.  The
+  // membrane in the contact law: a penalty modulus (Membrane/Contact/Contact modulus); the mould
+  // of the membrane's specimen takes it on for the consolidation (attach_membrane's comment).
+  const int ball = mats.add(solid), platen = mats.add(solid), cylinder = mats.add(solid);
   const fem::MaterialParameters &latex = prm_.membrane.material;
   const dem::Material penalty{"membrane", latex.density, prm_.membrane.contact_modulus, latex.poissons_ratio};
-  const int membrane = mats.add(penalty), cylinder = mats.add(prm_.lateral.membrane() ? penalty : solid);
+  const int membrane = mats.add(penalty);
+  soft_mould_material_ = mats.add(penalty);
   ball_ = ball, cylinder_material_ = cylinder, platen_material_ = platen, membrane_material_ = membrane;
   const auto pair = [&](int a, int b, double mu, double mu_rolling) {
     dem::PairProperties p;
@@ -81,6 +80,7 @@ void TriaxialRun::make_specimen() {
   // Rolling resistance between the particles only: the walls are smooth to rolling.
   pair(ball, ball, prm_.contact.friction, prm_.contact.rolling_friction);
   pair(ball, cylinder, prm_.lateral.friction, 0.0);
+  pair(ball, soft_mould_material_, prm_.lateral.friction, 0.0);
   pair(ball, platen, prm_.platens.friction, 0.0);
   pair(ball, membrane, prm_.membrane.friction, 0.0);
 
@@ -145,13 +145,6 @@ void TriaxialRun::make_stages() {
 void TriaxialRun::attach_membrane() {
   const auto start = Clock::now();
   const double R = sys_->cylinder_wall().radius(), H = sys_->specimen_height();
-  if (std::getenv("WEDGE_DEBUG_COUPLING")) {
-    std::size_t n = 0;
-    for (std::uint32_t i : sys_->cylinder_wall().candidates)
-      n += sys_->cylinder_wall().gap(sys_->particles().x[i], sys_->particles().r[i]) < 0.0;
-    std::fprintf(stderr, "mould: %zu contacts, radial force %g N, R %g H %g\n", n,
-                 sys_->radial_stress() * sys_->wedge().angle() * R * H, R, H);
-  }
   sys_->remove_cylinder_wall();
   const auto &radii = sys_->particles().r;
   const double largest = 2.0 * *std::max_element(radii.begin(), radii.begin() + sys_->particles().size());
@@ -343,9 +336,16 @@ void TriaxialRun::consolidate() {
   // from equilibrium (stress ratio 1 up to the tolerance): see TriaxialStages::consolidate.
   // The rigid cylinder holds sigma_3 as a stress servo (fixed: not at all).  The membrane's
   // specimen is consolidated in its mould first, the mould a servo at sigma_3 (the vacuum
-  // applied with the mould still on), then the mould is taken off and the membrane holds the
-  // vacuum until the specimen is at rest again: the membrane starts on a specimen that presses
-  // on it with sigma_3 everywhere, not on a loose packing it would have to be drawn onto.
+  // applied with the mould still on) whose contacts have the membrane's stiffness, then the
+  // mould is taken off and the membrane holds the vacuum until the specimen is at rest again:
+  // the membrane starts on a specimen that presses on it with sigma_3 everywhere, with the
+  // overlaps its own contacts will have (with a steel mould they are ~10x smaller, the contacts
+  // ~20x softer: the membrane's first exchanges then fall in by most of an overlap and its
+  // Newton fails), not on a loose packing it would have to be drawn onto.
+  if (prm_.lateral.membrane()) // the mould with the membrane's contact stiffness, a servo at sigma_3
+    sys_->set_cylinder_wall(dem::CylinderWall::servo(sys_->cylinder_wall().radius(), soft_mould_material_,
+                                                     servo(prm_.loading.confining_stress)),
+                            bottom_, top_);
   coupling::Window w = consolidate_stage(prm_.lateral.type != LateralKind::fixed_cylinder);
   if (prm_.lateral.membrane()) {
     std::printf("consolidated in the mould after %llu steps: sigma_axial = %.2f kPa, sigma_radial = %.2f kPa\n",

@@ -116,7 +116,7 @@ private:
   StageProgress progress_;
   bool signalled_ = false; // a signal was seen before the step now running
   std::size_t bottom_ = 0, top_ = 0;
-  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0;
+  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0, soft_mould_material_ = 0;
   unsigned int rows_written_ = 0, snapshots_ = 0;
   std::string pvd_entries_; // the membrane.pvd series so far
   double solid_volume_ = 0.0;

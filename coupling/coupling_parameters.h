@@ -10,16 +10,17 @@ struct CouplingParameters {
   /// DEM steps per exchange; 0 = automatic: a twentieth of the period of a particle on a
   /// membrane contact, 2 pi sqrt(m / k_n), capped by the scheme's stable interval.
   unsigned int interval = 0;
-  /// The stabilised scheme re-solves the membrane only when its nodal loads changed by more
-  /// than this (relative, max norm) or the pressure or the platens moved.
+  /// The stabilised scheme re-solves the membrane only when it is out of balance with its new
+  /// loads by more than this (relative to the largest nodal load, max norm) or the platens moved.
   double resolve_tolerance = 1e-3;
   /// Largest membrane motion in one interval, as a fraction of the largest contact overlap.
   double max_motion_fraction = 0.5;
-  /// The fastest a membrane node moves (m/s), as the servo walls' speed limit: an exchange that
-  /// would move the membrane by more than approach_speed * T is scaled back to it (the next
-  /// exchanges carry on from there): the vacuum draws the membrane onto a specimen at most
-  /// this fast.
-  double approach_speed = 0.05;
+  /// The fastest a membrane node moves radially (m/s), as the servo walls' speed limit: an
+  /// exchange that would move a node towards or away from the axis by more than
+  /// approach_speed * T has the radial parts of its increment scaled back to it (the next
+  /// exchanges carry on from there): the vacuum draws the membrane onto a specimen at most this
+  /// fast.  Along the axis the membrane follows the platens.
+  double approach_speed = 0.15;
 };
 
 } // namespace coupling

@@ -7,8 +7,6 @@
 #include "fem/wedge_surface_mesh.h"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -208,12 +206,6 @@ void MembraneBoundary::exchange() {
     total += f * f;
   u_previous_ = u;
 
-  if (std::getenv("WEDGE_DEBUG_COUPLING"))
-    std::fprintf(stderr, "exchange %lu step %llu: interval %u, contact springs %zu, all springs %zu, |F| %g N, drag nodes %zu\n",
-                 exchanges_, (unsigned long long)sys_.steps_done(), interval_, contacts_->n_contacts(), loads.springs.size(),
-                 std::sqrt(total), loads.springs.size() - contacts_->n_contacts());
-  if (std::getenv("WEDGE_DEBUG_COUPLING"))
-    std::fprintf(stderr, "   max overlap %g mean %g normal force %g\n", contacts_->max_overlap(), contacts_->mean_overlap(), contacts_->normal_force());
   const auto solve = Clock::now();
   try {
     scheme_->advance(*membrane_, loads, interval_ * dt);
@@ -228,22 +220,27 @@ void MembraneBoundary::exchange() {
     if (!std::isfinite(x))
       fail("the membrane's displacement is no longer finite");
 
-  // The speed limit: the whole increment scaled back (its direction kept).
+  // The speed limit, on the radial motion only (towards or away from the axis; along the axis
+  // the membrane follows its platen-driven edges, up to the platen's speed): the radial parts of
+  // the increment scaled back together.
   {
     dealii::Vector<double> &u_new = membrane_->displacement();
+    const auto &X = membrane_->support_points();
     double largest = 0.0;
     for (dealii::types::global_dof_index k = 0; k + 2 < u_new.size(); k += 3) {
-      double d2 = 0.0;
-      for (unsigned int i = 0; i < 3; ++i)
-        d2 += (u_new[k + i] - u_previous_[k + i]) * (u_new[k + i] - u_previous_[k + i]);
-      largest = std::max(largest, d2);
+      const double rho = std::hypot(X[k][0], X[k][1]), ex = X[k][0] / rho, ey = X[k][1] / rho;
+      largest = std::max(largest, std::abs(ex * (u_new[k] - u_previous_[k]) + ey * (u_new[k + 1] - u_previous_[k + 1])));
     }
     const double limit = parameters_.approach_speed * interval_ * dt;
-    if (std::sqrt(largest) > limit) {
-      const double s = limit / std::sqrt(largest);
-      for (dealii::types::global_dof_index k = 0; k < u_new.size(); ++k)
-        u_new[k] = u_previous_[k] + s * (u_new[k] - u_previous_[k]);
-      membrane_->constraints().distribute(u_new); // the platen values exactly
+    if (largest > limit) {
+      const double s = limit / largest;
+      for (dealii::types::global_dof_index k = 0; k + 2 < u_new.size(); k += 3) {
+        const double rho = std::hypot(X[k][0], X[k][1]), ex = X[k][0] / rho, ey = X[k][1] / rho;
+        const double radial = ex * (u_new[k] - u_previous_[k]) + ey * (u_new[k + 1] - u_previous_[k + 1]);
+        u_new[k] -= (1.0 - s) * radial * ex;
+        u_new[k + 1] -= (1.0 - s) * radial * ey;
+      }
+      membrane_->constraints().distribute(u_new); // the platen values and the periodic images exactly
     }
   }
   surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
@@ -253,11 +250,13 @@ void MembraneBoundary::exchange() {
   // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).
   const double overlap = contacts_->max_overlap();
   too_fast_ = overlap > 0.0 && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
-  if (too_fast_ >= 5) {
+  // ... or once by ten times as much (an interval that long may see few exchanges in all).
+  if (too_fast_ >= 5 || (overlap > 0.0 && motion > 10.0 * parameters_.max_motion_fraction * overlap)) {
     std::ostringstream s;
     s << "the coupling interval of " << interval_ << " DEM steps is too long: the membrane moved " << motion
       << " m in one interval, more than " << parameters_.max_motion_fraction << " of the largest contact overlap ("
-      << overlap << " m), five exchanges in a row; the contact forces cannot follow it (shorten Coupling/Interval, "
+      << overlap << " m; five exchanges in a row, or once by ten times that); the contact forces cannot follow it "
+      << "(shorten Coupling/Interval, "
       << "or use 0 = automatic)";
     fail(s.str());
   }
@@ -272,22 +271,31 @@ void MembraneBoundary::exchange() {
 }
 
 void MembraneBoundary::watch_oscillation(double total_load) {
-  // A growing oscillation of the exchanged loads: the increments alternate in sign and grow,
-  // eight exchanges in a row, to more than 10% of the load.
+  // A growing oscillation of the exchanged loads, told from their noise and from the start of a
+  // loading: over blocks of 20 exchanges, the increments' rms doubles four blocks in a row (16x
+  // over 80 exchanges; noise has a steady rms, a loading ramp's changes grow by far less), they
+  // alternate (lag-1 autocorrelation below -0.3; white noise's increments have -0.5), and the
+  // last block's rms exceeds 25% of the load.
+  constexpr std::size_t block = 20;
   loads_history_.push_back(total_load);
-  if (loads_history_.size() > 10)
-    loads_history_.pop_front();
-  if (loads_history_.size() < 10)
+  if (loads_history_.size() < block + 1)
     return;
-  bool growing = true;
-  for (std::size_t k = 2; k < loads_history_.size() && growing; ++k) {
-    const double d1 = loads_history_[k] - loads_history_[k - 1], d0 = loads_history_[k - 1] - loads_history_[k - 2];
-    growing = d1 * d0 < 0.0 && std::abs(d1) > std::abs(d0);
+  double sum2 = 0.0, lag = 0.0, mean = 0.0;
+  for (std::size_t k = 1; k < loads_history_.size(); ++k) {
+    const double d = loads_history_[k] - loads_history_[k - 1];
+    sum2 += d * d;
+    if (k > 1)
+      lag += d * (loads_history_[k - 1] - loads_history_[k - 2]);
+    mean += loads_history_[k] / block;
   }
-  const double last = std::abs(loads_history_.back() - loads_history_[loads_history_.size() - 2]);
-  if (growing && last > 0.1 * loads_history_.back()) {
+  loads_history_.erase(loads_history_.begin(), loads_history_.end() - 1); // the next block starts here
+  const double rms = std::sqrt(sum2 / block), correlation = sum2 > 0.0 ? lag / sum2 : 0.0;
+  growth_ = previous_rms_ > 0.0 && rms > 2.0 * previous_rms_ && correlation < -0.3 ? growth_ + 1 : 0;
+  previous_rms_ = rms;
+  if (growth_ >= 4 && rms > 0.25 * mean) {
     std::ostringstream s;
-    s << "the loads exchanged with the membrane oscillate with a growing amplitude (" << last << " N, "
+    s << "the loads exchanged with the membrane oscillate with a growing amplitude (rms of their changes " << rms
+      << " N, " << 100.0 * rms / mean << "% of the load, doubling four blocks of " << block << " exchanges in a row; "
       << scheme_->name() << " scheme, interval " << interval_
       << " DEM steps): the coupling is unstable (shorten Coupling/Interval or use Coupling/Scheme = stabilised)";
     fail(s.str());

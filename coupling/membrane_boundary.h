@@ -29,7 +29,7 @@
 //                                            correction A0 (1 - eps_v) / (1 - eps_a))
 // Failures stop the run with dem::NumericalInstability naming the step and time (exit 3 in
 // `triaxial`): the membrane's Newton failing, a non-finite membrane state, the exchanged loads
-// oscillating with a growing amplitude, or the membrane moving in one interval by more than
+// oscillating with a growing amplitude (watch_oscillation), or the membrane moving in one interval by more than
 // `max_motion_fraction` of the largest contact overlap five exchanges in a row (the interval
 // too long for the contacts to follow: the lag would be silently wrong).
 #include "coupling_parameters.h"
@@ -116,7 +116,9 @@ private:
   double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0, m0_ = 0.0, m1_ = 0.0;
   std::vector<char> middle_; // per cell: touches no platen
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;
-  std::deque<double> loads_history_; // total normal load of the last exchanges (N)
+  std::deque<double> loads_history_; // |nodal loads| of the exchanges of the current block (N)
+  double previous_rms_ = 0.0;        // of the last block's increments (N)
+  unsigned int growth_ = 0;          // blocks in a row whose rms grew (watch_oscillation)
   dealii::Vector<double> u_previous_;
   /// Every unconstrained node once: a (cell, node) of it, its x dof, the cells around it.
   struct FreeNode {

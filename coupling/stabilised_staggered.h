@@ -12,8 +12,9 @@
 // of times the overlap it came from, and the loads of the next interval overshoot (the
 // explicit scheme's instability, at any interval).  With them the membrane's motion per
 // exchange is the imbalance over the contact stiffness, what the particles' overlaps can absorb.
-// Not re-solved while the loads changed by less than `tolerance` (relative, max norm of the
-// nodal loads, pressure and platen displacements unchanged): the membrane then stays put.
+// Not re-solved while the membrane balances its new loads to `tolerance` (the out-of-balance
+// nodal force, max norm, relative to the largest nodal load) and the platens did not move:
+// the membrane then stays put (one residual assembly instead of a Newton solve).
 #include "coupling_scheme.h"
 
 #include "fem/quasi_static_solver.h"
@@ -34,8 +35,9 @@ public:
 private:
   fem::QuasiStaticSolver solver_;
   double tolerance_;
-  fem::MembraneLoads solved_; // the loads of the last solve
+  double bottom_ = 0.0, top_ = 0.0; // the platen displacements of the last solve (m)
   bool has_solved_ = false;
+  dealii::Vector<double> residual_;
   unsigned long solves_ = 0, skipped_ = 0;
 };
 

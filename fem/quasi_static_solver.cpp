@@ -5,8 +5,6 @@
 #include <deal.II/lac/sparse_direct.h>
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -86,15 +84,6 @@ unsigned int QuasiStaticSolver::solve_load_step(Vector<double> &u, NewtonReport 
         trial_norm = std::numeric_limits<double>::infinity();
       }
       report.assembly_seconds += seconds_since(t);
-      if (std::getenv("WEDGE_DEBUG_NEWTON")) {
-        unsigned int k = 0;
-        for (unsigned int i = 0; i < increment_.size(); ++i)
-          if (std::abs(increment_[i]) > std::abs(increment_[k]))
-            k = i;
-        const auto &X = membrane_.support_points()[k];
-        std::fprintf(stderr, "  newton it %u alpha %g |du| %g at dof %u (%g %g %g) constrained %d |r| %g -> %g\n", it, alpha,
-                     increment_.linfty_norm(), k, X[0], X[1], X[2], (int)membrane_.homogeneous_constraints().is_constrained(k), r_norm, trial_norm);
-      }
       if (std::isfinite(trial_norm) && trial_norm <= (1.0 - 1e-4 * alpha) * r_norm)
         break;
       if (halving == parameters_.max_line_search_halvings) {

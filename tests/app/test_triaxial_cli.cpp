@@ -108,6 +108,72 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
   EXPECT_GE(summary_number(s.str(), "axial_strain_at_peak"), 0.002);
 }
 
+// The membrane test end to end on the tiny specimen (R = 20 mm, H = 40 mm, 3 mm balls; the
+// membrane of 6 x 7 cells of 6 mm): consolidated in the mould, then under the vacuum until at
+// rest, then sheared to 0.5%.  The membrane holds sigma_3: the contact pressure on it (away
+// from the platen rows) within 2% of sigma_3 at the end of consolidation and on every shear
+// row; the overlaps of its contacts below 1% of r (the penalty modulus 1e9 Pa); its snapshots
+// written as a ParaView series.
+TEST(TriaxialCli, MembraneHoldsTheVacuum) {
+  const std::string prm = write_file("membrane.prm", tiny_case);
+  const fs::path out = work_dir() / "membrane_out";
+  fs::remove_all(out);
+  std::string log;
+  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() +
+                         " --set \"Lateral boundary/Type=membrane\" --set \"Loading/Final axial strain=0.005\"",
+                     log),
+            0)
+      << log;
+  EXPECT_NE(log.find("the mould taken off"), std::string::npos) << log;
+  EXPECT_NE(log.find("membrane and coupling:"), std::string::npos) << log;
+  std::string header;
+  const auto rows = read_history(out / "history.csv", header);
+  EXPECT_NE(header.find(",lw_axial,lw_lateral"), std::string::npos) << header;
+  std::size_t last_consolidation = 0, shear_rows = 0;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i].at("stage") == "consolidation")
+      last_consolidation = i;
+    else if (rows[i].at("stage") == "shear") {
+      ++shear_rows;
+      EXPECT_NEAR(std::stod(rows[i].at("sigma_radial")), 80e3, 0.02 * 80e3) << "row " << i;
+    }
+  ASSERT_GT(shear_rows, 2u);
+  const auto &c = rows.at(last_consolidation);
+  std::printf("consolidated under the membrane: sigma_radial %s, sigma_axial %s, Love-Weber axial %s, lateral %s\n",
+              c.at("sigma_radial").c_str(), c.at("sigma_axial").c_str(), c.at("lw_axial").c_str(),
+              c.at("lw_lateral").c_str());
+  EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.02 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.02 * 80e3);
+  const std::string summary = read_text(out / "summary.json");
+  EXPECT_LT(summary_number(summary, "max_overlap_over_radius"), 0.01) << summary;
+  EXPECT_GT(summary_number(summary, "exchanges"), 10.0) << summary;
+  EXPECT_TRUE(fs::exists(out / "membrane.pvd"));
+  EXPECT_TRUE(fs::exists(out / "membrane_00000.vtu"));
+  const std::string pvd = read_text(out / "membrane.pvd");
+  EXPECT_NE(pvd.find("membrane_00000.vtu"), std::string::npos) << pvd;
+}
+
+// A coupling interval far too long for the contacts is detected and reported (exit 3, naming
+// the step and what went wrong), not left silently wrong: 5,000 steps (~250x the automatic
+// interval) move the membrane's edges with the shearing platen by ~0.2 mm per interval, ten
+// overlaps.  (In the consolidation such an interval is stable but not accurate: the specimen
+// came to rest with 76 kPa on the membrane, the automatic interval with 79 kPa; hence the
+// looser consolidation tolerance here.)
+TEST(TriaxialCli, MembraneIntervalTooLongIsAnInstability) {
+  const std::string prm = write_file("membrane_long.prm", tiny_case);
+  const fs::path out = work_dir() / "membrane_long_out";
+  fs::remove_all(out);
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() +
+                         " --set \"Lateral boundary/Type=membrane\" --set \"Coupling/Interval=5000\"" +
+                         " --set \"Loading/Consolidation tolerance=0.1\"",
+                     log),
+            3)
+      << log;
+  EXPECT_NE(log.find("numerical instability at step"), std::string::npos) << log;
+  EXPECT_NE(log.find("coupling interval of 5000 DEM steps is too long"), std::string::npos) << log;
+}
+
 TEST(TriaxialCli, PrintParametersParsesBack) {
   std::string printed;
   ASSERT_EQ(triaxial("print-parameters", printed), 0);

@@ -340,7 +340,7 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
   EXPECT_TRUE(contains(log, "output folder '" + out.string() + "' (--output) is not empty")) << log;
   EXPECT_TRUE(
       contains(log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
-                    "final_packing.csv)"))
+                    "final_packing.csv, membrane.pvd, membrane_*.vtu)"))
       << log;
   EXPECT_EQ(read_text(out / "summary.json"), "old\n");
 
@@ -474,7 +474,7 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   std::istringstream lines(history);
   std::size_t n = 0;
   for (std::string line; std::getline(lines, line); ++n)
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 12) << "line " << n + 1 << ": " << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 14) << "line " << n + 1 << ": " << line;
   EXPECT_GE(n, 21u);
 }
 

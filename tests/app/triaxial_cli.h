@@ -47,10 +47,14 @@ inline std::string write_file(const std::string &name, const std::string &text) 
 
 // A 90 degree wedge of ~500 spheres of d = 3 mm, soft (E = 5 GPa: a 12x longer time step than
 // steel) so that the run takes seconds.
+/// A small DEM-only case: the rigid cylinder as the lateral boundary (a servo at sigma_3).
 inline const char *const tiny_case = R"(subsection Geometry
   set Radius = 0.02
   set Height = 0.04
   set Number of sectors = 4
+end
+subsection Lateral boundary
+  set Type = rigid cylinder
 end
 subsection Particles
   set Young's modulus = 5e9

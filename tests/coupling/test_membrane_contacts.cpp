@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 namespace {
@@ -118,7 +117,7 @@ double walk(const char *what, double psi0, double psi1, double z0, double z1, in
   fem::SurfaceQueries q(m);
   coupling::MembraneContacts mc(m, q, 1, 1e-3);
   const dem::PeriodicWedge wedge(4);
-  Sample last{};
+  Sample last{0, 0.0, dem::Vec3::Zero()};
   double worst = 0.0, worst_t = 0.0, worst_turn = 0.0;
   for (int k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) / n;
