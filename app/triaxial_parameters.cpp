@@ -305,6 +305,10 @@ void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
                     "The fastest a membrane node moves towards or away from the axis (m/s): an exchange that would "
                     "move it farther in one interval is scaled back (as the servo walls' Loading/Servo speed).  "
                     "Along the axis the membrane follows the platens.");
+  prm.declare_entry("Axial pre-stretch", dealii::Utilities::to_string(d.axial_prestretch), Patterns::Double(1, 2),
+                    "The membrane is mounted stretched axially by this factor (its stress-free length is the "
+                    "specimen's height over it); 1 = mounted slack-free.  Its tension adds a hoop confinement of "
+                    "about mu t (1 - lambda^-2) / R (0.7 kPa for the default latex, 1.15 and R = 50 mm).");
   prm.leave_subsection();
 }
 
@@ -316,6 +320,7 @@ void CouplingSectionParameters::parse_parameters(ParameterHandler &prm) {
   values.resolve_tolerance = prm.get_double("Resolve tolerance");
   values.max_motion_fraction = prm.get_double("Maximum motion fraction");
   values.approach_speed = prm.get_double("Membrane speed limit");
+  values.axial_prestretch = prm.get_double("Axial pre-stretch");
   prm.leave_subsection();
 }
 

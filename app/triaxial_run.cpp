@@ -249,8 +249,9 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   if (membrane_ && prm_.output.membrane_rows > 0 && ++rows_written_ % prm_.output.membrane_rows == 0)
     write_membrane_snapshot(sys_->time());
   if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
-    std::printf("  shear: axial strain %.2f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, ratio %.3f\n",
-                100.0 * eps_a, sa / 1e3, sr / 1e3, ratio);
+    std::printf("  shear: axial strain %.2f%%, volumetric strain %+.3f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, "
+                "ratio %.3f\n",
+                100.0 * eps_a, 100.0 * (1.0 - v / v_ref_), sa / 1e3, sr / 1e3, ratio);
   // The peak is a property of the material response: rows within the start-up ramp are
   // tracked apart, so that a start-up transient can be reported but never taken for it.
   if (stage == Stage::shear && eps_a < prm_.loading.ramp_strain) {

@@ -21,6 +21,11 @@ struct CouplingParameters {
   /// exchanges carry on from there): the vacuum draws the membrane onto a specimen at most this
   /// fast.  Along the axis the membrane follows the platens.
   double approach_speed = 0.15;
+  /// The membrane is mounted stretched axially by this factor (its stress-free length is the
+  /// specimen's height over it).  1: mounted slack-free.  (Stretched by 1.15, the tension kept
+  /// the tiny test specimen creeping under the membrane, its unbalanced force ratio at 0.018
+  /// against 0.007 unstretched.)
+  double axial_prestretch = 1.0;
 };
 
 } // namespace coupling

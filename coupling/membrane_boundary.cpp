@@ -31,9 +31,25 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
   z_top0_ = sys_.wall(top_).point().z();
   if (std::abs(z_bottom0_) > 1e-9 * (z_top0_ - z_bottom0_))
     throw std::logic_error("MembraneBoundary: the bottom platen must be at z = 0 (the membrane's reference)");
-  membrane.mesh.height = z_top0_ - z_bottom0_;
+  // Mounted with an axial pre-stretch lambda_0: the stress-free sleeve is H / lambda_0 tall and
+  // starts stretched uniformly to the platens, u_z = (lambda_0 - 1) Z.
+  if (!(parameters_.axial_prestretch >= 1.0))
+    throw std::logic_error("MembraneBoundary: the axial pre-stretch must be >= 1");
+  const double lambda0 = parameters_.axial_prestretch;
+  membrane.mesh.height = (z_top0_ - z_bottom0_) / lambda0;
   membrane.mesh.n_wedges = static_cast<unsigned int>(sys_.wedge().sectors());
   membrane_ = std::make_unique<fem::Membrane>(membrane);
+  if (lambda0 > 1.0) {
+    fem::MembraneLoads mounted;
+    mounted.top_displacement = (z_top0_ - z_bottom0_) - membrane.mesh.height;
+    membrane_->set_loads(mounted);
+    dealii::Vector<double> &u = membrane_->displacement();
+    const auto &X = membrane_->support_points();
+    for (dealii::types::global_dof_index k = 2; k < u.size(); k += 3)
+      u[k] = (lambda0 - 1.0) * X[k][2];
+    membrane_->constraints().distribute(u);
+  }
+  z_top0_ = z_bottom0_ + membrane.mesh.height; // the reference of the top edge's displacement
   surface_ = std::make_unique<fem::SurfaceQueries>(*membrane_);
   contacts_ = std::make_shared<MembraneContacts>(*membrane_, *surface_, material, sys_.skin());
   sys_.add_external_boundary(contacts_);

@@ -217,6 +217,12 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
     fem::PointSpring &s = springs_[q];
     s.cell = c.cell;
     s.xi = c.xi;
+    // The tangential spring also while the contact slides: a sliding contact's true tangent is 0
+    // along the slip, but a membrane node held by a contact that then slides and sticks in turn
+    // flips by (its load / the latex's stiffness) at each exchange (measured: a node +-5.5 um,
+    // period 2, tangential); with k_t the membrane moves along the slip by what the spring lets
+    // it, an under-relaxation that changes nothing at rest (the springs are relaxed where the
+    // membrane is).
     const double kn = reactions[q].normal_stiffness, kt = reactions[q].tangential_stiffness;
     max_stiffness_ = std::max(max_stiffness_, kn);
     for (unsigned int i = 0; i < 3; ++i)

@@ -31,7 +31,7 @@
 // shape functions, f_I += N_I(xi) (-F) dt, into a nodal impulse (N s) per dof of the raw
 // (unconstrained) vector; take_loads() divides by the time accumulated: the averaged nodal
 // loads of the interval (impulse / time), and it returns the linearised contacts of the last
-// step (PointSpring: K = k_n n n + k_t (I - n n), k_t only while the contact sticks).
+// step (PointSpring: K = k_n n n + k_t (I - n n), sliding contacts too: see receive_reactions).
 #include "dem/boundaries/external_boundary.h"
 
 #include "fem/membrane.h"

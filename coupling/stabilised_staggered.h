@@ -5,7 +5,7 @@
 // displacements, the averaged contact loads F and the contacts linearised about the state the
 // particles left them in:
 //   r(u) = f_int(u) + f_p(u) - sum_c N_c [F_c - K_c (u_h(xi_c) - u_h^0(xi_c))] = 0,
-//   K_c = k_n n n + k_t (I - n n)   (k_t while the contact sticks),
+//   K_c = k_n n n + k_t (I - n n)   (k_t also while the contact slides: an under-relaxation),
 // so the membrane moves as it would against particles held still, not as if the contact loads
 // stayed whatever it does.  Without the springs the latex (E t ~ 420 N/m) is far softer than
 // its contacts (~1e5 N/m each): a lagged load moves it by (F - p A)/(E t) per exchange, hundreds

@@ -44,7 +44,8 @@ struct ExternalContact {
 struct ExternalReaction {
   Vec3 force;                        ///< on the particle (N), in the row's frame
   double normal_stiffness = 0.0;     ///< dF_n/d(overlap) of the elastic normal force (N/m)
-  double tangential_stiffness = 0.0; ///< k_t while the contact sticks, 0 while it slides (N/m)
+  double tangential_stiffness = 0.0; ///< k_t of the tangential spring (N/m)
+  bool sliding = false;              ///< the tangential force at the Coulomb cap
 };
 
 /// The particles as an external body sees them in a force evaluation.

@@ -226,9 +226,8 @@ void external_forces(ParticleStore &p, const PairConstantsTable &pc, const std::
     r.normal_stiffness = one.stiffness;
     const PairConstants &k = pc(p.material[c.row], material);
     const double cap = k.friction * r.force.dot(c.contact.normal);
-    r.tangential_stiffness = c.history->norm() < (1.0 - 1e-9) * cap
-                                 ? Law::tangential_stiffness(k, c.contact.overlap, p.r[c.row])
-                                 : 0.0;
+    r.tangential_stiffness = Law::tangential_stiffness(k, c.contact.overlap, p.r[c.row]);
+    r.sliding = !(c.history->norm() < (1.0 - 1e-9) * cap);
     see_surface_contact(c.row, p.r[c.row], c.contact, r.force, index, dt, tally, watch, record);
   }
 }

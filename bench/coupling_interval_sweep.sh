@@ -1,0 +1,66 @@
+#!/bin/bash
+# The coupling interval sweep: the same membrane triaxial test (a small 90 degree wedge,
+# R = 20 mm, H = 40 mm, 3 mm balls, sigma_3 = 80 kPa, sheared at 1/s to 3%) with the exchange
+# every m DEM steps, m = 1 ... 1000 and automatic.  Prints, per m: the peak stress ratio, the
+# axial strain and the volumetric strain at the peak, the exchanges and the membrane + coupling
+# share of the run time.  Usage: bench/coupling_interval_sweep.sh [build dir] [m ...]
+set -euo pipefail
+build=${1:-build}
+shift || true
+intervals=${*:-"1 4 16 0 64 256 1000"}
+exe="$build/app/triaxial"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cat > "$work/case.prm" <<'PRM'
+subsection Geometry
+  set Radius = 0.02
+  set Height = 0.04
+  set Number of sectors = 4
+end
+subsection Particles
+  set Young's modulus = 5e9
+  set Diameters = 3e-3
+  set Porosity = 0.44
+end
+subsection Loading
+  set Confining stress = 80e3
+  set Consolidation tolerance = 0.02
+  set Consolidation window = 1000
+  set Consolidation maximum steps = 200000
+  set Servo speed = 0.05
+  set Strain rate = 1
+  set Final axial strain = 0.03
+end
+subsection Output
+  set Interval = 200
+  set Membrane snapshot rows = 0
+end
+subsection Membrane
+  subsection Newton
+    set Relative tolerance = 1e-6
+  end
+end
+PRM
+printf "%10s %10s %12s %12s %10s %14s %8s\n" "interval" "peak" "eps_a(peak)" "eps_v(peak)" "exchanges" "membrane+coupl" "exit"
+for m in $intervals; do
+  out="$work/m$m"
+  set +e
+  "$exe" run "$work/case.prm" --output "$out" --set "Coupling/Interval=$m" > "$work/log$m" 2>&1
+  rc=$?
+  set -e
+  if [ $rc -ne 0 ]; then
+    printf "%10s %10s %12s %12s %10s %14s %8s  %s\n" "$m" "-" "-" "-" "-" "-" "$rc" "$(tail -n 1 "$work/log$m" | cut -c1-120)"
+    continue
+  fi
+  peak=$(grep -o '"peak_stress_ratio": [^,]*' "$out/summary.json" | cut -d' ' -f2)
+  at=$(grep -o '"axial_strain_at_peak": [^,]*' "$out/summary.json" | cut -d' ' -f2)
+  used=$(grep -o '"interval_steps": [^,]*' "$out/summary.json" | cut -d' ' -f2)
+  exchanges=$(grep -o '"exchanges": [^,]*' "$out/summary.json" | cut -d' ' -f2)
+  # The volumetric strain of the shear row at the peak's axial strain.
+  ev=$(awk -F, -v a="$at" '$2 == "shear" { d = $3 - a; if (d < 0) d = -d; if (best == "" || d < best) { best = d; v = $4 } }
+                          END { print v }' "$out/history.csv")
+  share=$(grep -o 'membrane and coupling: [0-9.]*%' "$work/log$m" | cut -d' ' -f4)
+  label=$m
+  [ "$m" = 0 ] && label="auto($used)"
+  printf "%10s %10.4f %12.5f %12.6f %10s %14s %8s\n" "$label" "$peak" "$at" "${ev:-nan}" "$exchanges" "$share" "$rc"
+done
