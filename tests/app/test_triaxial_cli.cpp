@@ -174,6 +174,32 @@ TEST(TriaxialCli, MembraneIntervalTooLongIsAnInstability) {
   EXPECT_NE(log.find("coupling interval of 5000 DEM steps is too long"), std::string::npos) << log;
 }
 
+// Scheme 1, the explicit dynamic membrane under lagged loads: stable at its automatic interval
+// (capped at 0.5 / omega of the lightest node on the stiffest contact: 1 DEM step here), and
+// an interval of 50 steps is caught at its first exchange (the membrane moved 0.13 mm, eleven
+// overlaps: the lagged loads overshoot).
+TEST(TriaxialCli, MembraneExplicitSchemeStableOnlyWithinItsInterval) {
+  const std::string prm = write_file("membrane_explicit.prm", tiny_case);
+  const std::string common = " --set \"Lateral boundary/Type=membrane\" --set \"Coupling/Scheme=explicit\""
+                             " --set \"Membrane/Explicit dynamics/Mass damping=1000\""
+                             " --set \"Loading/Final axial strain=0.005\"";
+  std::string log;
+  const fs::path out = work_dir() / "explicit_out";
+  fs::remove_all(out);
+  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() + common, log), 0) << log;
+  std::string header;
+  for (const auto &row : read_history(out / "history.csv", header))
+    if (row.at("stage") == "shear") {
+      EXPECT_NEAR(std::stod(row.at("sigma_radial")), 80e3, 0.03 * 80e3);
+    }
+  const fs::path long_out = work_dir() / "explicit_long_out";
+  fs::remove_all(long_out);
+  EXPECT_EQ(triaxial("run " + prm + " --output " + long_out.string() + common + " --set \"Coupling/Interval=50\"", log),
+            3)
+      << log;
+  EXPECT_NE(log.find("coupling interval of 50 DEM steps is too long"), std::string::npos) << log;
+}
+
 TEST(TriaxialCli, PrintParametersParsesBack) {
   std::string printed;
   ASSERT_EQ(triaxial("print-parameters", printed), 0);
