@@ -28,21 +28,26 @@ MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::Sur
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
     cell_size_[c] = {surface_.position(c, Point<2>(1, 0.5)).distance(surface_.position(c, Point<2>(0, 0.5))),
                      surface_.position(c, Point<2>(0.5, 1)).distance(surface_.position(c, Point<2>(0.5, 0)))};
-  kink_ = largest_kink();
+  cell_kink_.resize(membrane_.n_cells());
+  measure_kinks();
 }
 
-double MembraneContacts::largest_kink() const {
-  // Corner v of a quad sits at xi = (v % 2, v / 2).
-  double largest = 0.0;
-  for (const auto &at : corners_)
+void MembraneContacts::measure_kinks() {
+  // Corner v of a quad sits at xi = (v % 2, v / 2).  A cell's kink: the largest angle between
+  // the normals of the cells meeting at any of its vertices (its edges' creases end there).
+  std::fill(cell_kink_.begin(), cell_kink_.end(), 0.0);
+  const auto corner = [](unsigned int v) { return Point<2>(v % 2, v / 2); };
+  for (const auto &at : corners_) {
+    double angle = 0.0;
     for (std::size_t i = 0; i < at.size(); ++i)
       for (std::size_t j = i + 1; j < at.size(); ++j) {
-        const auto corner = [](unsigned int v) { return Point<2>(v % 2, v / 2); };
         const Tensor<1, 3> a = surface_.evaluate(at[i].first, corner(at[i].second)).normal,
                            b = surface_.evaluate(at[j].first, corner(at[j].second)).normal;
-        largest = std::max(largest, std::atan2(cross_product_3d(a, b).norm(), a * b));
+        angle = std::max(angle, std::atan2(cross_product_3d(a, b).norm(), a * b));
       }
-  return largest;
+    for (const auto &[cell, v] : at)
+      cell_kink_[cell] = std::max(cell_kink_[cell], angle);
+  }
 }
 
 MembraneContacts::Touch &MembraneContacts::touch(std::int64_t id) {
@@ -64,7 +69,7 @@ void MembraneContacts::on_rebuild(const dem::RebuildMap &map) {
 }
 
 void MembraneContacts::surface_moved(double distance) {
-  kink_ = largest_kink();
+  measure_kinks();
   interval_motion_ = distance;
   moved_since_build_ += distance;
 }
@@ -110,7 +115,7 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
   const Touch *last = static_cast<std::size_t>(id) < touch_.size() ? &touch_[static_cast<std::size_t>(id)] : nullptr;
   if (last && last->turn == turn && std::find(begin, end, last->cell) != end) {
     hit.point = surface_.closest_point_in_cell(last->cell, x, last->xi);
-    const double margin = 2.0 * view.particles.r[row] * std::sin(kink_) + 1e-9;
+    const double margin = 2.0 * view.particles.r[row] * std::sin(cell_kink_[last->cell]) + 1e-9;
     if (!hit.point.on_edge && to_boundary(last->cell, hit.point.xi) > margin)
       return hit;
   }

@@ -12,7 +12,9 @@
 // contact.  Near it: the surface has kinks at the edges (u_h is only continuous there), and a
 // sphere over a kink of angle alpha has a second local minimum in the neighbour cell while
 // its foot lies within d sin(alpha) (d <= r its distance) of the edge; within twice that margin
-// (alpha the largest kink at a vertex, measured at each exchange) every candidate is searched.
+// (alpha the cell's largest kink at a vertex, measured at each exchange) every candidate is
+// searched.  (The membrane's largest kink, near its sealed edges, applied everywhere sent ~40%
+// of the rows to the full search: the contact search cost twice the DEM's forces.)
 // A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
 //
 // The periodic seam: the mesh covers the wedge only.  A particle near the plane phi = 0 meets
@@ -105,8 +107,9 @@ private:
   static double overlap(const RowHit &hit, double radius);
   static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);
-  /// The largest angle (rad) between the normals of the cells meeting at a vertex.
-  double largest_kink() const;
+  /// Per cell, the largest angle (rad) between the normals of the cells meeting at one of its
+  /// vertices.
+  void measure_kinks();
   /// Distance (m) from a cell point to the cell's boundary, in the reference cell sizes.
   double to_boundary(unsigned int cell, const dealii::Point<2> &xi) const {
     return std::min(std::min(xi[0], 1.0 - xi[0]) * cell_size_[cell][0], std::min(xi[1], 1.0 - xi[1]) * cell_size_[cell][1]);
@@ -120,7 +123,7 @@ private:
   double interval_motion_ = 0.0; // the surface's motion over the current interval (m)
   bool stale_ = true;            // candidates to be rebuilt at the next evaluation
   int n_sectors_ = 1;
-  double kink_ = 0.0;                                    // largest_kink() at the last exchange
+  std::vector<double> cell_kink_;                        // measure_kinks() at the last exchange
   std::vector<std::array<double, 2>> cell_size_;         // reference edge lengths (m)
   std::vector<std::vector<std::pair<unsigned int, unsigned int>>> corners_; // per vertex: (cell, corner)
 
