@@ -425,11 +425,13 @@ void TriaxialRun::write_summary() const {
     char text[512];
     std::snprintf(text, sizeof text,
                   "{\"type\": \"membrane\", \"cells\": %u, \"dofs\": %u, \"scheme\": \"%s\", "
-                  "\"interval_steps\": %u, \"exchanges\": %lu, \"contacts\": %zu, "
-                  "\"max_overlap_over_radius\": %.6g, \"mean_overlap_over_radius\": %.6g}",
+                  "\"interval_steps\": %u, \"exchanges\": %lu, \"solves\": %lu, \"contacts\": %zu, "
+                  "\"max_overlap_over_radius\": %.6g, \"mean_overlap_over_radius\": %.6g, "
+                  "\"radial_stress_whole_membrane\": %.9g}",
                   m.n_cells(), static_cast<unsigned int>(m.n_dofs()), membrane_->scheme().name(),
-                  membrane_->interval(), membrane_->exchanges(), membrane_->contacts().n_contacts(),
-                  membrane_->contacts().max_overlap() / r_min, membrane_->contacts().mean_overlap() / r_min);
+                  membrane_->interval(), membrane_->exchanges(), membrane_->solves(),
+                  membrane_->contacts().n_contacts(), membrane_->contacts().max_overlap() / r_min,
+                  membrane_->contacts().mean_overlap() / r_min, membrane_->radial_stress_all());
     lateral = text;
   }
   char text[4096];

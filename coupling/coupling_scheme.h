@@ -24,18 +24,15 @@
 
 namespace coupling {
 
-struct ExchangeReport {
-  unsigned int iterations = 0; ///< Newton iterations, or explicit sub-steps
-  double seconds = 0.0;        ///< wall time of the membrane's advance
-};
 
 class CouplingScheme {
 public:
   virtual ~CouplingScheme() = default;
   virtual const char *name() const = 0;
   /// See the protocol above.  `interval` (s) is the time the loads were gathered over and the
-  /// time the next interval lasts.
-  virtual ExchangeReport advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) = 0;
+  /// time the next interval lasts.  Returns false when the membrane was left as it was (it
+  /// balances its loads already).
+  virtual bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) = 0;
   /// The longest interval (s) over which the scheme stays stable with contacts of normal
   /// stiffness up to `contact_stiffness` (N/m) on the membrane; infinity if unbounded.
   virtual double stable_interval(const fem::Membrane &membrane, double contact_stiffness) const = 0;

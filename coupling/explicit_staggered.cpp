@@ -1,13 +1,11 @@
 #include "explicit_staggered.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace coupling {
 
-ExchangeReport ExplicitStaggered::advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) {
-  const auto start = std::chrono::steady_clock::now();
+bool ExplicitStaggered::advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) {
   fem::MembraneLoads held = loads;
   held.springs.clear(); // the contacts act through their lagged loads only
   membrane.set_loads(held);
@@ -23,10 +21,7 @@ ExchangeReport ExplicitStaggered::advance(fem::Membrane &membrane, const fem::Me
   const unsigned int n = static_cast<unsigned int>(std::max(1.0, std::ceil(interval / limit)));
   solver_->set_time_step(interval / n);
   solver_->advance(n);
-  ExchangeReport r;
-  r.iterations = n;
-  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return r;
+  return true;
 }
 
 double ExplicitStaggered::stable_interval(const fem::Membrane &membrane, double contact_stiffness) const {

@@ -18,7 +18,7 @@ class ExplicitStaggered : public CouplingScheme {
 public:
   explicit ExplicitStaggered(const fem::ExplicitParameters &parameters) : parameters_(parameters) {}
   const char *name() const override { return "explicit"; }
-  ExchangeReport advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
+  bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
   double stable_interval(const fem::Membrane &membrane, double contact_stiffness) const override;
 
 private:

@@ -224,7 +224,7 @@ void MembraneBoundary::exchange() {
 
   const auto solve = Clock::now();
   try {
-    scheme_->advance(*membrane_, loads, interval_ * dt);
+    solves_ += scheme_->advance(*membrane_, loads, interval_ * dt) ? 1 : 0;
   } catch (const fem::ConvergenceError &e) {
     fail(std::string("the membrane could not follow its loads (") + scheme_->name() + " scheme): " + e.what());
   } catch (const fem::MaterialBreakdown &e) {

@@ -75,6 +75,8 @@ public:
   /// The interval in use (DEM steps), decided at the first exchange under pressure.
   unsigned int interval() const { return interval_; }
   unsigned long exchanges() const { return exchanges_; }
+  /// The exchanges that advanced the membrane (the others found it in balance with its loads).
+  unsigned long solves() const { return solves_; }
   /// Wall time (s) in the membrane's advance, and in the exchange around it (loads, surface
   /// update, volume and area); the contact search is timed by the DEM (external boundaries).
   double membrane_seconds() const { return membrane_seconds_; }
@@ -109,7 +111,7 @@ private:
   bool fixed_ = false;
   unsigned int interval_ = 1, steps_in_interval_ = 0;
   bool started_ = false;
-  unsigned long exchanges_ = 0;
+  unsigned long exchanges_ = 0, solves_ = 0;
   unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
   // volume, area, and area of the cells away from the platens at the start and the end of the
   // current interval

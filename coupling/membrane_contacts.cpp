@@ -100,6 +100,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     touch(p.id[row]);
   if (best_.size() < touch_.size())
     best_.resize(touch_.size(), RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
+  touching_.resize(touch_.size(), 0);
   stale_ = false;
 }
 
@@ -172,7 +173,6 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   std::sort(seen_ids_.begin(), seen_ids_.end());
   contacts.clear();
   last_.clear();
-  touching_.assign(touch_.size(), 0);
   for (const std::int64_t id : seen_ids_) {
     RowHit &b = best_[static_cast<std::size_t>(id)];
     const std::uint32_t row = b.row;
@@ -191,12 +191,16 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     last_.push_back({b.point.cell, b.point.xi, b.point.normal});
     b.row = std::numeric_limits<std::uint32_t>::max();
   }
-  // A contact that ended forgets its tangential force and its place.
-  for (std::size_t id = 0; id < touch_.size(); ++id)
-    if (!touching_[id] && touch_[id].turn >= 0) {
-      touch_[id].turn = -1;
-      touch_[id].history.setZero();
+  // A contact of the last step that ended forgets its tangential force and its place (only those
+  // are looked at: no pass over every particle per step).
+  for (const std::int64_t id : previous_ids_)
+    if (!touching_[static_cast<std::size_t>(id)]) {
+      touch_[static_cast<std::size_t>(id)].turn = -1;
+      touch_[static_cast<std::size_t>(id)].history.setZero();
     }
+  for (const std::int64_t id : seen_ids_)
+    touching_[static_cast<std::size_t>(id)] = 0;
+  previous_ids_.swap(seen_ids_);
 }
 
 void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact> &contacts,
@@ -265,11 +269,6 @@ ContactLoads MembraneContacts::take_loads() {
   impulse_ = 0.0;
   elapsed_ = 0.0;
   return loads;
-}
-
-void MembraneContacts::clear_histories() {
-  for (Touch &t : touch_)
-    t.history.setZero();
 }
 
 } // namespace coupling

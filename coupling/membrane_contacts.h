@@ -84,8 +84,6 @@ public:
   double mean_overlap() const { return last_.empty() ? 0.0 : sum_overlap_ / last_.size(); }
   /// The largest normal contact stiffness of the last evaluation (N/m).
   double max_stiffness() const { return max_stiffness_; }
-  /// Zeroes every tangential history (a new stage's friction starts from zero).
-  void clear_histories();
 
 private:
   /// What a particle id's contact was at the last step: where on the mesh, through which turn.
@@ -134,8 +132,9 @@ private:
 
   std::vector<Touch> touch_;           // by particle id
   std::vector<RowHit> best_;           // per particle id this step (row = none when absent)
-  std::vector<std::int64_t> seen_ids_; // ids with a hit this step
-  std::vector<char> touching_;         // per id: in contact this step
+  std::vector<std::int64_t> seen_ids_;     // ids in contact this step
+  std::vector<std::int64_t> previous_ids_; // ids in contact the step before
+  std::vector<char> touching_;             // per id: in contact this step (reset after the step)
   struct Last {
     unsigned int cell;
     dealii::Point<2> xi;

@@ -26,11 +26,8 @@ public:
   StabilisedStaggered(fem::Membrane &membrane, const fem::NewtonParameters &newton, double tolerance)
       : solver_(membrane, newton), tolerance_(tolerance) {}
   const char *name() const override { return "stabilised"; }
-  ExchangeReport advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
+  bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
   double stable_interval(const fem::Membrane &, double) const override;
-  /// Exchanges that solved, and that kept the membrane as it was.
-  unsigned long solves() const { return solves_; }
-  unsigned long skipped() const { return skipped_; }
 
 private:
   fem::QuasiStaticSolver solver_;
@@ -38,7 +35,6 @@ private:
   double bottom_ = 0.0, top_ = 0.0; // the platen displacements of the last solve (m)
   bool has_solved_ = false;
   dealii::Vector<double> residual_;
-  unsigned long solves_ = 0, skipped_ = 0;
 };
 
 } // namespace coupling
