@@ -320,7 +320,9 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
   for_each_surface([&](auto &surface, std::size_t index) {
     surface_forces<Law>(p_, pair_constants_, surface, index, dt_, tally, watch, record);
   });
-  const auto external_start = std::chrono::steady_clock::now();
+  // Timed only when there is an external boundary: no clock read per step without one.
+  const auto external_start = externals_.empty() ? std::chrono::steady_clock::time_point()
+                                                 : std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < externals_.size(); ++k) {
     ExternalBoundary &b = *externals_[k];
     const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_};
