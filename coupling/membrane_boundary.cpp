@@ -261,7 +261,7 @@ void MembraneBoundary::exchange() {
   }
   surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
   const double motion = surface_->max_node_motion();
-  contacts_->surface_moved(motion);
+  contacts_->surface_moved(surface_->max_point_motion());
   // Too long an interval: five exchanges in a row moving the membrane by more than the fraction
   // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).
   const double overlap = contacts_->max_overlap();

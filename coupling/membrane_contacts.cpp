@@ -72,6 +72,7 @@ void MembraneContacts::surface_moved(double distance) {
   measure_kinks();
   interval_motion_ = distance;
   moved_since_build_ += distance;
+  travel_ += distance;
 }
 
 void MembraneContacts::build_candidates(const dem::ParticleView &view) {
@@ -95,6 +96,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     cells_.insert(cells_.end(), near.begin(), near.end());
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
   }
+  clearance_.assign(rows_.size(), Clearance{});
   // Every id gets its record now: the contacts point at the histories, which must not move.
   for (std::uint32_t row = 0; row < p.n_rows(); ++row)
     touch(p.id[row]);
@@ -156,11 +158,19 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   // The nearest point of each candidate row; of a particle's rows the nearest wins.
   for (std::uint32_t q = 0; q < rows_.size(); ++q) {
     const std::uint32_t row = rows_[q];
+    Clearance &clear = clearance_[q];
+    const double slack = clear.gap - (travel_ - clear.travel);
+    if (slack > 0.0 && (p.x[row] - clear.x).squaredNorm() < slack * slack)
+      continue;
     const std::int64_t id = p.id[row];
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
     const RowHit hit = nearest(view, q, id, turn);
-    if (!(overlap(hit, p.r[row]) > 0.0))
+    const double depth = overlap(hit, p.r[row]);
+    if (!(depth > 0.0)) {
+      clear = {p.x[row], -depth, travel_ - interval_motion_}; // the surface moves all through the interval
       continue;
+    }
+    clear.gap = 0.0;
     RowHit &b = best_[static_cast<std::size_t>(id)];
     if (b.row == std::numeric_limits<std::uint32_t>::max()) {
       seen_ids_.push_back(id);

@@ -17,6 +17,15 @@
 // of the rows to the full search: the contact search cost twice the DEM's forces.)
 // A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
 //
+// Candidates clear of the surface are not searched every step.  A row found at a gap g (m)
+// from the surface, with its centre at x_0, cannot touch it while
+//   |x - x_0| + (surface travel since) < g,
+// the distance to a surface being 1-Lipschitz in the point and changing by at most how far
+// the surface's points move (SurfaceQueries::max_point_motion, added up over the exchanges;
+// a search within an interval counts the surface's travel from that interval's start).  So each step costs a closest
+// point only for the rows in or near contact: in the tiny specimen ~40% of the candidates, the
+// rest of the rows skip with a squared distance.  The contacts found are the same.
+//
 // The periodic seam: the mesh covers the wedge only.  A particle near the plane phi = 0 meets
 // the part of the membrane across it as the mesh near phi = theta, through its image row (the
 // owner turned by R^k, placed where that part of the mesh is).  Of all rows of a particle the
@@ -129,6 +138,16 @@ private:
   std::vector<std::uint32_t> rows_;
   std::vector<std::uint32_t> cells_begin_;
   std::vector<unsigned int> cells_;
+
+  /// A candidate's last closest-point search that found no contact: its centre then, its gap
+  /// to the surface (m) and travel_ at the start of that interval.  gap <= 0: search at the
+  /// next step.
+  struct Clearance {
+    dem::Vec3 x = dem::Vec3::Zero();
+    double gap = 0.0, travel = 0.0;
+  };
+  std::vector<Clearance> clearance_; // per candidate
+  double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
   std::vector<Touch> touch_;           // by particle id
   std::vector<RowHit> best_;           // per particle id this step (row = none when absent)

@@ -69,6 +69,10 @@ public:
   double duration() const { return duration_; }
   /// max over nodes of |u_end - u_start| (m); 0 for a static surface.
   double max_node_motion() const { return max_node_motion_; }
+  /// A bound (m) on how far any point of the surface moves over the motion: the nodes' motion
+  /// times the basis's Lebesgue constant max_xi sum_b |N_b(xi)| (1 for FE_Q1, whose shape
+  /// functions are positive; (5/4)^2 for the tensor-product FE_Q2 on the nodes 0, 1/2, 1).
+  double max_point_motion() const { return (degree_ == 1 ? 1.0 : 1.5625) * max_node_motion_; }
 
   SurfacePoint evaluate(unsigned int cell, const Point<2> &xi) const;
   Point<3> position(unsigned int cell, const Point<2> &xi) const { return evaluate(cell, xi).position; }
