@@ -1,4 +1,5 @@
-// Cost of the membrane: residual and tangent assembly, UMFPACK factorisation + solve, a full
+// Cost of the membrane: residual and tangent assembly, UMFPACK factorisation + solve (deal.II's,
+// and SparseLU's with its analysis kept, as the Newton uses it), a full
 // Newton solve, and the explicit stepper's cost per step and stable step, for ~1k, 10k and
 // 50k DOFs (Q1 and Q2).  Scene: the quarter wedge of the O'Sullivan & Cui specimen,
 // R = 50.5 mm, H = 200 mm, latex E = 1.4 MPa, t0 = 0.3 mm, sealed to the platens, inflated
@@ -14,6 +15,7 @@
 #include "fem/explicit_dynamic_solver.h"
 #include "fem/membrane.h"
 #include "fem/quasi_static_solver.h"
+#include "fem/sparse_lu.h"
 #include "fem/surface_queries.h"
 
 #include <deal.II/fe/fe.h>
@@ -132,8 +134,8 @@ int main(int argc, char **argv) {
   // A DEM step for the steel spheres of the validation tests: 0.2 T_R, T_R ~ 2.7 us.
   const double dem_step = 0.2 * 2.7e-6;
   std::string json = "[";
-  std::printf("%6s %3s %9s %7s %12s %12s %12s %10s %12s %12s %10s\n", "dofs", "deg", "cells", "newton", "residual_s",
-              "tangent_s", "lu_solve_s", "newton_s", "explicit_s", "stable_dt_s", "dem_steps");
+  std::printf("%6s %3s %9s %7s %12s %12s %12s %12s %10s %12s %12s %10s\n", "dofs", "deg", "cells", "newton",
+              "residual_s", "tangent_s", "lu_solve_s", "lu_kept_s", "newton_s", "explicit_s", "stable_dt_s", "dem_steps");
   for (unsigned int degree : {1u, 2u})
     for (double target : {1e3, 1e4, 5e4}) {
       if (quick && target > 1e3)
@@ -169,19 +171,29 @@ int main(int argc, char **argv) {
             lu.solve(x);
           },
           std::max(1, repeats / 3));
+      SparseLU kept; // the Newton's: the analysis of the first call kept
+      kept.factorize(K);
+      const double kept_s = seconds_per_call(
+          [&] {
+            kept.factorize(K);
+            dealii::Vector<double> x = r;
+            kept.solve(x);
+          },
+          std::max(1, repeats / 3));
 
       ExplicitDynamicSolver dynamic(m, p.explicit_dynamics);
       const double explicit_s = seconds_per_call([&] { dynamic.advance(1); }, repeats * 5);
       const double dt = dynamic.time_step();
-      std::printf("%6u %3u %9u %7u %12.3e %12.3e %12.3e %10.3f %12.3e %12.3e %10.0f\n", m.n_dofs(), degree,
-                  m.n_cells(), report.iterations, residual_s, tangent_s, lu_s, newton_s, explicit_s, dt, dt / dem_step);
+      std::printf("%6u %3u %9u %7u %12.3e %12.3e %12.3e %12.3e %10.3f %12.3e %12.3e %10.0f\n", m.n_dofs(), degree,
+                  m.n_cells(), report.iterations, residual_s, tangent_s, lu_s, kept_s, newton_s, explicit_s, dt,
+                  dt / dem_step);
       char entry[512];
       std::snprintf(entry, sizeof entry,
                     "%s{\"dofs\":%u,\"degree\":%u,\"cells\":%u,\"newton_iterations\":%u,\"residual_s\":%.4e,"
-                    "\"tangent_s\":%.4e,\"lu_solve_s\":%.4e,\"newton_s\":%.4e,\"explicit_step_s\":%.4e,"
+                    "\"tangent_s\":%.4e,\"lu_solve_s\":%.4e,\"lu_kept_solve_s\":%.4e,\"newton_s\":%.4e,\"explicit_step_s\":%.4e,"
                     "\"stable_dt_s\":%.4e,\"dem_steps_per_explicit_step\":%.1f}",
                     json.size() > 1 ? "," : "", m.n_dofs(), degree, m.n_cells(), report.iterations, residual_s,
-                    tangent_s, lu_s, newton_s, explicit_s, dt, dt / dem_step);
+                    tangent_s, lu_s, kept_s, newton_s, explicit_s, dt, dt / dem_step);
       json += entry;
     }
   std::printf("%s]\n", json.c_str());

@@ -1,5 +1,6 @@
 #include "stabilised_staggered.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -18,6 +19,10 @@ bool StabilisedStaggered::advance(fem::Membrane &membrane, const fem::MembraneLo
       return false;
     }
   }
+  // Newton stops once |r| (L2, so also its max norm) is a tenth of the re-solve tolerance:
+  // tighter balance is lost at the next exchange, whose loads differ by the particles' motion
+  // anyway (measured: one iteration per exchange instead of two).
+  solver_.set_absolute_tolerance(std::max(absolute_tolerance_, 0.1 * tolerance_ * loads.nodal_forces.linfty_norm()));
   solver_.solve(loads);
   bottom_ = loads.bottom_displacement, top_ = loads.top_displacement;
   has_solved_ = true;

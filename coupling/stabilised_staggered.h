@@ -24,7 +24,7 @@ namespace coupling {
 class StabilisedStaggered : public CouplingScheme {
 public:
   StabilisedStaggered(fem::Membrane &membrane, const fem::NewtonParameters &newton, double tolerance)
-      : solver_(membrane, newton), tolerance_(tolerance) {}
+      : solver_(membrane, newton), tolerance_(tolerance), absolute_tolerance_(newton.absolute_tolerance) {}
   const char *name() const override { return "stabilised"; }
   bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
   double stable_interval(const fem::Membrane &, double) const override;
@@ -32,6 +32,7 @@ public:
 private:
   fem::QuasiStaticSolver solver_;
   double tolerance_;
+  double absolute_tolerance_; // Newton's own (N): the floor of the tolerance set per solve
   double bottom_ = 0.0, top_ = 0.0; // the platen displacements of the last solve (m)
   bool has_solved_ = false;
   dealii::Vector<double> residual_;

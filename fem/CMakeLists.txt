@@ -17,6 +17,7 @@ add_library(wedge_fem
   neo_hookean_membrane.cpp
   quasi_static_solver.cpp
   sleeve_geometry.cpp
+  sparse_lu.cpp
   st_venant_kirchhoff_membrane.cpp
   surface_queries.cpp
   wedge_surface_mesh.cpp
@@ -27,3 +28,6 @@ target_include_directories(wedge_fem SYSTEM PUBLIC ${DEAL_II_INCLUDE_DIRS})
 target_compile_definitions(wedge_fem PUBLIC ${DEAL_II_USER_DEFINITIONS} $<$<CONFIG:Debug>:DEBUG>)
 # The debug library checks deal.II's assertions and must be paired with -DDEBUG.
 target_link_libraries(wedge_fem PUBLIC $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEBUG},${DEAL_II_TARGET_RELEASE}>)
+# UMFPACK directly (SparseLU keeps its symbolic analysis, which deal.II's wrapper cannot).
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+target_link_libraries(wedge_fem PRIVATE ${UMFPACK_LIBRARY})

@@ -61,6 +61,22 @@ std::vector<EdgeNode> edge_nodes(const DoFHandler<2, 3> &dof_handler, const std:
   return nodes;
 }
 
+/// The indices of `items` (each with a .cell) ordered by cell, as CSR: begin[c] .. begin[c + 1]
+/// index `order` for cell c (a counting sort: stable, so each cell's items keep their order).
+template <typename Item>
+void bucket_by_cell(const std::vector<Item> &items, unsigned int n_cells, std::vector<unsigned int> &order,
+                    std::vector<unsigned int> &begin) {
+  begin.assign(n_cells + 1, 0);
+  for (const Item &item : items)
+    ++begin[item.cell + 1];
+  for (unsigned int c = 0; c < n_cells; ++c)
+    begin[c + 1] += begin[c];
+  order.resize(items.size());
+  std::vector<unsigned int> next(begin.begin(), begin.end() - 1);
+  for (unsigned int k = 0; k < items.size(); ++k)
+    order[next[items[k].cell]++] = k;
+}
+
 Tensor<1, 3> unit(unsigned int j) {
   Tensor<1, 3> e;
   e[j] = 1.0;
@@ -114,6 +130,8 @@ void Membrane::setup_system() {
 
   displacement_.reinit(n_dofs());
   constraints_.distribute(displacement_);
+  bucket_by_cell(loads_.point_forces, n_cells(), point_force_order_, point_forces_begin_);
+  bucket_by_cell(loads_.springs, n_cells(), spring_order_, springs_begin_);
 }
 
 void Membrane::setup_quadrature_data() {
@@ -256,6 +274,8 @@ void Membrane::set_loads(const MembraneLoads &loads) {
   const bool platens_moved = loads.bottom_displacement != loads_.bottom_displacement ||
                              loads.top_displacement != loads_.top_displacement;
   loads_ = loads;
+  bucket_by_cell(loads_.point_forces, n_cells(), point_force_order_, point_forces_begin_);
+  bucket_by_cell(loads_.springs, n_cells(), spring_order_, springs_begin_);
   if (platens_moved)
     make_constraints(loads_.bottom_displacement, loads_.top_displacement, constraints_);
 }
@@ -345,25 +365,13 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
         }
       }
     }
+    add_point_loads(c, u_nodes.data(), K != nullptr ? &cell_K : nullptr, cell_r);
     if (K != nullptr)
       homogeneous_constraints_.distribute_local_to_global(cell_K, cell_r, local_dofs, *K, r);
     else
       homogeneous_constraints_.distribute_local_to_global(cell_r, local_dofs, r);
   }
 
-  // Point forces enter with a minus sign: r = f_int + f_pressure - f_ext.
-  Vector<double> cell_f(nd);
-  std::vector<double> N(nb);
-  for (const PointForce &pf : loads_.point_forces) {
-    for (unsigned int b = 0; b < nb; ++b) {
-      const double Nb = fe_.base_element(0).shape_value(b, pf.xi);
-      for (unsigned int i = 0; i < 3; ++i)
-        cell_f(b * 3 + i) = -Nb * pf.force[i];
-    }
-    for (unsigned int k = 0; k < nd; ++k)
-      local_dofs[k] = cell_dofs_[pf.cell * nd + k];
-    homogeneous_constraints_.distribute_local_to_global(cell_f, local_dofs, r);
-  }
   if (loads_.nodal_forces.size() > 0) {
     // A constrained dof's force onto its masters; its own row, as every constrained row of r,
     // stays zero (what condense leaves there is set to zero explicitly).
@@ -374,29 +382,41 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
         f[k] = 0.0;
     r -= f;
   }
+}
+
+void Membrane::add_point_loads(unsigned int c, const Tensor<1, 3> *u_nodes, FullMatrix<double> *cell_K,
+                               Vector<double> &cell_r) const {
+  const unsigned int nb = nodes_per_cell_;
+  double N[9];
+  const auto shape = [&](const Point<2> &xi) {
+    for (unsigned int b = 0; b < nb; ++b)
+      N[b] = fe_.base_element(0).shape_value(b, xi);
+  };
+  // Point forces enter with a minus sign: r = f_int + f_pressure - f_ext.
+  for (unsigned int k = point_forces_begin_[c]; k < point_forces_begin_[c + 1]; ++k) {
+    const PointForce &pf = loads_.point_forces[point_force_order_[k]];
+    shape(pf.xi);
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i)
+        cell_r(b * 3 + i) -= N[b] * pf.force[i];
+  }
   // A spring F = -K (u_h(xi) - a) is an external force: r_I -= N_I F, K_IJ += N_I N_J K.
-  for (const PointSpring &k : loads_.springs) {
+  for (unsigned int k = springs_begin_[c]; k < springs_begin_[c + 1]; ++k) {
+    const PointSpring &s = loads_.springs[spring_order_[k]];
+    shape(s.xi);
+    Tensor<1, 3> stretch = -s.anchor;
     for (unsigned int b = 0; b < nb; ++b)
-      N[b] = fe_.base_element(0).shape_value(b, k.xi);
-    Tensor<1, 3> stretch = -k.anchor;
+      stretch += N[b] * u_nodes[b];
+    const Tensor<1, 3> F = -(s.stiffness * stretch);
     for (unsigned int b = 0; b < nb; ++b)
       for (unsigned int i = 0; i < 3; ++i)
-        stretch[i] += N[b] * u[cell_dofs_[(k.cell * nb + b) * 3 + i]];
-    const Tensor<1, 3> F = -(k.stiffness * stretch);
-    for (unsigned int b = 0; b < nb; ++b)
-      for (unsigned int i = 0; i < 3; ++i)
-        cell_f(b * 3 + i) = -N[b] * F[i];
-    for (unsigned int q = 0; q < nd; ++q)
-      local_dofs[q] = cell_dofs_[k.cell * nd + q];
-    if (K != nullptr) {
+        cell_r(b * 3 + i) -= N[b] * F[i];
+    if (cell_K != nullptr)
       for (unsigned int b = 0; b < nb; ++b)
         for (unsigned int i = 0; i < 3; ++i)
           for (unsigned int dd = 0; dd < nb; ++dd)
             for (unsigned int j = 0; j < 3; ++j)
-              cell_K(b * 3 + i, dd * 3 + j) = N[b] * N[dd] * k.stiffness[i][j];
-      homogeneous_constraints_.distribute_local_to_global(cell_K, cell_f, local_dofs, *K, r);
-    } else
-      homogeneous_constraints_.distribute_local_to_global(cell_f, local_dofs, r);
+              (*cell_K)(b * 3 + i, dd * 3 + j) += N[b] * N[dd] * s.stiffness[i][j];
   }
 }
 

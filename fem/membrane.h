@@ -28,6 +28,7 @@
 #include <deal.II/fe/mapping_manifold.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
@@ -116,6 +117,9 @@ private:
   void setup_lumped_mass();
   void assemble(const dealii::Vector<double> &u, dealii::SparseMatrix<double> *tangent,
                 dealii::Vector<double> &residual);
+  /// The point forces and springs on cell c added to its residual and (if given) tangent.
+  void add_point_loads(unsigned int c, const Tensor<1, 3> *u_nodes, dealii::FullMatrix<double> *cell_K,
+                       dealii::Vector<double> &cell_r) const;
   /// Deformed tangent vectors f_a at quadrature point q of a cell, from nodal displacements.
   void deformed_tangents(unsigned int cell, unsigned int q, const Tensor<1, 3> *u_nodes, Tensor<1, 3> f[2]) const;
 
@@ -141,6 +145,9 @@ private:
   std::vector<QuadraturePointData> qp_data_;     ///< per cell and quadrature point
   std::vector<double> shape_value_;              ///< N_b at (cell, q, b)
   std::vector<Tensor<1, 2>> shape_grad_;         ///< dN_b/dA_a at (cell, q, b)
+  // The loads' point forces and springs by cell (set_loads): each cell's are added to its own
+  // matrix before it is distributed, one distribute_local_to_global per cell in all.
+  std::vector<unsigned int> point_force_order_, point_forces_begin_, spring_order_, springs_begin_;
 };
 
 } // namespace fem

@@ -2,7 +2,6 @@
 
 #include "fem_error.h"
 
-#include <deal.II/lac/sparse_direct.h>
 
 #include <chrono>
 #include <cmath>
@@ -59,13 +58,12 @@ unsigned int QuasiStaticSolver::solve_load_step(Vector<double> &u, NewtonReport 
   if (r0 <= parameters_.absolute_tolerance)
     return 0;
 
-  SparseDirectUMFPACK lu;
   double r_norm = r0;
   for (unsigned int it = 1; it <= parameters_.max_iterations; ++it) {
     t = std::chrono::steady_clock::now();
-    lu.factorize(tangent_);
+    lu_.factorize(tangent_);
     increment_ = residual_;
-    lu.solve(increment_);
+    lu_.solve(increment_);
     increment_ *= -1.0;
     membrane_.homogeneous_constraints().distribute(increment_);
     report.linear_solve_seconds += seconds_since(t);

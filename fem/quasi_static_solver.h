@@ -2,9 +2,10 @@
 // Quasi-static equilibrium r(u) = 0 of the membrane: full Newton-Raphson with the consistent
 // tangent, a backtracking (Armijo) line search on |r|, and load stepping from the loads
 // currently set on the Membrane to the target loads.  Linear systems: UMFPACK (general sparse
-// LU, the follower-pressure tangent is not symmetric).  Hitting the iteration limit or a failed
+// LU, the follower-pressure tangent is not symmetric), its analysis kept (SparseLU).  Hitting the iteration limit or a failed
 // line search throws ConvergenceError; nothing is ever reported as converged that is not.
 #include "membrane.h"
+#include "sparse_lu.h"
 
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>
@@ -29,6 +30,10 @@ public:
   /// membrane's current loads and displacement.  On success the membrane holds the new loads
   /// and displacement; on ConvergenceError both are left at the last converged load step.
   NewtonReport solve(const MembraneLoads &target);
+  /// The absolute residual tolerance (N) of the next solves (NewtonParameters::absolute_tolerance
+  /// until set): a caller that re-solves under new loads often needs no tighter balance than
+  /// its loads' own accuracy.
+  void set_absolute_tolerance(double tolerance) { parameters_.absolute_tolerance = tolerance; }
 
 private:
   /// Newton iterations for the loads currently set; returns iterations, appends to report.
@@ -37,6 +42,7 @@ private:
   Membrane &membrane_;
   NewtonParameters parameters_;
   dealii::SparseMatrix<double> tangent_;
+  SparseLU lu_; // keeps its symbolic analysis: the tangent's pattern never changes
   dealii::Vector<double> residual_, increment_, trial_, trial_residual_;
 };
 

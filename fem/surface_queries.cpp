@@ -46,7 +46,7 @@ void lagrange(unsigned int degree, double x, double *v, double *d) {
 
 SurfaceQueries::SurfaceQueries(const Membrane &membrane)
     : membrane_(membrane), geometry_(membrane.geometry()), degree_(membrane.fe().degree),
-      fe_node_(FETools::lexicographic_to_hierarchic_numbering<2>(degree_)) {
+      fe_node_(FETools::lexicographic_to_hierarchic_numbering<2>(degree_)), quadrature_(degree_ + 2) {
   if (degree_ != 1 && degree_ != 2)
     throw std::logic_error("SurfaceQueries: FE_Q degree " + std::to_string(degree_) + " (1 or 2 expected)");
   check_basis();
@@ -358,7 +358,7 @@ double SurfaceQueries::area() const {
 
 double SurfaceQueries::cell_area(unsigned int cell) const {
   // int_unit |dx/dxi_0 x dx/dxi_1| dxi.
-  const QGauss<2> quadrature(degree_ + 2);
+  const Quadrature<2> &quadrature = quadrature_;
   double a = 0.0;
   SurfacePoint s;
   for (unsigned int q = 0; q < quadrature.size(); ++q) {
@@ -370,7 +370,7 @@ double SurfaceQueries::cell_area(unsigned int cell) const {
 
 double SurfaceQueries::enclosed_volume() const {
   // V = 1/2 sum_cells int_unit (x, y, 0) . (dx/dxi_0 x dx/dxi_1) dxi (oriented outward).
-  const QGauss<2> quadrature(degree_ + 2);
+  const Quadrature<2> &quadrature = quadrature_;
   double volume = 0.0;
   SurfacePoint s;
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c)

@@ -29,6 +29,7 @@
 #include "membrane.h"
 
 #include <deal.II/base/point.h>
+#include <deal.II/base/quadrature_lib.h>
 #include <deal.II/base/tensor.h>
 
 #include <array>
@@ -131,6 +132,7 @@ private:
   double max_node_motion_ = 0.0;
   std::vector<Box> boxes_;
   CellBoxTree tree_;
+  dealii::QGauss<2> quadrature_; ///< degree + 2 points per direction, for areas and the volume
 };
 
 } // namespace fem
