@@ -460,8 +460,8 @@ void TriaxialRun::write_summary() const {
                 "  \"wall_seconds\": %.6g,\n"
                 "  \"particle_steps_per_second\": %.6g,\n"
                 "  \"timing\": {\"setup\": %.6g, \"preparation\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
-                "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g, \"membrane\": %.6g, "
-                "\"coupling\": %.6g}\n"
+                "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g, \"images\": %.6g, "
+                "\"membrane\": %.6g, \"coupling\": %.6g}\n"
                 "}\n",
                 version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(),
                 lateral.c_str(),
@@ -471,7 +471,7 @@ void TriaxialRun::write_summary() const {
                 prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, prm_.loading.ramp_strain,
                 ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,
                 n * steps / t.total(), t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search,
-                t.forces - t.external, t.integration, membrane_s, coupling_s);
+                t.forces - t.external, t.integration, t.images, membrane_s, coupling_s);
   const std::string path = dir_ + "/" + summary_file;
   dem::write_atomically(path, [&](const std::string &temporary) {
     std::FILE *f = std::fopen(temporary.c_str(), "w");
@@ -489,10 +489,11 @@ void TriaxialRun::print_timing() const {
   const double membrane_s = membrane_ ? membrane_->membrane_seconds() : 0.0;
   const double coupling_s = membrane_ ? membrane_->coupling_seconds() + t.external : 0.0;
   std::printf("timing (s): setup %.2f, preparation %.2f, consolidation %.2f, shear %.2f (of which history output "
-              "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f, membrane %.2f, coupling %.2f "
+              "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f, images %.2f, membrane %.2f, "
+              "coupling %.2f "
               "(contacts %.2f, exchanges %.2f); %.0f steps, %.3g particle-steps/s\n",
               t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces - t.external,
-              t.integration, membrane_s, coupling_s, t.external, coupling_s - t.external, steps,
+              t.integration, t.images, membrane_s, coupling_s, t.external, coupling_s - t.external, steps,
               n * steps / t.total());
   if (membrane_)
     std::printf("membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps)\n",

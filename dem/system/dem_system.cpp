@@ -206,8 +206,10 @@ void DemSystem::rebuild() {
   if (periodic) {
     // An image matters if it can come within r_i + r_j of an owned particle before the next
     // build: owned centres are in the wedge now and move < skin/2 until then, and so do images.
+    const auto images_start = std::chrono::steady_clock::now();
     image_grid_ = grid_;
     images_.create(p_, wedge_, 2.0 * p_.max_radius() + skin_, image_grid_);
+    move_to_images(times_.search, PhaseClock::since(images_start));
     const ImageRows rows{&image_grid_, static_cast<std::uint32_t>(n), images_.owner().data(),
                          images_.turn().data(), wedge_.sectors()};
     list_.build(grid_, p_.x, p_.r, skin_, std::vector<std::uint32_t>(), &rows);
@@ -333,9 +335,12 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
     b.receive_reactions(external_contacts_, external_reactions_);
   }
   if (!externals_.empty())
-    times_.external += std::chrono::duration<double>(std::chrono::steady_clock::now() - external_start).count();
-  if (periodic)
+    times_.external += PhaseClock::since(external_start);
+  if (periodic) {
+    const auto images_start = std::chrono::steady_clock::now();
     images_.fold_forces(p_, wedge_);
+    move_to_images(times_.forces, PhaseClock::since(images_start));
+  }
   if (settings_.local_damping > 0.0)
     apply_local_damping();
   check_overlaps(watch);
@@ -343,8 +348,11 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
 
 ContactRecord *DemSystem::reset_forces() {
   const std::size_t n = p_.size(), rows = p_.n_rows();
-  if (rows > n)
+  if (rows > n) {
+    const auto images_start = std::chrono::steady_clock::now();
     images_.refresh(p_, wedge_);
+    move_to_images(times_.forces, PhaseClock::since(images_start));
+  }
   const Vec3 g = settings_.gravity;
   for (std::size_t i = 0; i < n; ++i) {
     p_.f[i] = p_.m[i] * g;

@@ -223,6 +223,12 @@ private:
   std::uint64_t steps_ = 0, rebuilds_ = 0;
   std::int64_t next_id_ = 0;
   PhaseTimes times_;
+  /// Seconds of the images' work inside the phase being timed (search or forces): moved from
+  /// that phase, whose lap includes them, to times_.images.
+  void move_to_images(double &phase, double seconds) {
+    phase -= seconds;
+    times_.images += seconds;
+  }
   EnergyBook energy_; // accumulated terms and the elastic energy of the last force evaluation
 };
 
