@@ -179,6 +179,13 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
     Touch &t = touch_[static_cast<std::size_t>(id)];
     touching_[static_cast<std::size_t>(id)] = 1;
+    // Seen through another row than at the last step (its nearest point crossed the seam
+    // between two rebuilds): the tangential force, kept in the frame of the row it was seen
+    // through, turns with the row, R^(k - k_last).  (Unturned, a circumferential force at one
+    // plane is radial at the other, and the contact law projects it away: the wedge then lost
+    // the friction of a sphere sliding over the seam that the full cylinder keeps.)
+    if (t.turn >= 0 && t.turn != turn)
+      t.history = view.wedge.rotation(turn - t.turn) * t.history;
     t.cell = b.point.cell;
     t.xi = b.point.xi;
     t.turn = turn;

@@ -24,7 +24,8 @@
 // mesh where it is, in the mesh's frame, and the DEM folds the force on the image back to its
 // owner.  The histories are kept per particle id in the mesh's frame (the frame of the row the
 // contact is seen through): a particle turned back into the wedge at a rebuild keeps touching
-// the same place of the mesh, so its history needs no rotation.
+// the same place of the mesh, so its history needs no rotation; a contact that passes to
+// another row between rebuilds (its nearest point crossed the seam) turns its history with it.
 //
 // The relative velocity uses the surface's velocity at the contact point (the membrane moves
 // linearly between exchanges, SurfaceQueries::set_time).

@@ -237,3 +237,46 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   }
   EXPECT_NEAR(std::sqrt(magnitude2), 3.0, 1e-14);
 }
+
+// A sphere whose nearest point crosses the seam between two rebuilds (its owner row drifts
+// past phi = 0, its image row then lies over the mesh near phi = theta) is seen through the
+// other row from then on: its tangential force, kept in the frame of the row it is seen
+// through, turns with the row (R^1 onto the image, R^-1 back).  Left unturned, a
+// circumferential force at phi = 0 is radial at phi = theta, and the contact law projects it
+// away (measured in the wedge-vs-cylinder replication: a sphere sliding over the seam).
+TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
+  fem::Membrane m(wedge_parameters());
+  deform(m);
+  fem::SurfaceQueries q(m);
+  coupling::MembraneContacts mc(m, q, 1, 1e-3);
+  const dem::PeriodicWedge wedge(4);
+  const double z = 0.55 * H, delta = 2e-3; // rad: the centre 0.1 mm from the plane phi = 0
+  // The owner at psi (< 0: drifted across, not yet turned in), its image turned by theta.
+  const auto at = [&](double psi) {
+    Scene s;
+    const double rho = R + bulge(psi, z) - r + overlap0;
+    s.particles.add(dem::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
+    s.particles.append_image(0, wedge.rotation(1));
+    s.owner = {0};
+    s.turn = {1};
+    return s;
+  };
+  const auto touch_at = [&](const Scene &s, std::uint32_t row) {
+    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+    std::vector<dem::ExternalContact> contacts;
+    mc.find_contacts(view, contacts);
+    EXPECT_EQ(contacts.size(), 1u);
+    EXPECT_EQ(contacts.front().row, row);
+    mc.receive_reactions(contacts, {dem::ExternalReaction{-1.0 * contacts.front().contact.normal, 1e5, 1e5}});
+    return contacts.front().history;
+  };
+  const Scene inside = at(delta), across = at(-delta);
+  rebuilt(mc, wedge, inside); // the candidates of both rows; no rebuild after this
+  dem::Vec3 *history = touch_at(inside, 0);
+  const dem::Vec3 h(0.0, 0.2, 0.1); // N: along e_phi and e_z at phi = 0, as the DEM left it
+  *history = h;
+  history = touch_at(across, 1);
+  EXPECT_LT((*history - wedge.rotation(1) * h).norm(), 1e-15) << history->transpose();
+  history = touch_at(inside, 0);
+  EXPECT_LT((*history - h).norm(), 1e-15) << history->transpose();
+}
