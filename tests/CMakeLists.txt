@@ -55,6 +55,9 @@ function(wedge_add_coupling_test name source tier)
 endfunction()
 
 wedge_add_coupling_test(test_coupling_membrane_contacts coupling/test_membrane_contacts.cpp unit)
+# The wedge under its membrane against the full specimen in the closed sleeve (a packing too).
+wedge_add_coupling_test(test_coupling_membrane_replication coupling/test_membrane_replication.cpp validation)
+target_link_libraries(test_coupling_membrane_replication PRIVATE wedge_packing)
 
 # dem: packing files.
 wedge_add_test(test_dem_packing_csv dem/test_packing_csv.cpp unit dem)
