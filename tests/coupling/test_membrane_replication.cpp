@@ -30,6 +30,8 @@
 #include <cstdio>
 #include <limits>
 #include <memory>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -302,7 +304,8 @@ struct Difference {
 /// The run `other` against `reference`, each reference particle J against other's particle
 /// J mod N turned by whichever of `turns` brings it nearest (the wedge: the four quarter turns;
 /// the control: the one turn back), each reference node against the node of `other` the same
-/// turn brings onto it.  `copies` reference particles per particle of other (platen force).
+/// turn brings onto it, the reference's platen force against other's times the number of
+/// reference particles per particle of other (the wedge: 4).
 class Comparison {
 public:
   Comparison(const RunRecord &reference, const RunRecord &other, std::vector<Mat3> turns)
@@ -316,7 +319,8 @@ public:
             n = {static_cast<long>(k), q};
             break;
           }
-      EXPECT_GE(n.node, 0) << "no node of the compared membrane at " << X.transpose();
+      if (n.node < 0) // the sleeve's mesh must have 4x the wedge's cells around
+        throw std::logic_error("no node of the compared membrane at a reference node");
       node_.push_back(n);
     }
   }
