@@ -20,6 +20,7 @@ add_library(wedge_fem
   sparse_lu.cpp
   st_venant_kirchhoff_membrane.cpp
   surface_queries.cpp
+  tension_field_neo_hookean.cpp
   wedge_surface_mesh.cpp
 )
 target_include_directories(wedge_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -3,6 +3,7 @@
 #include "fem_error.h"
 #include "neo_hookean_membrane.h"
 #include "st_venant_kirchhoff_membrane.h"
+#include "tension_field_neo_hookean.h"
 
 #include <cmath>
 #include <sstream>
@@ -20,6 +21,8 @@ void require_positive_determinant(double J) {
 std::unique_ptr<MembraneMaterial> make_material(const MaterialParameters &p) {
   p.validate();
   switch (p.model) {
+  case MaterialModel::tension_field_neo_hookean:
+    return std::make_unique<TensionFieldNeoHookeanMembrane>(p.shear_modulus());
   case MaterialModel::neo_hookean:
     return std::make_unique<NeoHookeanMembrane>(p.shear_modulus());
   case MaterialModel::st_venant_kirchhoff:

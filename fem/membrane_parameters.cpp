@@ -32,6 +32,29 @@ std::string edge_name(EdgeCondition c) {
   return "sealed";
 }
 
+// The Model keywords, in the order of the selection (the first is the default).
+struct ModelName {
+  MaterialModel model;
+  const char *keyword;
+};
+constexpr ModelName model_names[] = {{MaterialModel::tension_field_neo_hookean, "neo-Hookean tension field"},
+                                     {MaterialModel::neo_hookean, "neo-Hookean"},
+                                     {MaterialModel::st_venant_kirchhoff, "St Venant-Kirchhoff"}};
+
+std::string model_selection() {
+  std::string s;
+  for (const ModelName &n : model_names)
+    s += (s.empty() ? "" : "|") + std::string(n.keyword);
+  return s;
+}
+
+MaterialModel model_from_name(const std::string &s) {
+  for (const ModelName &n : model_names)
+    if (s == n.keyword)
+      return n.model;
+  throw InputError("Membrane/Material/Model '" + s + "' is unknown: must be " + model_selection());
+}
+
 EdgeCondition edge_from_name(const std::string &s) {
   if (s == "sliding radially")
     return EdgeCondition::sliding_radially;
@@ -101,7 +124,7 @@ void MeshParameters::parse_parameters(ParameterHandler &prm) {
 
 // ------------------------------------------------------------------------------ Material
 double MaterialParameters::shear_modulus() const {
-  const double nu = model == MaterialModel::neo_hookean ? 0.5 : poissons_ratio;
+  const double nu = model == MaterialModel::st_venant_kirchhoff ? poissons_ratio : 0.5;
   return youngs_modulus / (2.0 * (1.0 + nu));
 }
 
@@ -116,9 +139,13 @@ void MaterialParameters::validate() const {
 
 void MaterialParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Model", "neo-Hookean", Patterns::Selection("neo-Hookean|St Venant-Kirchhoff"),
-                    "Incompressible neo-Hookean membrane (W = mu/2 (l1^2 + l2^2 + l1^-2 l2^-2 - 3), "
-                    "mu = E/3) or plane-stress St Venant-Kirchhoff (S = lambda' tr(E) I + 2 mu E).");
+  prm.declare_entry("Model", model_names[0].keyword, Patterns::Selection(model_selection()),
+                    "neo-Hookean tension field: the incompressible neo-Hookean membrane "
+                    "(W = mu/2 (l1^2 + l2^2 + l1^-2 l2^-2 - 3), mu = E/3) that wrinkles instead of "
+                    "carrying compression (relaxed energy: uniaxial tension along l1 where "
+                    "l2 < l1^-1/2, stress free where l1 <= 1; regularised as documented in "
+                    "fem/tension_field_neo_hookean.h); neo-Hookean: the same membrane, also in compression; "
+                    "St Venant-Kirchhoff: plane stress, S = lambda' tr(E) I + 2 mu E.");
   prm.declare_entry("Young's modulus", "1.4e6", Patterns::Double(0, max_double), "E of the latex (Pa).");
   prm.declare_entry("Poisson's ratio", "0.49", Patterns::Double(0, 1),
                     "nu, St Venant-Kirchhoff only: the neo-Hookean membrane is incompressible.");
@@ -130,7 +157,7 @@ void MaterialParameters::declare_parameters(ParameterHandler &prm) {
 
 void MaterialParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  model = prm.get("Model") == "neo-Hookean" ? MaterialModel::neo_hookean : MaterialModel::st_venant_kirchhoff;
+  model = model_from_name(prm.get("Model"));
   youngs_modulus = prm.get_double("Young's modulus");
   poissons_ratio = prm.get_double("Poisson's ratio");
   thickness = prm.get_double("Thickness");
@@ -177,8 +204,12 @@ void NewtonParameters::declare_parameters(ParameterHandler &prm) {
                     "Converged when |r| <= tol (N), whatever r_0.");
   prm.declare_entry("Load steps", "1", Patterns::Integer(1),
                     "Number of equal increments in which a change of loads is applied.");
-  prm.declare_entry("Maximum line search halvings", "8", Patterns::Integer(0, 30),
-                    "Backtracking halves the Newton step until |r| decreases (Armijo, c = 1e-4).");
+  prm.declare_entry("Maximum line search halvings", "20", Patterns::Integer(0, 30),
+                    "Backtracking halves the Newton step until |r| decreases (Armijo, c = 1e-4).  A "
+                    "wrinkled point keeps only the fraction eps = 1e-3 of its stiffness across the wrinkles "
+                    "(fem/tension_field_neo_hookean.h): a step that turns it taut overshoots by up to "
+                    "1/eps ~ 2^10, and a shortened wrinkling sleeve needed up to 16 halvings.  A halving "
+                    "costs one residual assembly; a step that fails them all is a ConvergenceError.");
   prm.leave_subsection();
 }
 

@@ -30,13 +30,17 @@ struct MeshParameters {
   void parse_parameters(dealii::ParameterHandler &prm);
 };
 
-enum class MaterialModel { neo_hookean, st_venant_kirchhoff };
+enum class MaterialModel {
+  tension_field_neo_hookean, ///< neo-Hookean that wrinkles instead of carrying compression
+  neo_hookean,               ///< neo-Hookean, also in compression
+  st_venant_kirchhoff
+};
 
 /// The latex: constitutive model, stiffness, thickness and density.
 struct MaterialParameters {
   static constexpr const char *section = "Material";
-  MaterialModel model = MaterialModel::neo_hookean;
-  double youngs_modulus = 1.4e6;   ///< E (Pa); incompressible neo-Hookean: mu = E / 3
+  MaterialModel model = MaterialModel::tension_field_neo_hookean;
+  double youngs_modulus = 1.4e6;   ///< E (Pa); incompressible neo-Hookean (both): mu = E / 3
   double poissons_ratio = 0.49;    ///< nu, St Venant-Kirchhoff only (the neo-Hookean is incompressible)
   double thickness = 0.3e-3;       ///< t0 (m)
   double density = 930.0;          ///< rho (kg/m^3), for the explicit stepper's mass
@@ -70,7 +74,7 @@ struct NewtonParameters {
   double relative_tolerance = 1e-10;  ///< |r| <= tol |r_0| (r_0: residual at the start of the step)
   double absolute_tolerance = 1e-11;  ///< |r| <= tol (N): a step that starts in equilibrium
   unsigned int load_steps = 1;        ///< the change of loads is applied in this many equal steps
-  unsigned int max_line_search_halvings = 8;
+  unsigned int max_line_search_halvings = 20; ///< the tension field needs up to ~16 (see the entry's documentation)
 
   void validate() const;
   static void declare_parameters(dealii::ParameterHandler &prm);

@@ -1,6 +1,7 @@
-// Unit tests of the membrane module against exact results: material tangents, parameter
-// errors, constraints, geometry (volume, positions, closest point), force distribution, the
-// consistent tangent and Newton's quadratic convergence.
+// Unit tests of the membrane module against exact results: material tangents, the tension
+// field (wrinkling) material, parameter errors, constraints, geometry (volume, positions,
+// closest point), force distribution, the consistent tangent, Newton's quadratic convergence
+// and a shortened sleeve that wrinkles.
 #include "fem/fem_error.h"
 #include "fem/membrane.h"
 #include "fem/membrane_material.h"
@@ -8,6 +9,7 @@
 #include "fem/quasi_static_solver.h"
 #include "fem/st_venant_kirchhoff_membrane.h"
 #include "fem/surface_queries.h"
+#include "fem/tension_field_neo_hookean.h"
 #include "membrane_scenes.h"
 
 #include <deal.II/base/parameter_handler.h>
@@ -44,6 +46,22 @@ SymmetricTensor<2, 2> sym(double a, double b, double c) {
   t[0][1] = c;
   return t;
 }
+
+/// Q T Q^T, Q the rotation by `angle` (rad).
+SymmetricTensor<2, 2> rotated(const SymmetricTensor<2, 2> &T, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  const double Q[2][2] = {{c, -s}, {s, c}};
+  SymmetricTensor<2, 2> R;
+  for (unsigned int a = 0; a < 2; ++a)
+    for (unsigned int b = a; b < 2; ++b)
+      for (unsigned int i = 0; i < 2; ++i)
+        for (unsigned int j = 0; j < 2; ++j)
+          R[a][b] += Q[a][i] * T[i][j] * Q[b][j];
+  return R;
+}
+
+/// The most compressive principal value of a 2x2 symmetric tensor.
+double minor_principal(const SymmetricTensor<2, 2> &T) { return eigenvalues(T)[1]; }
 } // namespace
 
 // ---------------------------------------------------------------------------- material
@@ -76,6 +94,156 @@ TEST(MembraneMaterial, NeoHookeanSmallStrainModulus) {
   const NeoHookeanMembrane nh(mu);
   const double S11 = nh.evaluate(sym(1 + 2 * e, 1, 0)).stress[0][0];
   EXPECT_NEAR(S11 / e, 4.0 * mu, 1e-5 * 4.0 * mu);
+}
+
+// ----------------------------------------------------------------------- tension field
+namespace {
+const double mu_latex = 1.4e6 / 3.0;
+// One state of each kind, far (> 1e-2 in c) from the boundaries, so that the finite
+// differences below never cross one:  wrinkled c1 = 1.765, c1 c2^2 = 0.954;  taut with c2 < 1
+// (c1 c2^2 = 1.18);  slack c1 = 0.93.
+const SymmetricTensor<2, 2> C_wrinkled = sym(1.7, 0.8, 0.25), C_taut = sym(1.5, 0.9, 0.1),
+                            C_slack = sym(0.9, 0.7, 0.1);
+} // namespace
+
+// The taut state is the neo-Hookean, bit for bit (the same code path), here in a state with a
+// contracted minor stretch (l2 = 0.94 > l1^-1/2 = 0.90: still taut) and at the reference state.
+TEST(TensionField, TautStateIsTheNeoHookean) {
+  const NeoHookeanMembrane nh(mu_latex);
+  const TensionFieldNeoHookeanMembrane tf(mu_latex);
+  for (const SymmetricTensor<2, 2> &C : {C_taut, sym(1.3, 1.1, 0.2), dealii::unit_symmetric_tensor<2>()}) {
+    ASSERT_EQ(tf.state(C), WrinklingState::taut);
+    const MaterialResponse a = nh.evaluate(C), b = tf.evaluate(C);
+    EXPECT_EQ((a.stress - b.stress).norm(), 0.0);
+    EXPECT_EQ((a.tangent - b.tangent).norm(), 0.0);
+    EXPECT_EQ(nh.energy_density(C), tf.energy_density(C));
+    EXPECT_EQ(nh.thickness_stretch(C), tf.thickness_stretch(C));
+  }
+  // Round-off around the reference state (|C - I| ~ 1e-16) stays taut, whatever its sign.
+  for (const SymmetricTensor<2, 2> &dC : {sym(-3e-16, -3e-16, 0), sym(2e-16, -4e-16, 1e-16), sym(-1e-15, 0, 0)})
+    EXPECT_EQ(tf.state(dealii::unit_symmetric_tensor<2>() + dC), WrinklingState::taut);
+}
+
+// Uniaxial tension l1 = 1.2 with l2 = 0.8 < l1^-1/2 = 0.913: the relaxed stress is the
+// uniaxial S11 = mu (1 - l1^-3), S22 = 0 (exactly without regularisation); regularised, the
+// minor stress is eps times the neo-Hookean's.  The same after rotating the frame.
+TEST(TensionField, WrinkledStateIsUniaxialTension) {
+  const double l1 = 1.2, l2 = 0.8, eps = TensionFieldNeoHookeanMembrane::default_regularisation;
+  const SymmetricTensor<2, 2> C = sym(l1 * l1, l2 * l2, 0.0);
+  const NeoHookeanMembrane nh(mu_latex);
+  const TensionFieldNeoHookeanMembrane relaxed(mu_latex, 0.0), tf(mu_latex);
+  ASSERT_EQ(tf.state(C), WrinklingState::wrinkled);
+  const double S11 = mu_latex * (1.0 - std::pow(l1, -3.0));
+  const SymmetricTensor<2, 2> S0 = relaxed.evaluate(C).stress, S = tf.evaluate(C).stress, Snh = nh.evaluate(C).stress;
+  EXPECT_NEAR(S0[0][0], S11, 1e-14 * S11);
+  EXPECT_EQ(S0[1][1], 0.0);
+  EXPECT_EQ(S0[0][1], 0.0);
+  EXPECT_NEAR(S[0][0], (1 - eps) * S11 + eps * Snh[0][0], 1e-14 * S11);
+  EXPECT_NEAR(S[1][1], eps * Snh[1][1], 1e-14 * S11);
+  std::printf("wrinkled l1 = %.1f, l2 = %.1f: S11 = %.6e Pa (uniaxial %.6e), S22 = %.3e Pa regularised "
+              "(plain neo-Hookean %.3e Pa)\n", l1, l2, S[0][0], S11, S[1][1], Snh[1][1]);
+  // Energy and thickness of the uniaxial strip: W_u = mu/2 (l1^2 + 2/l1 - 3), l3 = l1^-1/2.
+  EXPECT_NEAR(relaxed.energy_density(C), 0.5 * mu_latex * (l1 * l1 + 2 / l1 - 3), 1e-14 * mu_latex);
+  EXPECT_NEAR(tf.thickness_stretch(C), 1 / std::sqrt(l1), 1e-15);
+  // In a rotated frame: sigma n1 (x) n1, n1 at the rotation angle.
+  const double angle = 0.7;
+  const SymmetricTensor<2, 2> Sr = relaxed.evaluate(rotated(C, angle)).stress;
+  EXPECT_LT((Sr - rotated(sym(S11, 0, 0), angle)).norm(), 1e-14 * S11);
+}
+
+// Slack (l1 <= 1): no stress and no stiffness without regularisation, eps times the
+// neo-Hookean's with it; the thickness is the reference one.
+TEST(TensionField, SlackStateIsStressFree) {
+  const NeoHookeanMembrane nh(mu_latex);
+  const TensionFieldNeoHookeanMembrane relaxed(mu_latex, 0.0), tf(mu_latex);
+  const double eps = TensionFieldNeoHookeanMembrane::default_regularisation;
+  ASSERT_EQ(tf.state(C_slack), WrinklingState::slack);
+  const MaterialResponse r0 = relaxed.evaluate(C_slack), r = tf.evaluate(C_slack), n = nh.evaluate(C_slack);
+  EXPECT_EQ(r0.stress.norm(), 0.0);
+  EXPECT_EQ(r0.tangent.norm(), 0.0);
+  EXPECT_EQ(relaxed.energy_density(C_slack), 0.0);
+  EXPECT_LT((r.stress - eps * n.stress).norm(), 1e-15 * n.stress.norm());
+  EXPECT_LT((r.tangent - eps * n.tangent).norm(), 1e-15 * n.tangent.norm());
+  EXPECT_EQ(tf.thickness_stretch(C_slack), 1.0);
+  std::printf("slack C = (0.9, 0.7, 0.1): |S| = %.3e Pa regularised, plain neo-Hookean %.3e Pa\n", r.stress.norm(),
+              n.stress.norm());
+}
+
+// CC = 2 dS/dC and S = 2 dW/dC by central differences in every state, with and without
+// regularisation; the wrinkled state exercises the eigenprojection derivative.  h = 1e-6:
+// truncation h^2/6 |d3S| ~ 1e-12 |S|, round-off 1e-16 |S| / h ~ 1e-10 |S|; the bound 1e-7
+// (relative, plus 1e-12 mu where the exact value is 0) leaves a margin of 1e3 and would still
+// catch a missing eigenprojection term (its size is ~0.3 of the tangent here).
+TEST(TensionField, TangentAndStressMatchFiniteDifferences) {
+  const double h = 1e-6;
+  double worst = 0.0;
+  for (const double eps : {0.0, TensionFieldNeoHookeanMembrane::default_regularisation}) {
+    const TensionFieldNeoHookeanMembrane tf(mu_latex, eps);
+    for (const SymmetricTensor<2, 2> &C0 : {C_wrinkled, C_taut, C_slack, sym(1.44, 0.7, 0.0)})
+      for (const double angle : {0.0, 0.4, 1.9}) {
+        const SymmetricTensor<2, 2> C = rotated(C0, angle);
+        const MaterialResponse r = tf.evaluate(C);
+        for (const SymmetricTensor<2, 2> &dC : {sym(1, 0, 0), sym(0, 1, 0), sym(0, 0, 1), sym(0.3, -0.7, 0.5)}) {
+          ASSERT_EQ(tf.state(C + h * dC), tf.state(C - h * dC));
+          const SymmetricTensor<2, 2> fd = (tf.evaluate(C + h * dC).stress - tf.evaluate(C - h * dC).stress) / (2 * h);
+          const SymmetricTensor<2, 2> exact = 0.5 * (r.tangent * dC);
+          EXPECT_LE((fd - exact).norm(), 1e-7 * exact.norm() + 1e-12 * mu_latex);
+          worst = std::max(worst, (fd - exact).norm() / r.tangent.norm());
+          const double dW = (tf.energy_density(C + h * dC) - tf.energy_density(C - h * dC)) / (2 * h);
+          EXPECT_NEAR(dW, 0.5 * (r.stress * dC), 1e-7 * r.stress.norm() + 1e-12 * mu_latex);
+        }
+      }
+  }
+  std::printf("tension field: max |CC dC/2 - FD| / |CC| = %.2e over taut, wrinkled and slack states\n", worst);
+}
+
+// W_rel is C1: across the taut/wrinkled boundary c2 = c1^-1/2 (at c1 = 1.3) and the
+// wrinkled/slack boundary c1 = 1 (at c2 = 0.8), between states a, b delta = 1e-6 either side,
+// the stress differs by O(mu delta), and the energy difference is the trapezoidal integral of
+// dW = S : dC / 2 up to O(mu delta^2) (the tangent may jump, the stress may not).  The bounds
+// 10 mu delta and 10 mu delta^2 are what C1 allows; a jump in W or S would exceed them by
+// orders of magnitude.
+TEST(TensionField, EnergyAndStressContinuousAcrossStates) {
+  const TensionFieldNeoHookeanMembrane tf(mu_latex);
+  const double delta = 1e-6, c1 = 1.3, c2 = 1 / std::sqrt(c1);
+  for (const double angle : {0.0, 0.9}) {
+    const SymmetricTensor<2, 2> pairs[2][2] = {
+        {rotated(sym(c1, c2 + delta, 0), angle), rotated(sym(c1, c2 - delta, 0), angle)},
+        {rotated(sym(1 + delta, 0.8, 0), angle), rotated(sym(1 - delta, 0.8, 0), angle)}};
+    const WrinklingState expected[2][2] = {{WrinklingState::taut, WrinklingState::wrinkled},
+                                           {WrinklingState::wrinkled, WrinklingState::slack}};
+    for (unsigned int k = 0; k < 2; ++k) {
+      const SymmetricTensor<2, 2> &a = pairs[k][0], &b = pairs[k][1];
+      ASSERT_EQ(tf.state(a), expected[k][0]);
+      ASSERT_EQ(tf.state(b), expected[k][1]);
+      const SymmetricTensor<2, 2> Sa = tf.evaluate(a).stress, Sb = tf.evaluate(b).stress;
+      const double dW = std::abs(tf.energy_density(a) - tf.energy_density(b) - 0.25 * ((Sa + Sb) * (a - b)));
+      const double dS = (Sa - Sb).norm();
+      const double dl3 = std::abs(tf.thickness_stretch(a) - tf.thickness_stretch(b));
+      std::printf("%s boundary: energy gap %.2e J/m^3 (mu delta^2 = %.2e), |dS| = %.2e Pa (mu delta = %.2e), "
+                  "|dl3| = %.1e\n",
+                  k == 0 ? "taut/wrinkled" : "wrinkled/slack", dW, mu_latex * delta * delta, dS, mu_latex * delta, dl3);
+      EXPECT_LT(dW, 10 * mu_latex * delta * delta);
+      EXPECT_LT(dS, 10 * mu_latex * delta);
+      EXPECT_LT(dl3, 10 * delta);
+    }
+  }
+}
+
+// Isotropy: S(Q C Q^T) = Q S(C) Q^T and CC(Q C Q^T) : (Q dC Q^T) = Q (CC(C) : dC) Q^T, to
+// round-off (1e-13 relative: the eigen-decomposition in the rotated frame is recomputed).
+TEST(TensionField, FrameInvariance) {
+  const TensionFieldNeoHookeanMembrane tf(mu_latex);
+  const SymmetricTensor<2, 2> dC = sym(0.3, -0.7, 0.5);
+  for (const SymmetricTensor<2, 2> &C : {C_wrinkled, C_taut, C_slack})
+    for (const double angle : {0.3, 1.2, 2.8}) {
+      const MaterialResponse r = tf.evaluate(C), q = tf.evaluate(rotated(C, angle));
+      EXPECT_EQ(tf.state(C), tf.state(rotated(C, angle)));
+      EXPECT_LT((q.stress - rotated(r.stress, angle)).norm(), 1e-13 * r.stress.norm());
+      const SymmetricTensor<2, 2> a = q.tangent * rotated(dC, angle), b = rotated(r.tangent * dC, angle);
+      EXPECT_LT((a - b).norm(), 1e-13 * b.norm());
+      EXPECT_NEAR(tf.energy_density(rotated(C, angle)), tf.energy_density(C), 1e-13 * std::abs(tf.energy_density(C)));
+    }
 }
 
 // ------------------------------------------------------------------------- parameters
@@ -117,6 +285,16 @@ TEST(MembraneParameters, ParameterHandlerRoundTrip) {
   EXPECT_EQ(p.material.model, MaterialModel::st_venant_kirchhoff);
   EXPECT_EQ(p.edges.top, EdgeCondition::sliding_radially);
   EXPECT_EQ(p.edges.bottom, EdgeCondition::sealed);
+  // The default membrane wrinkles: the tension-field neo-Hookean, through make_material.
+  dealii::ParameterHandler defaults;
+  MembraneParameters::declare_parameters(defaults);
+  MembraneParameters d;
+  d.parse_parameters(defaults);
+  EXPECT_EQ(d.material.model, MaterialModel::tension_field_neo_hookean);
+  EXPECT_NE(dynamic_cast<const TensionFieldNeoHookeanMembrane *>(make_material(d.material).get()), nullptr);
+  prm.parse_input_from_string("subsection Membrane\n subsection Material\n set Model = neo-Hookean\n end\nend\n");
+  p.parse_parameters(prm);
+  EXPECT_EQ(p.material.model, MaterialModel::neo_hookean);
   // Out-of-range values are refused by the pattern, naming the entry.
   EXPECT_ANY_THROW(prm.parse_input_from_string("subsection Membrane\n subsection Mesh\n set Polynomial degree = 5\n end\nend\n"));
 }
@@ -315,14 +493,30 @@ TEST(PointForces, ConserveForceAndMoment) {
 
 // ------------------------------------------------------------ tangent and Newton rate
 // K v against the central difference (r(u + h v) - r(u - h v)) / 2h at a strongly deformed
-// state with follower pressure, on a periodic wedge, for both materials.  The difference
-// quotient has truncation error ~h^2 |r'''| ~ 1e-10 relative; 1e-6 is the bound.
+// state with follower pressure, on a periodic wedge, for every material.  The difference
+// quotient has truncation error ~h^2 |r'''| ~ 1e-10 relative; 1e-6 is the bound.  The
+// state (bulge, twist, and the platens holding u_z = 0 against the field's 3% stretch) is taut
+// at some quadrature points and wrinkled at others (counted below for the tension field).
 TEST(MembraneTangent, MatchesFiniteDifferences) {
-  for (MaterialModel model : {MaterialModel::neo_hookean, MaterialModel::st_venant_kirchhoff}) {
+  using Case = std::pair<MaterialModel, const char *>;
+  for (const auto &[model, name] : {Case{MaterialModel::tension_field_neo_hookean, "tension-field neo-Hookean"},
+                                    Case{MaterialModel::neo_hookean, "neo-Hookean"},
+                                    Case{MaterialModel::st_venant_kirchhoff, "St Venant-Kirchhoff"}}) {
     MembraneParameters p = scenes::tube(4, 3, 3, 2, EdgeCondition::sliding_radially);
     p.material.model = model;
     Membrane m(p);
     scenes::deform(m, 0.15);
+    if (model == MaterialModel::tension_field_neo_hookean) {
+      const auto &tf = dynamic_cast<const TensionFieldNeoHookeanMembrane &>(m.material());
+      Vector<double> r;
+      m.assemble_residual(m.displacement(), r);
+      unsigned int count[3] = {0, 0, 0};
+      for (unsigned int c = 0; c < m.n_cells(); ++c)
+        for (unsigned int q = 0; q < m.quadrature_points_per_cell(); ++q)
+          ++count[static_cast<int>(tf.state(m.quadrature_data(c, q).C))];
+      std::printf("tension field: %u taut, %u wrinkled, %u slack quadrature points\n", count[0], count[1], count[2]);
+      EXPECT_GT(count[static_cast<int>(WrinklingState::wrinkled)], 0u);
+    }
     MembraneLoads loads;
     loads.pressure = -20e3; // 20 kPa internal, deliberately large: the pressure terms count
     m.set_loads(loads);
@@ -351,8 +545,7 @@ TEST(MembraneTangent, MatchesFiniteDifferences) {
       err = std::max(err, std::abs(fd - Kv[i]));
       ref = std::max(ref, std::abs(Kv[i]));
     }
-    std::printf("tangent vs finite differences (%s): max |K v - FD| / max |K v| = %.2e\n",
-                model == MaterialModel::neo_hookean ? "neo-Hookean" : "St Venant-Kirchhoff", err / ref);
+    std::printf("tangent vs finite differences (%s): max |K v - FD| / max |K v| = %.2e\n", name, err / ref);
     EXPECT_LT(err, 1e-6 * ref);
   }
 }
@@ -399,4 +592,78 @@ TEST(MembraneNewton, IterationLimitIsAnError) {
     EXPECT_NE(std::string(e.what()).find("Membrane/Newton/Maximum iterations"), std::string::npos) << e.what();
   }
   EXPECT_EQ(m.loads().pressure, 0.0); // left at the last converged state
+}
+
+// ------------------------------------------------------------------ wrinkling sleeve
+namespace {
+struct SleeveResult {
+  bool converged = false;
+  std::string error;
+  unsigned int iterations = 0, wrinkled = 0, slack = 0, points = 0;
+  double min_stress = 0.0;   ///< most compressive principal S over the quadrature points (Pa)
+  double excess = 0.0;       ///< max over the points of (eps |S2_nh| - |S2|)^- : compression beyond eps
+};
+
+/// The quarter sleeve (R = 50 mm, H = 40 mm, sealed), inflated by the net pressure p
+/// (p < 0: the specimen's outward support exceeds the vacuum), its top platen moved by w,
+/// in `steps` load steps; the principal stresses at every quadrature point afterwards.
+SleeveResult shorten_sleeve(MaterialModel model, double p, double w, unsigned int steps) {
+  MembraneParameters prm = scenes::tube(4, 4, 8, 2, EdgeCondition::sealed);
+  prm.material.model = model;
+  prm.newton.load_steps = steps;
+  Membrane m(prm);
+  QuasiStaticSolver solver(m, prm.newton);
+  MembraneLoads loads;
+  loads.pressure = p;
+  loads.top_displacement = w;
+  SleeveResult r;
+  try {
+    r.iterations = solver.solve(loads).iterations;
+    r.converged = true;
+  } catch (const ConvergenceError &e) {
+    r.error = e.what();
+    return r;
+  }
+  const double mu = prm.material.shear_modulus(), eps = TensionFieldNeoHookeanMembrane::default_regularisation;
+  const NeoHookeanMembrane nh(mu);
+  const TensionFieldNeoHookeanMembrane tf(mu);
+  for (unsigned int c = 0; c < m.n_cells(); ++c)
+    for (unsigned int q = 0; q < m.quadrature_points_per_cell(); ++q) {
+      const QuadraturePointData &d = m.quadrature_data(c, q);
+      const double s2 = minor_principal(d.S), s2_nh = minor_principal(nh.evaluate(d.C).stress);
+      r.min_stress = std::min(r.min_stress, s2);
+      r.excess = std::max(r.excess, eps * std::min(0.0, s2_nh) - s2);
+      r.wrinkled += tf.state(d.C) == WrinklingState::wrinkled;
+      r.slack += tf.state(d.C) == WrinklingState::slack;
+      ++r.points;
+    }
+  return r;
+}
+} // namespace
+
+// The sleeve shortened by 10% of H in 10 load steps, under the vacuum with nothing inside
+// (external 500 Pa: it sags inward, hoop compressed) and slightly inflated (hoop stretch 1.02
+// for a fixed length: the bulging specimen's support), where l_z < l_phi^-1/2 near the
+// platens.  The plain neo-Hookean's Newton fails (it carries compression and, without bending
+// stiffness, has no stable compressed state); the tension field converges, wrinkles, and no
+// quadrature point carries more compression than the regularisation's eps |S2_neo-Hookean|
+// (+ 1e-12 mu: the taut tolerance).
+TEST(TensionField, ShortenedSleeveWrinklesInsteadOfCompressing) {
+  const MembraneParameters prm = scenes::tube(4, 4, 8, 2, EdgeCondition::sealed);
+  const double mu = prm.material.shear_modulus(), H = prm.mesh.height;
+  for (const double p : {500.0, -scenes::inflation_pressure(prm, 1.02)}) {
+    const SleeveResult tf = shorten_sleeve(MaterialModel::tension_field_neo_hookean, p, -0.1 * H, 10);
+    const SleeveResult nh = shorten_sleeve(MaterialModel::neo_hookean, p, -0.1 * H, 10);
+    for (const auto &[name, r] : {std::pair<const char *, const SleeveResult &>{"tension field", tf},
+                                  std::pair<const char *, const SleeveResult &>{"neo-Hookean", nh}})
+      std::printf("sleeve p = %.0f Pa, shortened 10%%, %s: %s, %u Newton iterations; %u wrinkled, %u slack of %u "
+                  "points; min principal S = %.3e mu; compression beyond eps |S2_nh|: %.2e mu %s\n",
+                  p, name, r.converged ? "converged" : "FAILED", r.iterations, r.wrinkled, r.slack, r.points,
+                  r.min_stress / mu, r.excess / mu, r.error.c_str());
+    ASSERT_TRUE(tf.converged) << tf.error;
+    EXPECT_GT(tf.wrinkled, 0u);
+    EXPECT_LE(tf.excess, 1e-12 * mu);
+    // The scene does compress the plain neo-Hookean (or defeats its Newton iteration).
+    EXPECT_TRUE(!nh.converged || nh.min_stress < -1e-2 * mu);
+  }
 }
