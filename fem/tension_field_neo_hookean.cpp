@@ -14,8 +14,8 @@ TensionFieldNeoHookeanMembrane::TensionFieldNeoHookeanMembrane(double shear_modu
 TensionFieldNeoHookeanMembrane::Principal
 TensionFieldNeoHookeanMembrane::principal(const SymmetricTensor<2, 2> &C) {
   const double m = 0.5 * (C[0][0] + C[1][1]), h = 0.5 * (C[0][0] - C[1][1]);
-  const double c1 = m + std::sqrt(h * h + C[0][1] * C[0][1]), J = determinant(C);
-  return {c1, J / c1, J};
+  const double d = std::sqrt(h * h + C[0][1] * C[0][1]);
+  return {m, d, m + d, determinant(C)};
 }
 
 WrinklingState TensionFieldNeoHookeanMembrane::classify(const Principal &p) {
@@ -40,21 +40,25 @@ MaterialResponse TensionFieldNeoHookeanMembrane::evaluate(const SymmetricTensor<
   if (s == WrinklingState::slack)
     return r;
 
-  // Wrinkled: S_rel = sigma P1, CC_rel = 3 mu c1^-5/2 P1 (x) P1 + 2 sigma/(c1 - c2) X.
-  const SymmetricTensor<2, 2> I = dealii::unit_symmetric_tensor<2>();
-  const SymmetricTensor<2, 2> P1 = (C - p.c2 * I) / (p.c1 - p.c2), P2 = I - P1;
-  const double c1_m32 = 1.0 / (p.c1 * std::sqrt(p.c1)); // c1^-3/2
+  // Wrinkled: S_rel = sigma P1, CC_rel = 3 mu c1^-5/2 P1 (x) P1 + 2 sigma/(c1 - c2) X, with
+  // c1 - c2 = 2 d > 0 (header): two divisions and a square root beyond the classification.
+  const double half_inv_d = 0.5 / p.d, c1_m52 = 1.0 / (p.c1 * p.c1 * std::sqrt(p.c1));
+  // P1 and P2 as plain arrays: the 4th-order loop below reads them 90 times.
+  const double P1_00 = 0.5 + half_inv_d * (C[0][0] - p.m), P1_01 = half_inv_d * C[0][1];
+  const double P1[2][2] = {{P1_00, P1_01}, {P1_01, 1.0 - P1_00}};
+  const double P2[2][2] = {{1.0 - P1_00, -P1_01}, {-P1_01, P1_00}};
   const double w = 1.0 - eps_;
-  const double sigma = mu_ * (1.0 - c1_m32);
-  const double axial = w * 3.0 * mu_ * c1_m32 / p.c1, rotation = w * sigma / (p.c1 - p.c2);
-  r.stress += (w * sigma) * P1;
+  const double sigma = mu_ * (1.0 - c1_m52 * p.c1);
+  const double axial = w * 3.0 * mu_ * c1_m52, rotation = w * sigma * half_inv_d;
   for (unsigned int a = 0; a < 2; ++a)
-    for (unsigned int b = a; b < 2; ++b)
+    for (unsigned int b = a; b < 2; ++b) {
+      r.stress[a][b] += w * sigma * P1[a][b];
       for (unsigned int c = 0; c < 2; ++c)
         for (unsigned int d = c; d < 2; ++d)
           r.tangent[a][b][c][d] +=
               axial * P1[a][b] * P1[c][d] + rotation * (P1[a][c] * P2[b][d] + P1[a][d] * P2[b][c] +
                                                         P2[a][c] * P1[b][d] + P2[a][d] * P1[b][c]);
+    }
   return r;
 }
 

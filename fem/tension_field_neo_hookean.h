@@ -4,9 +4,10 @@
 // replaced by its relaxed envelope (Pipkin 1986, Steigmann 1990).
 //
 // Principal stretches.  C (2x2, orthonormal frame) has eigenvalues c1 >= c2 > 0, c_i = l_i^2,
-//   c1,2 = m +- d,  m = (C00 + C11)/2,  d = sqrt(((C00 - C11)/2)^2 + C01^2),  c2 = J / c1,
-// (J = det C; c2 from J avoids the cancellation in m - d), and eigenprojections
-//   P1 = (C - c2 I) / (c1 - c2),  P2 = I - P1   (Sylvester's formula, for c1 != c2).
+//   c1,2 = m +- d,  m = (C00 + C11)/2,  d = sqrt(((C00 - C11)/2)^2 + C01^2),  J = det C = c1 c2,
+// and eigenprojections (Sylvester's formula, for d > 0)
+//   P1 = (C - c2 I) / (c1 - c2) = I/2 + (C - m I) / (2 d),  P2 = I - P1.
+// Only c1, d = (c1 - c2)/2 and J are used: no cancellation in m - d, one square root.
 // The neo-Hookean W = mu/2 (c1 + c2 + 1/(c1 c2) - 3) has the principal stresses
 //   S_i = 2 dW/dc_i = mu (1 - 1/(J c_i)),   S1 - S2 = mu (c1 - c2)/(J c1 c2) >= 0,
 // so the minor stress S2 = mu (1 - c1/J^2) is negative exactly when c1 c2^2 < 1, i.e.
@@ -78,7 +79,8 @@ public:
 
 private:
   struct Principal {
-    double c1, c2, J; ///< eigenvalues c1 >= c2 of C and J = det C = c1 c2
+    double m, d;  ///< the eigenvalues of C are m +- d
+    double c1, J; ///< c1 = m + d, J = det C
   };
   static Principal principal(const SymmetricTensor<2, 2> &C);
   static WrinklingState classify(const Principal &p);

@@ -136,8 +136,8 @@ TEST(TensionField, WrinkledStateIsUniaxialTension) {
   const double S11 = mu_latex * (1.0 - std::pow(l1, -3.0));
   const SymmetricTensor<2, 2> S0 = relaxed.evaluate(C).stress, S = tf.evaluate(C).stress, Snh = nh.evaluate(C).stress;
   EXPECT_NEAR(S0[0][0], S11, 1e-14 * S11);
-  EXPECT_EQ(S0[1][1], 0.0);
-  EXPECT_EQ(S0[0][1], 0.0);
+  EXPECT_LE(std::abs(S0[1][1]), 1e-14 * S11); // round-off of P1 = I/2 + (C - m I)/2d
+  EXPECT_LE(std::abs(S0[0][1]), 1e-14 * S11);
   EXPECT_NEAR(S[0][0], (1 - eps) * S11 + eps * Snh[0][0], 1e-14 * S11);
   EXPECT_NEAR(S[1][1], eps * Snh[1][1], 1e-14 * S11);
   std::printf("wrinkled l1 = %.1f, l2 = %.1f: S11 = %.6e Pa (uniaxial %.6e), S22 = %.3e Pa regularised "
@@ -171,9 +171,10 @@ TEST(TensionField, SlackStateIsStressFree) {
 
 // CC = 2 dS/dC and S = 2 dW/dC by central differences in every state, with and without
 // regularisation; the wrinkled state exercises the eigenprojection derivative.  h = 1e-6:
-// truncation h^2/6 |d3S| ~ 1e-12 |S|, round-off 1e-16 |S| / h ~ 1e-10 |S|; the bound 1e-7
-// (relative, plus 1e-12 mu where the exact value is 0) leaves a margin of 1e3 and would still
-// catch a missing eigenprojection term (its size is ~0.3 of the tangent here).
+// truncation h^2/6 |d3S| ~ 1e-12 |S|, round-off 1e-16 |S| / h ~ 1e-10 |S| <= 1e-10 mu; the
+// bound 1e-7 relative plus 1e-9 mu (for components whose exact value is 0, e.g. across the
+// wrinkles without regularisation) leaves a margin of 10..1e3 and would still catch a missing
+// eigenprojection term (its size is ~0.3 of the tangent here).
 TEST(TensionField, TangentAndStressMatchFiniteDifferences) {
   const double h = 1e-6;
   double worst = 0.0;
@@ -187,10 +188,10 @@ TEST(TensionField, TangentAndStressMatchFiniteDifferences) {
           ASSERT_EQ(tf.state(C + h * dC), tf.state(C - h * dC));
           const SymmetricTensor<2, 2> fd = (tf.evaluate(C + h * dC).stress - tf.evaluate(C - h * dC).stress) / (2 * h);
           const SymmetricTensor<2, 2> exact = 0.5 * (r.tangent * dC);
-          EXPECT_LE((fd - exact).norm(), 1e-7 * exact.norm() + 1e-12 * mu_latex);
+          EXPECT_LE((fd - exact).norm(), 1e-7 * exact.norm() + 1e-9 * mu_latex);
           worst = std::max(worst, (fd - exact).norm() / r.tangent.norm());
           const double dW = (tf.energy_density(C + h * dC) - tf.energy_density(C - h * dC)) / (2 * h);
-          EXPECT_NEAR(dW, 0.5 * (r.stress * dC), 1e-7 * r.stress.norm() + 1e-12 * mu_latex);
+          EXPECT_NEAR(dW, 0.5 * (r.stress * dC), 1e-7 * r.stress.norm() + 1e-9 * mu_latex);
         }
       }
   }
