@@ -9,14 +9,20 @@
 // coupling's case), from reference_guess, and robust (3x3 sampling); 10^6 calls each, on a
 // deformed 8 x 16-cell membrane of degree 1 and 2, with the deal.II-based evaluation
 // (manifold push_forward + FE_Q shape functions, the former evaluate) for comparison.
+// The materials: ns per evaluate (S and CC) of the neo-Hookean and the tension-field
+// neo-Hookean in a taut, a wrinkled and a slack state (10^7 calls each), and the residual and
+// tangent assembly of the ~10k-DOF Q1 membrane in a wrinkling state (2 mm bulge, shortened by
+// 10%) with each of the two.
 // Usage: membrane_benchmark [--quick]   (--quick: 1k DOFs only)
-// Prints the query costs (one line per degree, then as JSON), then one line per assembly
-// case, then the assembly figures as JSON (last line of stdout).
+// Prints the query costs (one line per degree, then as JSON), the material costs (lines, then
+// JSON), then one line per assembly case, then the assembly figures as JSON (last line of
+// stdout).  The assembly cases use the default material (the tension field; taut there).
 #include "fem/explicit_dynamic_solver.h"
 #include "fem/membrane.h"
 #include "fem/quasi_static_solver.h"
 #include "fem/sparse_lu.h"
 #include "fem/surface_queries.h"
+#include "fem/tension_field_neo_hookean.h"
 
 #include <deal.II/fe/fe.h>
 #include <deal.II/lac/sparse_direct.h>
@@ -37,16 +43,22 @@ template <typename F> double seconds_per_call(F &&f, int repeats) {
     f();
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / repeats;
 }
-/// ns per call of the queries on a deformed membrane of the given degree, as a JSON object.
-std::string query_costs(unsigned int degree) {
-  constexpr int calls = 1000000, particles = 600;
+/// The quarter wedge of the specimen (R = 50.5 mm, H = 200 mm, sealed) with n_phi x n_z cells.
+MembraneParameters specimen_sleeve(unsigned int degree, unsigned int n_phi, unsigned int n_z) {
   MembraneParameters p;
   p.mesh.radius = 0.0505;
   p.mesh.height = 0.2;
   p.mesh.n_wedges = 4;
   p.mesh.degree = degree;
-  p.mesh.cells_around = 8;
-  p.mesh.cells_along_height = 16;
+  p.mesh.cells_around = n_phi;
+  p.mesh.cells_along_height = n_z;
+  return p;
+}
+
+/// ns per call of the queries on a deformed membrane of the given degree, as a JSON object.
+std::string query_costs(unsigned int degree) {
+  constexpr int calls = 1000000, particles = 600;
+  const MembraneParameters p = specimen_sleeve(degree, 8, 16);
   Membrane m(p);
   // Bulge (2 mm at mid-height), twist and axial stretch: a smooth, generic deformed state.
   const auto &X = m.support_points();
@@ -121,6 +133,75 @@ std::string query_costs(unsigned int degree) {
                 degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, guess_ns, robust_ns);
   return entry;
 }
+
+
+/// ns per evaluate of both neo-Hookean materials in the three states, and the assembly of a
+/// wrinkling membrane with each, as a JSON object.
+std::string material_costs() {
+  constexpr int calls = 10000000;
+  const double mu = 1.4e6 / 3.0;
+  const NeoHookeanMembrane nh(mu);
+  const TensionFieldNeoHookeanMembrane tf(mu);
+  struct State {
+    const char *name;
+    double C00, C11, C01;
+  };
+  const State states[] = {{"taut", 1.3, 1.1, 0.2}, {"wrinkled", 1.7, 0.8, 0.25}, {"slack", 0.9, 0.7, 0.1}};
+  std::string json = "{";
+  for (const State &st : states) {
+    SymmetricTensor<2, 2> C;
+    C[0][0] = st.C00;
+    C[1][1] = st.C11;
+    C[0][1] = st.C01;
+    double ns[2], sink = 0.0;
+    const MembraneMaterial *materials[2] = {&nh, &tf};
+    for (int k = 0; k < 2; ++k) {
+      const auto t0 = std::chrono::steady_clock::now();
+      for (int i = 0; i < calls; ++i) {
+        C[0][1] = st.C01 + 1e-12 * (i & 7); // defeats hoisting the call out of the loop
+        sink += materials[k]->evaluate(C).tangent[0][0][0][0];
+      }
+      ns[k] = 1e9 * std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / calls;
+    }
+    std::printf("material, %-8s state: evaluate neo-Hookean %.1f ns, tension field %.1f ns   [%g]\n", st.name, ns[0],
+                ns[1], sink * 1e-300);
+    char entry[160];
+    std::snprintf(entry, sizeof entry, "%s\"%s_neo_hookean_ns\":%.1f,\"%s_tension_field_ns\":%.1f",
+                  json.size() > 1 ? "," : "", st.name, ns[0], st.name, ns[1]);
+    json += entry;
+  }
+  // The ~10k-DOF Q1 membrane: 2 mm bulge at mid-height and 10% axial shortening.
+  for (MaterialModel model : {MaterialModel::neo_hookean, MaterialModel::tension_field_neo_hookean}) {
+    MembraneParameters p = specimen_sleeve(1, 37, 91);
+    p.material.model = model;
+    Membrane m(p);
+    const auto &X = m.support_points();
+    for (unsigned int i = 0; i < m.n_dofs(); i += 3) {
+      const double s = 0.04 * std::sin(3.14159265358979323846 * X[i][2] / p.mesh.height);
+      m.displacement()[i] = s * X[i][0];
+      m.displacement()[i + 1] = s * X[i][1];
+      m.displacement()[i + 2] = -0.1 * X[i][2];
+    }
+    dealii::Vector<double> r;
+    dealii::SparseMatrix<double> K(m.sparsity_pattern());
+    const double residual_s = seconds_per_call([&] { m.assemble_residual(m.displacement(), r); }, 20);
+    const double tangent_s = seconds_per_call([&] { m.assemble_system(m.displacement(), K, r); }, 10);
+    const TensionFieldNeoHookeanMembrane classify(mu);
+    unsigned int wrinkled = 0, points = 0;
+    for (unsigned int c = 0; c < m.n_cells(); ++c)
+      for (unsigned int q = 0; q < m.quadrature_points_per_cell(); ++q, ++points)
+        wrinkled += classify.state(m.quadrature_data(c, q).C) == WrinklingState::wrinkled;
+    const bool plain = model == MaterialModel::neo_hookean;
+    std::printf("wrinkling state, %u dofs Q1, %s: residual %.3e s, tangent %.3e s (%u of %u points wrinkled)\n",
+                m.n_dofs(), plain ? "neo-Hookean" : "tension field", residual_s, tangent_s, wrinkled, points);
+    char entry[200];
+    std::snprintf(entry, sizeof entry, ",\"wrinkling_%s_residual_s\":%.4e,\"wrinkling_%s_tangent_s\":%.4e",
+                  plain ? "neo_hookean" : "tension_field", residual_s, plain ? "neo_hookean" : "tension_field",
+                  tangent_s);
+    json += entry;
+  }
+  return json + "}";
+}
 } // namespace
 
 int main(int argc, char **argv) {
@@ -131,6 +212,7 @@ int main(int argc, char **argv) {
   }
   const std::string q1 = query_costs(1), q2 = query_costs(2);
   std::printf("[%s,%s]\n", q1.c_str(), q2.c_str());
+  std::printf("%s\n", material_costs().c_str());
   // A DEM step for the steel spheres of the validation tests: 0.2 T_R, T_R ~ 2.7 us.
   const double dem_step = 0.2 * 2.7e-6;
   std::string json = "[";
@@ -140,15 +222,11 @@ int main(int argc, char **argv) {
     for (double target : {1e3, 1e4, 5e4}) {
       if (quick && target > 1e3)
         continue;
-      MembraneParameters p;
-      p.mesh.radius = 0.0505;
-      p.mesh.height = 0.2;
-      p.mesh.n_wedges = 4;
-      p.mesh.degree = degree;
       // dofs ~ 3 (degree n_phi)(degree n_z), with n_z ~ 2.5 n_phi (square cells).
       const double n_phi = std::sqrt(target / 3.0 / 2.5) / degree;
-      p.mesh.cells_around = std::max(1u, static_cast<unsigned int>(std::lround(n_phi)));
-      p.mesh.cells_along_height = std::max(1u, static_cast<unsigned int>(std::lround(2.5 * n_phi)));
+      const MembraneParameters p =
+          specimen_sleeve(degree, std::max(1u, static_cast<unsigned int>(std::lround(n_phi))),
+                          std::max(1u, static_cast<unsigned int>(std::lround(2.5 * n_phi))));
       Membrane m(p);
       dealii::Vector<double> r;
       dealii::SparseMatrix<double> K(m.sparsity_pattern());
