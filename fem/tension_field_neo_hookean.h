@@ -43,10 +43,12 @@
 // tangent's condition number by ~1e3, harmless for the direct LU; a Newton step that turns a
 // wrinkled point taut overshoots by up to 1/eps, which the line search's halvings absorb
 // (Membrane/Newton/Maximum line search halvings).  Measured on the shortened sleeve of the
-// unit tests (TensionField.ShortenedSleeve...; 4 x 8 Q2 cells, 10% shortening): eps = 1e-2
-// lets the residual compression buckle the sheet (Newton stalls on a near-singular tangent),
-// eps = 1e-4 makes the overshoot too large (Newton stalls in the first load steps); 1e-3
-// converged in every case tried, with at most 16 halvings.
+// unit tests (TensionField.ShortenedSleeve...; 4 x 8 Q2 cells, 5-10% shortening, eight
+// pressures and load-step counts, Newton allowed 40 iterations and 30 halvings per load
+// step): eps = 1e-2 stalled Newton in two cases on a near-singular
+// tangent (full steps of ~1 m; presumably the 10x larger residual compression buckling the
+// sheet), eps = 1e-4 in five (overshoots of 1e4, stalled line searches); 1e-3 converged in all
+// eight, with at most 16 halvings.
 //
 // Thickness stretch of the relaxed state: taut l3 = 1/(l1 l2); wrinkled l3 = l1^-1/2 (the
 // material strip has stretches l1, l1^-1/2, l1^-1/2); slack l3 = 1 (stress free).  It is
