@@ -58,15 +58,18 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     scheme_ = std::make_unique<StabilisedStaggered>(*membrane_, membrane.newton, parameters_.resolve_tolerance);
   else
     scheme_ = std::make_unique<ExplicitStaggered>(membrane.explicit_dynamics);
-  // The cells with no vertex on a platen edge.
-  middle_.assign(membrane_->n_cells(), 1);
-  for (const auto &cell : membrane_->triangulation().active_cell_iterators())
-    for (const unsigned int f : cell->face_indices())
-      if (cell->face(f)->at_boundary() && (cell->face(f)->boundary_id() == fem::WedgeBoundary::bottom ||
-                                           cell->face(f)->boundary_id() == fem::WedgeBoundary::top))
-        middle_[cell->active_cell_index()] = 0;
+  // The cells of the middle half of the height (their reference centres between H/4 and 3H/4),
+  // at least the middle row.
+  middle_.assign(membrane_->n_cells(), 0);
+  {
+    const double H0 = membrane.mesh.height, h = H0 / membrane_->parameters().mesh.n_z();
+    for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
+      const double z = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
+      middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.25 * H0, 0.5 * h) ? 1 : 0;
+    }
+  }
   v0_ = v1_ = surface_->enclosed_volume();
-  a0_ = a1_ = surface_->area();
+  a0_ = a1_ = radial_area();
   m0_ = m1_ = middle_area();
   interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
   const dem::ParticleStore &p = sys_.particles();
@@ -147,17 +150,24 @@ double MembraneBoundary::volume() const {
   return v0_ + s * (v1_ - v0_);
 }
 
+double MembraneBoundary::radial_area() const {
+  double a = 0.0;
+  for (unsigned int c = 0; c < membrane_->n_cells(); ++c)
+    a += surface_->cell_radial_area(c);
+  return a;
+}
+
 double MembraneBoundary::middle_area() const {
   double a = 0.0;
   for (unsigned int c = 0; c < membrane_->n_cells(); ++c)
     if (middle_[c])
-      a += surface_->cell_area(c);
+      a += surface_->cell_radial_area(c);
   return a;
 }
 
 double MembraneBoundary::radial_stress() const {
   const double s = static_cast<double>(steps_in_interval_) / interval_;
-  return contacts_->normal_force(middle_) / (m0_ + s * (m1_ - m0_));
+  return contacts_->radial_force(middle_) / (m0_ + s * (m1_ - m0_));
 }
 
 void MembraneBoundary::hold(double stress) {
@@ -280,7 +290,7 @@ void MembraneBoundary::exchange() {
   v0_ = v1_, a0_ = a1_, m0_ = m1_;
   surface_->set_time(interval_ * dt);
   v1_ = surface_->enclosed_volume();
-  a1_ = surface_->area();
+  a1_ = radial_area();
   m1_ = middle_area();
   surface_->set_time(0.0);
   coupling_seconds_ += seconds_since(start) - membrane_time;

@@ -16,13 +16,18 @@
 // first exchange happens at the first step (the membrane starts in its reference state).
 //
 // Measurements (compression positive):
-//   radial_stress = sum_c F_c . n_c / A      (contact forces on the membrane along its outward
-//                   normal over the current area A, last evaluation, of the cells that do not
-//                   touch a platen: the sealed edges carry the vacuum on the strips next to the
-//                   platens, where no sphere can press (a sphere's contact lies at least r
-//                   above a platen), so over the whole membrane the contacts carry less than
-//                   sigma_3 (-4% with H = 100 mm, h = 10 mm) although the specimen's middle
-//                   carries it; the whole membrane's figure is radial_stress_all())
+//   radial_stress = sum_c F_c . e_r / A_r    (the contacts' forces on the membrane along the
+//                   horizontal unit vector e_r away from the axis at each contact point, over
+//                   A_r = int n . e_r da, the current area projected on e_r: a pressure p has
+//                   the radial resultant p A_r however the membrane drapes between the spheres,
+//                   so a membrane in balance with its contacts reads p, plus what its own
+//                   stress and the linearised contacts of the last solve add), summed over the
+//                   cells of the middle half of the height
+//                   (their reference centres within H/4 of mid-height): near the platens the
+//                   sealed edges carry the vacuum on the strips no sphere presses (a sphere's
+//                   contact lies at least r above a platen), and the membrane's nodes there pass
+//                   part of it to the contacts of the next row of cells; over the whole membrane
+//                   the contacts read -4% with H = 100 mm, h = 10 mm (radial_stress_all()).
 //   volume        = the volume the membrane encloses with the radial planes and the platens
 //                   (SurfaceQueries::enclosed_volume, linear in time between exchanges)
 //   platen_area   = volume / H               (the mean cross-section, the laboratory's area
@@ -81,14 +86,17 @@ public:
   /// update, volume and area); the contact search is timed by the DEM (external boundaries).
   double membrane_seconds() const { return membrane_seconds_; }
   double coupling_seconds() const { return coupling_seconds_; }
-  /// The membrane's current area (m^2), linear in time between exchanges.
+  /// The membrane's current area projected on the radial direction, int n . e_r da (m^2),
+  /// linear in time between exchanges.
   double area() const;
-  /// The contact forces along the normal over the whole membrane's area (Pa).
-  double radial_stress_all() const { return contacts_->normal_force() / area(); }
+  /// The contact forces along e_r over the whole membrane's radial area (Pa).
+  double radial_stress_all() const { return contacts_->radial_force() / area(); }
 
 private:
   void exchange();
-  /// The area of the cells away from the platens now (m^2).
+  /// The radial area (SurfaceQueries::cell_radial_area) of the whole membrane now, and of the
+  /// cells of the middle half of its height (m^2).
+  double radial_area() const;
   double middle_area() const;
   /// The interval for the contacts now (automatic) or the one set.
   unsigned int choose_interval() const;
@@ -116,7 +124,7 @@ private:
   // volume, area, and area of the cells away from the platens at the start and the end of the
   // current interval
   double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0, m0_ = 0.0, m1_ = 0.0;
-  std::vector<char> middle_; // per cell: touches no platen
+  std::vector<char> middle_; // per cell: in the middle half of the height
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;
   std::deque<double> loads_history_; // |nodal loads| of the exchanges of the current block (N)
   double previous_rms_ = 0.0;        // of the last block's increments (N)

@@ -205,7 +205,9 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     sc.velocity = vec(surface_.velocity(b.point.cell, b.point.xi));
     sc.feature = static_cast<int>(b.point.cell);
     contacts.push_back({row, sc, &t.history});
-    last_.push_back({b.point.cell, b.point.xi, b.point.normal});
+    const Point<3> &at = b.point.point;
+    const double rho = std::hypot(at[0], at[1]);
+    last_.push_back({b.point.cell, b.point.xi, b.point.normal, Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0})});
     b.row = std::numeric_limits<std::uint32_t>::max();
   }
   // A contact of the last step that ended forgets its tangential force and its place (only those
@@ -226,8 +228,8 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
   // evaluation replace the last ones.
   double N[9];
   springs_.resize(contacts.size());
-  last_normal_.resize(contacts.size());
-  normal_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
+  last_radial_.resize(contacts.size());
+  radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const Last &c = last_[q];
     const dem::Vec3 &F = reactions[q].force;
@@ -235,8 +237,8 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
     for (unsigned int b = 0; b < nb; ++b)
       for (unsigned int i = 0; i < 3; ++i)
         impulse_[membrane_.dof(c.cell, b, i)] -= N[b] * F[i] * dt_;
-    last_normal_[q] = -(F[0] * c.normal[0] + F[1] * c.normal[1] + F[2] * c.normal[2]);
-    normal_force_ += last_normal_[q];
+    last_radial_[q] = -(F[0] * c.radial[0] + F[1] * c.radial[1]);
+    radial_force_ += last_radial_[q];
     max_overlap_ = std::max(max_overlap_, contacts[q].contact.overlap);
     sum_overlap_ += contacts[q].contact.overlap;
 
@@ -258,11 +260,11 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
   elapsed_ += dt_;
 }
 
-double MembraneContacts::normal_force(const std::vector<char> &cells) const {
+double MembraneContacts::radial_force(const std::vector<char> &cells) const {
   double f = 0.0;
   for (std::size_t q = 0; q < last_.size(); ++q)
     if (cells[last_[q].cell])
-      f += last_normal_[q];
+      f += last_radial_[q];
   return f;
 }
 

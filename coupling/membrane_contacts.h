@@ -84,11 +84,13 @@ public:
   /// The averaged loads since the last call, and the springs of the last evaluation; restarts
   /// the accumulation.
   ContactLoads take_loads();
-  /// Sum over the contacts of the last evaluation of the force on the membrane along its
-  /// outward normal (N).
-  double normal_force() const { return normal_force_; }
+  /// Sum over the contacts of the last evaluation of the force on the membrane along e_r, the
+  /// horizontal unit vector away from the axis at the contact point (N): what a lateral stress
+  /// gauge reads (along the membrane's normal instead, the tiny test specimen's shear read 0.2%
+  /// more).
+  double radial_force() const { return radial_force_; }
   /// The same over the contacts in the cells marked in `cells` (N).
-  double normal_force(const std::vector<char> &cells) const;
+  double radial_force(const std::vector<char> &cells) const;
   std::size_t n_contacts() const { return last_.size(); }
   /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
   double max_overlap() const { return max_overlap_; }
@@ -160,13 +162,14 @@ private:
     unsigned int cell;
     dealii::Point<2> xi;
     dealii::Tensor<1, 3> normal; // outward (membrane)
+    dealii::Tensor<1, 3> radial; // e_r at the contact point
   };
   std::vector<Last> last_;            // the contacts of the last evaluation, in contact order
-  std::vector<double> last_normal_;   // their normal forces on the membrane (N)
+  std::vector<double> last_radial_;   // their forces on the membrane along e_r (N)
   dealii::Vector<double> impulse_;    // N s per raw dof
   std::vector<fem::PointSpring> springs_;
   double elapsed_ = 0.0, dt_ = 0.0;
-  double normal_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
+  double radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
 };
 
 } // namespace coupling

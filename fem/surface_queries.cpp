@@ -368,6 +368,19 @@ double SurfaceQueries::cell_area(unsigned int cell) const {
   return a;
 }
 
+double SurfaceQueries::cell_radial_area(unsigned int cell) const {
+  // int_unit (x, y, 0)/rho . (dx/dxi_0 x dx/dxi_1) dxi.
+  double a = 0.0;
+  SurfacePoint s;
+  for (unsigned int q = 0; q < quadrature_.size(); ++q) {
+    interpolate(cell, quadrature_.point(q), fraction_, s);
+    const Tensor<1, 3> n_area = cross_product_3d(s.tangent[0], s.tangent[1]);
+    a += quadrature_.weight(q) * (s.position[0] * n_area[0] + s.position[1] * n_area[1]) /
+         std::hypot(s.position[0], s.position[1]);
+  }
+  return a;
+}
+
 double SurfaceQueries::enclosed_volume() const {
   // V = 1/2 sum_cells int_unit (x, y, 0) . (dx/dxi_0 x dx/dxi_1) dxi (oriented outward).
   const Quadrature<2> &quadrature = quadrature_;

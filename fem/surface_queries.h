@@ -104,6 +104,10 @@ public:
   double area() const;
   /// The deformed area of one cell (m^2) at the selected time.
   double cell_area(unsigned int cell) const;
+  /// The area of one cell projected on the radial direction, int n . e_r da (m^2), e_r the
+  /// horizontal unit vector away from the axis: a pressure p on the cell has the radial
+  /// resultant p times this, however the surface is draped.
+  double cell_radial_area(unsigned int cell) const;
   /// Volume enclosed by the membrane, the radial planes and the platens (m^3).
   double enclosed_volume() const;
 
