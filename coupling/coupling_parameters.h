@@ -17,10 +17,19 @@ struct CouplingParameters {
   double max_motion_fraction = 0.5;
   /// The fastest a membrane node moves radially (m/s), as the servo walls' speed limit: an
   /// exchange that would move a node towards or away from the axis by more than
-  /// approach_speed * T has the radial parts of its increment scaled back to it (the next
-  /// exchanges carry on from there): the vacuum draws the membrane onto a specimen at most this
-  /// fast.  Along the axis the membrane follows the platens.
+  /// approach_speed * T has its whole increment scaled back to that (the next exchanges carry
+  /// on from there; the platens' edge values stay exact): the vacuum draws the membrane onto a
+  /// specimen at most this fast.
   double approach_speed = 0.15;
+  /// Every membrane node gets the support spring k* = p A_node / (0.1 r) (relaxed where it is),
+  /// not only those whose contacts hold them with less (sum_c N_I(xi_c) k_c < k*).  For contacts
+  /// sparser than the nodes: a contact is one point spring on its cell's nodes and holds one
+  /// combination of them only, the others having no stiffness in a membrane without tension
+  /// (no bending stiffness).  The membrane mounted just touching Thornton's FCC array (16
+  /// contacts of vanishing overlap on 56 nodes) otherwise had a singular tangent: Newton
+  /// increments of 0.35 m, the line search failing.  Off by default: on the tiny specimen's
+  /// dense contacts it slowed the membrane enough to lower sigma_radial in shear by ~2-3%.
+  bool support_every_node = false;
   /// The membrane is mounted stretched axially by this factor (its stress-free length is the
   /// specimen's height over it).  1: mounted slack-free.  (Stretched by 1.15, the tension kept
   /// the tiny test specimen creeping under the membrane, its unbalanced force ratio at 0.018

@@ -95,7 +95,8 @@ void MembraneBoundary::add_support_floor(fem::MembraneLoads &loads) const {
   // by at most 0.1 r per exchange instead of collapsing under the pressure (a membrane under
   // pressure without support has no equilibrium).  Consolidated, the contacts hold every node
   // far above k* (each ~1e5-1e6 N/m against k* ~ 3e4 N/m for 5 mm balls at 80 kPa): no floor,
-  // no bias.
+  // no bias.  With CouplingParameters::support_every_node, k* on every node, also those the
+  // contacts hold (a contact is one point spring on its cell's nodes, holding one combination).
   const fem::Membrane &m = *membrane_;
   const std::size_t n_contacts = loads.springs.size();
   std::vector<double> support(m.n_dofs(), 0.0);
@@ -116,16 +117,17 @@ void MembraneBoundary::add_support_floor(fem::MembraneLoads &loads) const {
   const auto &points = m.fe().base_element(0).get_unit_support_points();
   const double rho_t = m.parameters().material.density * m.parameters().material.thickness;
   const dealii::Vector<double> &u = m.displacement();
+  const bool every = parameters_.support_every_node;
   for (const FreeNode &n : nodes_) {
     const double area = m.lumped_mass()[n.dof] / rho_t; // int N_I dA (m^2)
     const double needed = pressure_ * area / (0.1 * r_min_);
-    if (support[n.dof] >= needed)
+    if (!every && support[n.dof] >= needed)
       continue;
     fem::PointSpring s;
     s.cell = n.cell;
     s.xi = points[n.node];
     for (unsigned int i = 0; i < 3; ++i) {
-      s.stiffness[i][i] = needed - support[n.dof];
+      s.stiffness[i][i] = every ? needed : needed - support[n.dof];
       s.anchor[i] = u[m.dof(n.cell, n.node, i)];
     }
     loads.springs.push_back(s);
@@ -236,9 +238,11 @@ void MembraneBoundary::exchange() {
     if (!std::isfinite(x))
       fail("the membrane's displacement is no longer finite");
 
-  // The speed limit, on the radial motion only (towards or away from the axis; along the axis
-  // the membrane follows its platen-driven edges, up to the platen's speed): the radial parts of
-  // the increment scaled back together.
+  // The speed limit, on the radial motion (towards or away from the axis): the whole increment
+  // scaled back, so that the membrane moves along the path of its solution.  (Its radial parts
+  // alone scaled back left the others whole: the membrane drawn onto Thornton's FCC array moved
+  // 11.6 um in one interval of 13 steps, its radial part capped at 1.2 um, a state far from any
+  // equilibrium that the instability check below stopped.)  The platens' values are restored.
   {
     dealii::Vector<double> &u_new = membrane_->displacement();
     const auto &X = membrane_->support_points();
@@ -250,12 +254,8 @@ void MembraneBoundary::exchange() {
     const double limit = parameters_.approach_speed * interval_ * dt;
     if (largest > limit) {
       const double s = limit / largest;
-      for (dealii::types::global_dof_index k = 0; k + 2 < u_new.size(); k += 3) {
-        const double rho = std::hypot(X[k][0], X[k][1]), ex = X[k][0] / rho, ey = X[k][1] / rho;
-        const double radial = ex * (u_new[k] - u_previous_[k]) + ey * (u_new[k + 1] - u_previous_[k + 1]);
-        u_new[k] -= (1.0 - s) * radial * ex;
-        u_new[k + 1] -= (1.0 - s) * radial * ey;
-      }
+      for (dealii::types::global_dof_index k = 0; k < u_new.size(); ++k)
+        u_new[k] = u_previous_[k] + s * (u_new[k] - u_previous_[k]);
       membrane_->constraints().distribute(u_new); // the platen values and the periodic images exactly
     }
   }
@@ -264,10 +264,15 @@ void MembraneBoundary::exchange() {
   contacts_->surface_moved(motion);
   // Too long an interval: five exchanges in a row moving the membrane by more than the fraction
   // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).
+  // Only once the membrane rests on the specimen (its contacts carry at least half the vacuum's
+  // load p A): while it approaches, the speed limit sets its motion and the first contacts'
+  // overlaps start from zero (the membrane mounted just touching the FCC array was stopped at
+  // its first exchange: 12 um of motion against an overlap of 8e-10 m).
   const double overlap = contacts_->max_overlap();
-  too_fast_ = overlap > 0.0 && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
+  const bool resting = contacts_->normal_force() >= 0.5 * pressure_ * area();
+  too_fast_ = resting && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
   // ... or once by ten times as much (an interval that long may see few exchanges in all).
-  if (too_fast_ >= 5 || (overlap > 0.0 && motion > 10.0 * parameters_.max_motion_fraction * overlap)) {
+  if (too_fast_ >= 5 || (resting && motion > 10.0 * parameters_.max_motion_fraction * overlap)) {
     std::ostringstream s;
     s << "the coupling interval of " << interval_ << " DEM steps is too long: the membrane moved " << motion
       << " m in one interval, more than " << parameters_.max_motion_fraction << " of the largest contact overlap ("

@@ -30,8 +30,9 @@
 // Failures stop the run with dem::NumericalInstability naming the step and time (exit 3 in
 // `triaxial`): the membrane's Newton failing, a non-finite membrane state, the exchanged loads
 // oscillating with a growing amplitude (watch_oscillation), or the membrane moving in one interval by more than
-// `max_motion_fraction` of the largest contact overlap five exchanges in a row (the interval
-// too long for the contacts to follow: the lag would be silently wrong).
+// `max_motion_fraction` of the largest contact overlap five exchanges in a row, once the
+// contacts carry half the vacuum's load (the interval too long for the contacts to follow: the
+// lag would be silently wrong; while the membrane approaches, the speed limit sets its motion).
 #include "coupling_parameters.h"
 #include "coupling_scheme.h"
 #include "lateral_boundary.h"
@@ -95,7 +96,7 @@ private:
   /// Throws dem::NumericalInstability with the step, time and `what`.
   [[noreturn]] void fail(const std::string &what) const;
   void watch_oscillation(double total_load);
-  /// Springs on the nodes the contacts support too weakly (see the definition).
+  /// Springs on the free nodes, relaxed where they are (see the definition).
   void add_support_floor(fem::MembraneLoads &loads) const;
 
   dem::DemSystem &sys_;
