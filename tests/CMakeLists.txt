@@ -55,6 +55,8 @@ function(wedge_add_coupling_test name source tier)
 endfunction()
 
 wedge_add_coupling_test(test_coupling_membrane_contacts coupling/test_membrane_contacts.cpp unit)
+wedge_add_coupling_test(test_coupling_thornton_membrane coupling/test_thornton_membrane.cpp validation)
+target_link_libraries(test_coupling_thornton_membrane PRIVATE wedge_packing) # the FCC lattice
 
 # dem: packing files.
 wedge_add_test(test_dem_packing_csv dem/test_packing_csv.cpp unit dem)

@@ -6,8 +6,9 @@
 // sigma_1 = F_platen / (theta/2 R^2), sigma_3 = F_radial / (theta R H); their ratio
 // 2 H F_platen / (R F_radial) does not depend on what area is assigned to the lattice.
 //
-// A rigid cylinder touches only the outermost spheres of one of the two layer types, so sigma_3 reaches the array as point loads on
-// a few spheres, and whether the array survives consolidation intact depends on its outline.
+// A rigid cylinder touches only the outermost spheres of one of the two layer types, so
+// sigma_3 reaches the array as point loads on a few spheres, and whether the array survives
+// consolidation intact depends on its outline.
 // At R = 12.41 r (four sites per quarter on the outermost shell) it does: the coordination
 // number goes from 9.95 to 9.32 only (spheres at the outline lose a contact), checked below.
 // At R = 10.2, 14.6 or 16.5 r the same consolidation collapses part of the array (Z 4.6-6.7):
