@@ -19,10 +19,10 @@
 // not touch a platen, over those rows' area.  For a cylindrical membrane of radius R,
 // sigma_1 / sigma_3 = 2 h_mid F_platen / (R F_mid): the rigid test's 2 H F_platen / (R F_radial),
 // independent of the area assigned to the lattice, with H replaced by the height h_mid of the
-// rows whose contacts are counted.  The membrane has 7 cell rows: the boundaries z = k H / 7 lie
-// within 0.01 r of the planes midway between layers (H / 7 = sqrt 2 r s + 2 (r - delta_w) / 7
-// against the layer pitch sqrt 2 r s), so the 5 middle rows hold whole layers 2-7, three A-B
-// periods, and h_mid = 6 pitches.  (The rigid cylinder's H spans 8 pitches plus the two
+// rows whose contacts are counted.  The membrane has 7 cell rows: the platen rows' inner
+// boundaries z = H / 7 and 6 H / 7 lie within 0.01 r of the planes midway between layers 1-2 and
+// 7-8 (H / 7 = sqrt 2 r s + 2 (r - delta_w) / 7 against r - delta_w + sqrt 2 r s / 2), so the
+// 5 middle rows hold whole layers 2-7, three A-B periods, and h_mid = 6 pitches.  (The rigid cylinder's H spans 8 pitches plus the two
 // sphere-platen gaps: 11.9 r against 11.3 r, so its ratio reads 5.2% above this per-layer one.)
 //
 // Membrane friction 0.3 (the app's default), not 0: the membrane has no bending stiffness and
