@@ -72,7 +72,7 @@ using thornton::r;
 using thornton::sigma3;
 constexpr double R_over_r = 12.41;             // the rigid test's array
 constexpr unsigned int cells_around = 6;       // 15 degrees, 8.1 mm
-constexpr unsigned int cells_along_height = 7; // row boundaries midway between layers (above)
+constexpr unsigned int cells_along_height = 7; // platen rows ending midway between layers (above)
 constexpr double rate = 0.1, strain_end = 3e-3; // 1/s, and the axial strain
 constexpr unsigned int window = 200;            // steps averaged per sample (0.1 ms)
 
