@@ -58,6 +58,8 @@ wedge_add_coupling_test(test_coupling_membrane_contacts coupling/test_membrane_c
 # The wedge under its membrane against the full specimen in the closed sleeve (a packing too).
 wedge_add_coupling_test(test_coupling_membrane_replication coupling/test_membrane_replication.cpp validation)
 target_link_libraries(test_coupling_membrane_replication PRIVATE wedge_packing)
+wedge_add_coupling_test(test_coupling_thornton_membrane coupling/test_thornton_membrane.cpp validation)
+target_link_libraries(test_coupling_thornton_membrane PRIVATE wedge_packing) # the FCC lattice
 
 # dem: packing files.
 wedge_add_test(test_dem_packing_csv dem/test_packing_csv.cpp unit dem)
