@@ -58,14 +58,13 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     scheme_ = std::make_unique<StabilisedStaggered>(*membrane_, membrane.newton, parameters_.resolve_tolerance);
   else
     scheme_ = std::make_unique<ExplicitStaggered>(membrane.explicit_dynamics);
-  // The cells of the middle half of the height (their reference centres between H/4 and 3H/4),
-  // at least the middle row.
+  // The cells measured (CouplingParameters::measured_height_fraction), at least the middle row.
   middle_.assign(membrane_->n_cells(), 0);
   {
     const double H0 = membrane.mesh.height, h = H0 / membrane_->parameters().mesh.n_z();
     for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
       const double z = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
-      middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.25 * H0, 0.5 * h) ? 1 : 0;
+      middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0, 0.5 * h) ? 1 : 0;
     }
   }
   v0_ = v1_ = surface_->enclosed_volume();
@@ -279,7 +278,7 @@ void MembraneBoundary::exchange() {
   // overlaps start from zero (the membrane mounted just touching the FCC array was stopped at
   // its first exchange: 12 um of motion against an overlap of 8e-10 m).
   const double overlap = contacts_->max_overlap();
-  const bool resting = contacts_->normal_force() >= 0.5 * pressure_ * area();
+  const bool resting = contacts_->radial_force() >= 0.5 * pressure_ * area();
   too_fast_ = resting && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
   // ... or once by ten times as much (an interval that long may see few exchanges in all).
   if (too_fast_ >= 5 || (resting && motion > 10.0 * parameters_.max_motion_fraction * overlap)) {
