@@ -50,6 +50,7 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     membrane_->constraints().distribute(u);
   }
   z_top0_ = z_bottom0_ + membrane.mesh.height; // the reference of the top edge's displacement
+  top_w_ = sys_.wall(top_).point().z() - z_top0_;
   surface_ = std::make_unique<fem::SurfaceQueries>(*membrane_);
   contacts_ = std::make_shared<MembraneContacts>(*membrane_, *surface_, material, sys_.skin());
   sys_.add_external_boundary(contacts_);
@@ -247,6 +248,7 @@ void MembraneBoundary::exchange() {
     if (!std::isfinite(x))
       fail("the membrane's displacement is no longer finite");
 
+  double radial_motion = 0.0; // the largest node motion towards or away from the axis (m)
   // The speed limit, on the radial motion (towards or away from the axis): the whole increment
   // scaled back, so that the membrane moves along the path of its solution.  (Its radial parts
   // alone scaled back left the others whole: the membrane drawn onto Thornton's FCC array moved
@@ -267,9 +269,18 @@ void MembraneBoundary::exchange() {
         u_new[k] = u_previous_[k] + s * (u_new[k] - u_previous_[k]);
       membrane_->constraints().distribute(u_new); // the platen values and the periodic images exactly
     }
+    radial_motion = std::min(largest, limit);
   }
   surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
-  const double motion = surface_->max_node_motion();
+  // The motion the contacts must follow: towards or away from the particles (radial), and the
+  // sealed edges' with the platens, which drag the membrane along the specimen.  Not the whole
+  // motion: along its surface a wrinkled membrane (nearly without stiffness in its plane) may
+  // slide fast under the contacts' friction without threatening them (the physical specimen's
+  // moved 11.7 um in 12 DEM steps at 9% axial strain, its radial motion within the speed
+  // limit, and the whole motion's check stopped the run).
+  const double motion = std::max(radial_motion, std::max(std::abs(loads.top_displacement - top_w_),
+                                                         std::abs(loads.bottom_displacement - bottom_w_)));
+  top_w_ = loads.top_displacement, bottom_w_ = loads.bottom_displacement;
   contacts_->surface_moved(surface_->max_point_motion());
   // Too long an interval: five exchanges in a row moving the membrane by more than the fraction
   // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).

@@ -34,7 +34,8 @@
 //                                            correction A0 (1 - eps_v) / (1 - eps_a))
 // Failures stop the run with dem::NumericalInstability naming the step and time (exit 3 in
 // `triaxial`): the membrane's Newton failing, a non-finite membrane state, the exchanged loads
-// oscillating with a growing amplitude (watch_oscillation), or the membrane moving in one interval by more than
+// oscillating with a growing amplitude (watch_oscillation), or the membrane moving (radially, or
+// its edges with the platens) in one interval by more than
 // `max_motion_fraction` of the largest contact overlap five exchanges in a row, once the
 // contacts carry half the vacuum's load (the interval too long for the contacts to follow: the
 // lag would be silently wrong; while the membrane approaches, the speed limit sets its motion).
@@ -116,6 +117,7 @@ private:
   std::unique_ptr<CouplingScheme> scheme_;
   double z_bottom0_ = 0.0, z_top0_ = 0.0;
   double pressure_ = 0.0;
+  double top_w_ = 0.0, bottom_w_ = 0.0; // the platens' displacements at the last exchange (m)
   double r_min_ = 0.0; // smallest particle radius (m)
   bool fixed_ = false;
   unsigned int interval_ = 1, steps_in_interval_ = 0;
