@@ -411,7 +411,8 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
                     "elastic force is held and the viscous forces add 2-12% to sigma_3 in shear.");
   prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
                     "Consolidated when |sigma / sigma_3 - 1| is below this for the axial and (servo) "
-                    "radial stress, both averaged over a window.");
+                    "radial stress, both averaged over a window (under the membrane the vacuum is sigma_3 "
+                    "exactly: the radial stress its contacts carry is reported, not waited for).");
   prm.declare_entry("Consolidation unbalanced force ratio", "0.01", Patterns::Double(0, 1),
                     "Consolidated (and, with Preparation/Target porosity = 0, compacted) also needs the mean net "
                     "force on a particle below this fraction of the mean contact force, at the end of a window: "

@@ -1,7 +1,7 @@
 #pragma once
 // What confines a triaxial specimen laterally, as the test stages (triaxial_stages.h) see it:
-// the rigid cylinder of the DEM-only test (RigidCylinder) now, the membrane next; the box
-// example's two side walls too.  Stresses compression positive.
+// the rigid cylinder of the DEM-only test (RigidCylinder), the membrane (MembraneBoundary); the
+// box example's two side walls too.  Stresses compression positive.
 namespace coupling {
 
 class LateralBoundary {
@@ -16,6 +16,12 @@ public:
   virtual double volume() const = 0;
   /// From now on its radial stress is held at `stress` (Pa) (a stress servo).
   virtual void hold(double stress) = 0;
+  /// Whether radial_stress() is what hold() controls, so that a consolidation waits for it to
+  /// reach the stress held (a servo wall); false where the stress is applied exactly and the
+  /// contacts' figure is a measurement (the membrane: the vacuum is the confinement, and how far
+  /// the contacts' pressure lies from it is the membrane's own share and its discretisation,
+  /// which no waiting changes).
+  virtual bool holds_measured_stress() const { return true; }
   /// From now on it keeps its shape (a mould).
   virtual void fix() = 0;
   /// Before each step (TriaxialStages::step): bring what follows the specimen's shape up to

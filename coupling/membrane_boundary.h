@@ -67,6 +67,7 @@ public:
   double platen_area() const override { return volume() / height(); }
   double volume() const override;
   void hold(double stress) override;
+  bool holds_measured_stress() const override { return false; }
   void fix() override { fixed_ = true; }
   void update() override;
 

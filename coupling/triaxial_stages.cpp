@@ -95,7 +95,8 @@ bool TriaxialStages::consolidate(double sigma3, bool lateral_servo, double shear
   const double tol = settings_.tolerance, max_rate = settings_.creep_fraction * shear_rate;
   return run_windows(Stage::consolidation, max_steps, [&](const Window &w) {
     const bool extra = !also || also(w); // every window: `also` may keep a state
-    return std::abs(w.axial / sigma3 - 1.0) < tol && (!lateral_servo || std::abs(w.radial / sigma3 - 1.0) < tol) &&
+    const bool radial_held = !lateral_servo || !lateral_.holds_measured_stress() || std::abs(w.radial / sigma3 - 1.0) < tol;
+    return std::abs(w.axial / sigma3 - 1.0) < tol && radial_held &&
            w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate && extra;
   }, last);
 }

@@ -67,7 +67,8 @@ public:
   Outcome compact(double stress, double target_porosity, double porosity_tolerance, std::uint64_t max_steps,
                   Window &last);
   /// The top platen a servo at sigma_3 and, if lateral_servo, the lateral boundary held at it:
-  /// windows until both stresses are within the tolerance, the unbalanced force ratio below
+  /// windows until both stresses are within the tolerance (the radial one where the boundary
+  /// holds its measured stress, LateralBoundary::holds_measured_stress), the unbalanced force ratio below
   /// its limit and the creep rate below creep_fraction * shear_rate (a loose specimen creeping
   /// with balanced forces would start the shear from a moving state), or max_steps.
   /// `also`, if given, is a further condition on each window (a benchmark's own rest criterion).
