@@ -69,24 +69,21 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     }
   }
   v0_ = v1_ = surface_->enclosed_volume();
-  a0_ = a1_ = radial_area();
-  m0_ = m1_ = middle_area();
+  radial_areas(a0_, m0_);
+  a1_ = a0_, m1_ = m0_;
   interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
   const dem::ParticleStore &p = sys_.particles();
   r_min_ = *std::min_element(p.r.begin(), p.r.begin() + p.size());
-  // The nodes that can move (x dof not constrained), each with the cells around it.
+  // The nodes that can move (x dof not constrained), each once.
   const fem::Membrane &m = *membrane_;
-  std::vector<int> entry(m.n_dofs(), -1);
+  std::vector<char> seen(m.n_dofs(), 0);
   for (unsigned int c = 0; c < m.n_cells(); ++c)
     for (unsigned int b = 0; b < m.nodes_per_cell(); ++b) {
       const auto dof = m.dof(c, b, 0);
-      if (m.homogeneous_constraints().is_constrained(dof))
+      if (m.homogeneous_constraints().is_constrained(dof) || seen[dof])
         continue;
-      if (entry[dof] < 0) {
-        entry[dof] = static_cast<int>(nodes_.size());
-        nodes_.push_back({c, b, dof, {}});
-      }
-      nodes_[entry[dof]].cells.push_back(c);
+      seen[dof] = 1;
+      nodes_.push_back({c, b, dof});
     }
 }
 
@@ -152,19 +149,13 @@ double MembraneBoundary::volume() const {
   return v0_ + s * (v1_ - v0_);
 }
 
-double MembraneBoundary::radial_area() const {
-  double a = 0.0;
-  for (unsigned int c = 0; c < membrane_->n_cells(); ++c)
-    a += surface_->cell_radial_area(c);
-  return a;
-}
-
-double MembraneBoundary::middle_area() const {
-  double a = 0.0;
-  for (unsigned int c = 0; c < membrane_->n_cells(); ++c)
-    if (middle_[c])
-      a += surface_->cell_radial_area(c);
-  return a;
+void MembraneBoundary::radial_areas(double &whole, double &middle) const {
+  whole = middle = 0.0;
+  for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
+    const double a = surface_->cell_radial_area(c);
+    whole += a;
+    middle += middle_[c] ? a : 0.0;
+  }
 }
 
 double MembraneBoundary::radial_stress() const {
@@ -305,8 +296,7 @@ void MembraneBoundary::exchange() {
   v0_ = v1_, a0_ = a1_, m0_ = m1_;
   surface_->set_time(interval_ * dt);
   v1_ = surface_->enclosed_volume();
-  a1_ = radial_area();
-  m1_ = middle_area();
+  radial_areas(a1_, m1_);
   surface_->set_time(0.0);
   coupling_seconds_ += seconds_since(start) - membrane_time;
 }

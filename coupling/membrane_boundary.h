@@ -98,9 +98,8 @@ public:
 private:
   void exchange();
   /// The radial area (SurfaceQueries::cell_radial_area) of the whole membrane now, and of the
-  /// cells of the middle half of its height (m^2).
-  double radial_area() const;
-  double middle_area() const;
+  /// cells measured (middle_) (m^2), in one pass.
+  void radial_areas(double &whole, double &middle) const;
   /// The interval for the contacts now (automatic) or the one set.
   unsigned int choose_interval() const;
   /// Throws dem::NumericalInstability with the step, time and `what`.
@@ -134,11 +133,10 @@ private:
   double previous_rms_ = 0.0;        // of the last block's increments (N)
   unsigned int growth_ = 0;          // blocks in a row whose rms grew (watch_oscillation)
   dealii::Vector<double> u_previous_;
-  /// Every unconstrained node once: a (cell, node) of it, its x dof, the cells around it.
+  /// Every unconstrained node once: a (cell, node) of it and its x dof.
   struct FreeNode {
     unsigned int cell, node;
     dealii::types::global_dof_index dof;
-    std::vector<unsigned int> cells;
   };
   std::vector<FreeNode> nodes_;
 };
