@@ -197,12 +197,12 @@ unsigned int MembraneBoundary::choose_interval() const {
 void MembraneBoundary::exchange() {
   const auto start = Clock::now();
   const double dt = sys_.time_step();
-  ContactLoads gathered = contacts_->take_loads();
   started_ = true;
   steps_in_interval_ = 0;
   ++exchanges_;
   const dealii::Vector<double> &u = membrane_->displacement();
-  if (fixed_ || pressure_ == 0.0 || gathered.elapsed == 0.0) {
+  if (fixed_ || pressure_ == 0.0 || contacts_->gathered_time() == 0.0) {
+    contacts_->take_loads(dt); // dropped
     // A mould, or no vacuum yet, or no contact loads gathered yet (the first step under the
     // vacuum): the membrane keeps its shape; it is first solved with the loads of an interval.
     interval_ = fixed_ || pressure_ == 0.0 ? (parameters_.interval > 0 ? parameters_.interval : 100) : 1;
@@ -213,6 +213,7 @@ void MembraneBoundary::exchange() {
     return;
   }
   interval_ = choose_interval();
+  ContactLoads gathered = contacts_->take_loads(interval_ * dt);
   fem::MembraneLoads loads;
   loads.pressure = pressure_;
   loads.bottom_displacement = sys_.wall(bottom_).point().z() - z_bottom0_;

@@ -194,8 +194,14 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     // through, turns with the row, R^(k - k_last).  (Unturned, a circumferential force at one
     // plane is radial at the other, and the contact law projects it away: the wedge then lost
     // the friction of a sphere sliding over the seam that the full cylinder keeps.)
-    if (t.turn >= 0 && t.turn != turn)
+    if (t.turn >= 0 && t.turn != turn) {
       t.history = view.wedge.rotation(turn - t.turn) * t.history;
+      t.travel = view.wedge.rotation(turn - t.turn) * t.travel;
+    }
+    if (t.interval != taken_)
+      t.travel.setZero(), t.time = 0.0, t.interval = taken_;
+    t.travel += p.v[row] * view.dt;
+    t.time += view.dt;
     t.cell = b.point.cell;
     t.xi = b.point.xi;
     t.turn = turn;
@@ -207,7 +213,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     contacts.push_back({row, sc, &t.history});
     const Point<3> &at = b.point.point;
     const double rho = std::hypot(at[0], at[1]);
-    last_.push_back({b.point.cell, b.point.xi, b.point.normal, Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0})});
+    last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0})});
     b.row = std::numeric_limits<std::uint32_t>::max();
   }
   // A contact of the last step that ended forgets its tangential force and its place (only those
@@ -229,6 +235,7 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
   double N[9];
   springs_.resize(contacts.size());
   last_radial_.resize(contacts.size());
+  last_damping_.resize(contacts.size());
   radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const Last &c = last_[q];
@@ -252,6 +259,7 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
     // it, an under-relaxation that changes nothing at rest (the springs are relaxed where the
     // membrane is).
     const double kn = reactions[q].normal_stiffness, kt = reactions[q].tangential_stiffness;
+    last_damping_[q] = reactions[q].normal_damping;
     max_stiffness_ = std::max(max_stiffness_, kn);
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
@@ -268,23 +276,53 @@ double MembraneContacts::radial_force(const std::vector<char> &cells) const {
   return f;
 }
 
-ContactLoads MembraneContacts::take_loads() {
+ContactLoads MembraneContacts::take_loads(double interval) {
   ContactLoads loads;
   loads.elapsed = elapsed_;
   loads.nodal_forces = impulse_;
   if (elapsed_ > 0.0)
     loads.nodal_forces /= elapsed_;
-  // Relaxed where the membrane is now: the spring only answers a change of the membrane.
+  // Relaxed where the membrane keeps the contact's overlap: at u_h(xi) now plus the particle's
+  // mean normal velocity over the interval times T (v_n T n, n the membrane's outward normal):
+  // a particle held still by its springs (anchor u_h) made a membrane that follows a moving
+  // specimen lag, and the springs then carried a standing share (k_n + gamma_n / T) v_n T of the
+  // contact force: in the tiny specimen's shear 2.3 N of the 86 N the contacts put on the
+  // membrane, read as sigma_radial +3%; anchored on the particles' motion, 0.01 N.
   const dealii::Vector<double> &u = membrane_.displacement();
   double N[9];
   loads.springs = springs_;
-  for (fem::PointSpring &s : loads.springs) {
+  // The membrane moves to its new state at the speed Delta / T over the next interval T, and
+  // the viscous normal force -gamma_n v_n answers that speed: the interval's mean contact force
+  // changes by -(k_n + gamma_n / T) Delta_n.  Without gamma_n / T the membrane's Newton sees
+  // contacts softer than they are and, on short intervals, overshoots: for one node with the
+  // geometry interpolated over the interval, its error goes as e_{n+2} = (1 - a/2 - b) e_{n+1} +
+  // (b - a/2) e_n, a = k_n / K, b = gamma_n / (T K), K the Newton's spring: with K = k_n it
+  // diverges with period 2 once gamma_n / T > k_n; with K = k_n + gamma_n / T it converges.
+  // (Measured in the tiny specimen's shear, m = 2: two nodes flipped in turn at every exchange,
+  // the speed limit clipped them and scaled the whole membrane's increment by ~0.3, and the
+  // membrane stayed 3.6 N out of balance with its 84 N of contact loads: sigma_radial +7%.)
+  for (std::size_t q = 0; q < loads.springs.size(); ++q) {
+    const double c = last_damping_[q] / interval;
+    const Tensor<1, 3> &n = last_[q].normal;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j)
+        loads.springs[q].stiffness[i][j] += c * n[i] * n[j];
+  }
+  for (std::size_t q = 0; q < loads.springs.size(); ++q) {
+    fem::PointSpring &s = loads.springs[q];
     const unsigned int nb = surface_.shape_values(s.xi, N);
     s.anchor = Tensor<1, 3>();
     for (unsigned int b = 0; b < nb; ++b)
       for (unsigned int i = 0; i < 3; ++i)
         s.anchor[i] += N[b] * u[membrane_.dof(s.cell, b, i)];
+    const Touch &t = touch_[static_cast<std::size_t>(last_[q].id)];
+    if (t.interval == taken_ && t.time > 0.0) {
+      const Tensor<1, 3> &n = last_[q].normal;
+      const double vn = (t.travel[0] * n[0] + t.travel[1] * n[1] + t.travel[2] * n[2]) / t.time;
+      s.anchor += (vn * interval) * n;
+    }
   }
+  ++taken_;
   impulse_ = 0.0;
   elapsed_ = 0.0;
   return loads;

@@ -44,7 +44,8 @@
 // shape functions, f_I += N_I(xi) (-F) dt, into a nodal impulse (N s) per dof of the raw
 // (unconstrained) vector; take_loads() divides by the time accumulated: the averaged nodal
 // loads of the interval (impulse / time), and it returns the linearised contacts of the last
-// step (PointSpring: K = k_n n n + k_t (I - n n), sliding contacts too: see receive_reactions).
+// step (PointSpring: K = (k_n + gamma_n / T) n n + k_t (I - n n), sliding contacts too: see
+// receive_reactions and take_loads).
 #include "dem/boundaries/external_boundary.h"
 
 #include "fem/membrane.h"
@@ -59,7 +60,7 @@ namespace coupling {
 /// What the contacts gave the membrane over an interval.
 struct ContactLoads {
   dealii::Vector<double> nodal_forces;   ///< impulse / time per raw dof (N)
-  std::vector<fem::PointSpring> springs; ///< of the last force evaluation, relaxed at u_h(xi) now
+  std::vector<fem::PointSpring> springs; ///< of the last force evaluation, relaxed at u_h(xi) + v_n T n
   double elapsed = 0.0;                  ///< the time they were gathered over (s)
 };
 
@@ -81,9 +82,11 @@ public:
   /// The surface moved (an exchange updated it): by at most `distance` (m) over the coming
   /// interval, on top of what it moved since the last rebuild.
   void surface_moved(double distance);
-  /// The averaged loads since the last call, and the springs of the last evaluation; restarts
-  /// the accumulation.
-  ContactLoads take_loads();
+  /// The averaged loads since the last call, and the springs of the last evaluation for a
+  /// membrane that moves over the next `interval` (s); restarts the accumulation.
+  ContactLoads take_loads(double interval);
+  /// The time the loads have been gathered over since the last take_loads (s).
+  double gathered_time() const { return elapsed_; }
   /// Sum over the contacts of the last evaluation of the force on the membrane along e_r, the
   /// horizontal unit vector away from the axis at the contact point (N): what a lateral stress
   /// gauge reads (along the membrane's normal instead, the tiny test specimen's shear read 0.2%
@@ -105,6 +108,11 @@ private:
     unsigned int cell = 0;
     dealii::Point<2> xi;
     int turn = -1; ///< k of the row it was seen through (0: the owner); -1: no contact
+    /// The particle's velocity integrated over the steps of interval `interval` it touched in
+    /// (m), and their time (s): its mean velocity, which the springs' anchors follow.
+    dem::Vec3 travel = dem::Vec3::Zero();
+    double time = 0.0;
+    unsigned long interval = 0;
   };
   /// The nearest point of a row's candidate cells.
   struct RowHit {
@@ -159,6 +167,7 @@ private:
   std::vector<std::int64_t> previous_ids_; // ids in contact the step before
   std::vector<char> touching_;             // per id: in contact this step (reset after the step)
   struct Last {
+    std::int64_t id;
     unsigned int cell;
     dealii::Point<2> xi;
     dealii::Tensor<1, 3> normal; // outward (membrane)
@@ -166,9 +175,11 @@ private:
   };
   std::vector<Last> last_;            // the contacts of the last evaluation, in contact order
   std::vector<double> last_radial_;   // their forces on the membrane along e_r (N)
+  std::vector<double> last_damping_;  // their normal damping coefficients gamma_n (N s/m)
   dealii::Vector<double> impulse_;    // N s per raw dof
   std::vector<fem::PointSpring> springs_;
   double elapsed_ = 0.0, dt_ = 0.0;
+  unsigned long taken_ = 0; // intervals taken (take_loads)
   double radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
 };
 

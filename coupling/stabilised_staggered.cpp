@@ -8,7 +8,7 @@ namespace coupling {
 
 bool StabilisedStaggered::advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double) {
   // Kept as it is while it balances the new loads: the out-of-balance nodal force (one residual
-  // assembly, the springs relaxed where the membrane is) below the tolerance times the largest
+  // assembly at the present state, springs included) below the tolerance times the largest
   // nodal load.  (Comparing the loads with those of the last solve instead froze a membrane that
   // the last solve had left off equilibrium: the contacts' loads of an interval repeat.)
   const bool same_platens = has_solved_ && loads.bottom_displacement == bottom_ && loads.top_displacement == top_;

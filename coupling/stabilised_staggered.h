@@ -3,11 +3,13 @@
 // against the particles': a node weighs ~3e-5 kg, a 5 mm steel ball 5e-4 kg) and each exchange
 // solves its equilibrium with Newton (fem::QuasiStaticSolver) under the vacuum, the platen
 // displacements, the averaged contact loads F and the contacts linearised about the state the
-// particles left them in:
-//   r(u) = f_int(u) + f_p(u) - sum_c N_c [F_c - K_c (u_h(xi_c) - u_h^0(xi_c))] = 0,
-//   K_c = k_n n n + k_t (I - n n)   (k_t also while the contact slides: an under-relaxation),
-// so the membrane moves as it would against particles held still, not as if the contact loads
-// stayed whatever it does.  Without the springs the latex (E t ~ 420 N/m) is far softer than
+// particles left them in, moving on at their mean normal velocity v_n over the next interval T:
+//   r(u) = f_int(u) + f_p(u) - sum_c N_c [F_c - K_c (u_h(xi_c) - u_h^0(xi_c) - v_n T n)] = 0,
+//   K_c = (k_n + gamma_n / T) n n + k_t (I - n n)
+// (gamma_n the viscous normal damping: the membrane moving at Delta / T over the interval
+// changes the contact's mean viscous force by gamma_n Delta / T; k_t also while the contact
+// slides: an under-relaxation), so the membrane moves as it would against particles that go on
+// as they went, not as if the contact loads stayed whatever it does (MembraneContacts::take_loads).  Without the springs the latex (E t ~ 420 N/m) is far softer than
 // its contacts (~1e5 N/m each): a lagged load moves it by (F - p A)/(E t) per exchange, hundreds
 // of times the overlap it came from, and the loads of the next interval overshoot (the
 // explicit scheme's instability, at any interval).  With them the membrane's motion per

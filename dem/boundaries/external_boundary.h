@@ -45,6 +45,7 @@ struct ExternalReaction {
   Vec3 force;                        ///< on the particle (N), in the row's frame
   double normal_stiffness = 0.0;     ///< dF_n/d(overlap) of the elastic normal force (N/m)
   double tangential_stiffness = 0.0; ///< k_t of the tangential spring (N/m)
+  double normal_damping = 0.0;       ///< gamma of the viscous normal force -gamma v_n (N s/m)
   bool sliding = false;              ///< the tangential force at the Coulomb cap
 };
 

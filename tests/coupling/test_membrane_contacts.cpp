@@ -189,7 +189,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     mc.receive_reactions(contacts, {dem::ExternalReaction{F, 1e5, 0.0}});
     // One step's loads: the mean over one step is the step's reaction; the contact's point is
     // its spring's.
-    const coupling::ContactLoads loads = mc.take_loads();
+    const coupling::ContactLoads loads = mc.take_loads(1e-7);
     EXPECT_NEAR(loads.elapsed, 1e-7, 1e-22);
     ASSERT_EQ(loads.springs.size(), 1u);
     double N[9];
@@ -213,7 +213,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   EXPECT_LT((total - sum).norm(), 1e-14);
   EXPECT_NEAR(Mz, moment, 1e-16 * 50 * std::abs(moment));
   // Taken: the next interval starts from zero.
-  EXPECT_EQ(mc.take_loads().nodal_forces.l2_norm(), 0.0);
+  EXPECT_EQ(mc.take_loads(1e-7).nodal_forces.l2_norm(), 0.0);
 
   // Over an interval of three steps the loads are the impulse over the time, the mean force
   // (not the last step's): forces 1, 2 and 6 N give 3 N.
@@ -226,7 +226,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     ASSERT_EQ(contacts.size(), 1u);
     mc.receive_reactions(contacts, {dem::ExternalReaction{f * contacts[0].contact.normal, 1e5, 0.0}});
   }
-  const coupling::ContactLoads loads = mc.take_loads();
+  const coupling::ContactLoads loads = mc.take_loads(1e-7);
   EXPECT_NEAR(loads.elapsed, 3e-7, 1e-21);
   double magnitude2 = 0.0;
   for (unsigned int i = 0; i < 3; ++i) {

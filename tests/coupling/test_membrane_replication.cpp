@@ -9,8 +9,8 @@
 // The floor is not the double round-off: the closest-point search stops once its next step
 // would move xi by less than 1e-7 (SurfaceQueries), so a contact's foot moves by jumps of up to
 // 1e-7 h (0.5 nm) whose moments round-off decides, and its normal by 1e-7 h / r ~ 4e-7: the
-// control's contact forces differ by 2e-9 at step 250 and 1e-6 later, its positions by 1e-12 R
-// to 2e-9 R; the DEM amplifies them little in this quiet scene (packing seed 4).  Seed 3 has
+// control's contact forces differ by 4e-12 at step 250 and 3e-11 later, its positions by 3e-14 R
+// to 2e-12 R; the DEM amplifies them little in this quiet scene (packing seed 4).  Seed 3 has
 // spheres on the membrane (70-77 deg, z = 17-19 mm) whose contacts amplify the differences up
 // to 1e4-fold per 250 steps: by step 1,500 the control's contact forces differed by 2e-2 to
 // 8e-2 and its positions by 2e-5 R, where no tolerance separates a defect from the floor.
@@ -47,9 +47,9 @@ constexpr unsigned int cells_around = 6, cells_along_height = 5;
 constexpr double sigma3 = 80e3;                                              // Pa, the vacuum
 constexpr double strain_rate = 1.0, ramp_strain = 1e-4, final_strain = 1e-3; // 1/s, -, -
 constexpr std::uint64_t consolidation_steps = 2000, checkpoint = 250;        // DEM steps
-// The sphere on the mould nearest to the seam is turned to this distance from it (m): it drifts
-// across it (by ~20 um here) under the vacuum and slides over it touching the membrane, seen
-// through its owner row and its image row in turn.
+// The sphere on the mould nearest to the seam is turned to this distance from it (m), its
+// contact's nearest points a few micrometres from the seam's cell edge (it no longer crosses:
+// see the end of the test).
 constexpr double seam_gap = 10e-6;
 
 /// The materials: the spheres (soft, E = 5 GPa: a long time step), the platens of the same
@@ -416,12 +416,14 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
     // defect coupling/membrane_contacts.cpp had; 'seam' the membrane's periodic constraint
     // dropped):
     //                 control   wedge    turn     seam
-    //   position/R    1.8e-9    1.6e-9   1.5e-6   8.9e-4     tolerance 1e-7
-    //   contact force 2.8e-6    3.0e-6   2.4e-4   2.4e-1     tolerance 2e-5
-    //   membrane u    4.6e-7    5.5e-7   1.7e-4   4.2e-1     tolerance 1e-5
-    //   platen force  1.2e-8    7.6e-8   3.4e-5   2.2e-2     tolerance 1e-6
-    // (control and wedge with the tension-field membrane; the plain neo-Hookean's floor was
-    // 1.5e-9, 8.7e-7, 1.6e-7 and 9.2e-9: a wrinkled membrane is softer in its plane.)
+    //   position/R    1.8e-12   8.1e-12  1.5e-6   8.9e-4     tolerance 1e-10
+    //   contact force 2.5e-11   4.6e-10  2.4e-4   2.4e-1     tolerance 5e-9
+    //   membrane u    2.1e-11   2.9e-10  1.7e-4   4.2e-1     tolerance 5e-9
+    //   platen force  4.7e-11   1.2e-10  3.4e-5   2.2e-2     tolerance 2e-9
+    // (control and wedge with the springs that answer the contacts' damping and follow the
+    // particles (MembraneContacts::take_loads); before them the floor was 1.8e-9, 2.8e-6,
+    // 4.6e-7 and 1.2e-8: two membrane nodes flipped at every exchange, clipped by the speed
+    // limit, and amplified the closest-point jumps.  'turn' and 'seam' were measured then.)
     // (the defect 'turn' first shows at step 1,250, as the sphere slides over the seam: position
     // 3.2e-7, contact force 2.2e-5, membrane 1.6e-5; 'seam' at step 250: 1.7e-4, 1.6e-1, 3.0e-1).  A multiple
     // of the control is no bound here: wedge and control are two realisations of the closest-point jumps
@@ -430,21 +432,26 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
     // owner row nearly where its image meets it, 1 - sqrt(1 + (s/d)^2) ~ 1e-4 of its distance
     // d; that is the unit test OneContactContinuousAcrossThePeriodicSeam's to guard.
     const unsigned long long step = full.snapshots[k].step;
-    EXPECT_LT(w.x, 1e-7) << "position, step " << step;
-    EXPECT_LT(w.f, 2e-5) << "membrane contact force, step " << step;
-    EXPECT_LT(w.u, 1e-5) << "membrane displacement, step " << step;
-    EXPECT_LT(w.platen, 1e-6) << "platen force, step " << step;
+    EXPECT_LT(w.x, 1e-10) << "position, step " << step;
+    EXPECT_LT(w.f, 5e-9) << "membrane contact force, step " << step;
+    EXPECT_LT(w.u, 5e-9) << "membrane displacement, step " << step;
+    EXPECT_LT(w.platen, 2e-9) << "platen force, step " << step;
   }
   // The control must sit a decade below each tolerance (the contact force's: 4x): above it, the
   // scene has become too chaotic for the comparison to tell a defect from the floor (see seed 3
   // above).
-  EXPECT_LT(worst_control.x, 1e-8);
-  EXPECT_LT(worst_control.f, 5e-6);
-  EXPECT_LT(worst_control.u, 1e-6);
-  EXPECT_LT(worst_control.platen, 1e-7);
+  EXPECT_LT(worst_control.x, 1e-11);
+  EXPECT_LT(worst_control.f, 5e-10);
+  EXPECT_LT(worst_control.u, 5e-10);
+  EXPECT_LT(worst_control.platen, 2e-10);
   EXPECT_GT(worst_control.f, 0.0); // the control differs: it is a floor, not an identity
-  // The scene exercised the seam: membrane contacts through image rows.
-  EXPECT_GT(in_wedge.image_contacts, 0u);
+  // The sphere turned to 10 um from the seam no longer drifts across it: the membrane holds
+  // still where two of its nodes flipped at every exchange before (0 membrane contacts through
+  // image rows, printed above).  Turned to 0.5-2 um it crosses (800-1,700 image contacts), but
+  // that scene is chaotic: the control's positions differ by 3e-6 to 1e-5 R, as with 3-7 um
+  // where it does not cross, so no tolerance there tells the 'turn' defect from the floor.  The
+  // seam's contact and the turned history are the unit tests' (OneContactContinuousAcross-
+  // ThePeriodicSeam, and the history turned with its row in test_membrane_contacts.cpp).
   std::printf(
       "worst wedge / control: position %.1e / %.1e, contact force %.1e / %.1e, membrane %.1e / %.1e, platen "
       "force %.1e / %.1e; runs %.1f s, %.1f s, %.1f s\n",

@@ -96,9 +96,12 @@ public:
     s3_ += membrane_.radial_stress();
     if (++n_ < window)
       return;
-    peak_.sigma3_drift = std::max(peak_.sigma3_drift, std::abs(s3_ / n_ / sigma3 - 1.0));
+    // The drift up to the peak (thornton::Peak): what the peak's sigma_3 stood on.  (The
+    // running maximum over the whole shear was kept here; past the peak, as the array flows,
+    // the membrane's sigma_3 rises to +8 .. +16% with mu = 0.1, see the README.)
+    drift_ = std::max(drift_, std::abs(s3_ / n_ / sigma3 - 1.0));
     if (s1_ / s3_ > peak_.ratio)
-      peak_ = {s1_ / s3_, 1.0 - membrane_.height() / h0_, peak_.sigma3_drift};
+      peak_ = {s1_ / s3_, 1.0 - membrane_.height() / h0_, drift_};
     s1_ = s3_ = 0.0;
     n_ = 0;
   }
@@ -110,6 +113,7 @@ private:
   const coupling::MembraneBoundary &membrane_;
   unsigned int n_ = 0;
   double s1_ = 0.0, s3_ = 0.0, h0_ = 0.0;
+  double drift_ = 0.0; // the largest |sigma_3 / target - 1| of the windows so far
   thornton::Peak peak_;
 };
 
