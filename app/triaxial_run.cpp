@@ -427,11 +427,13 @@ void TriaxialRun::write_summary() const {
                   "{\"type\": \"membrane\", \"cells\": %u, \"dofs\": %u, \"scheme\": \"%s\", "
                   "\"interval_steps\": %u, \"exchanges\": %lu, \"solves\": %lu, \"contacts\": %zu, "
                   "\"max_overlap_over_radius\": %.6g, \"mean_overlap_over_radius\": %.6g, "
-                  "\"radial_stress_whole_membrane\": %.9g}",
+                  "\"radial_stress_whole_membrane\": %.9g, \"membrane_axial_strain\": %.9g, "
+                  "\"membrane_axial_stress\": %.9g, \"astm_membrane_correction\": %.9g}",
                   m.n_cells(), static_cast<unsigned int>(m.n_dofs()), membrane_->scheme().name(),
                   membrane_->interval(), membrane_->exchanges(), membrane_->solves(),
                   membrane_->contacts().n_contacts(), membrane_->contacts().max_overlap() / r_min,
-                  membrane_->contacts().mean_overlap() / r_min, membrane_->radial_stress_all());
+                  membrane_->contacts().mean_overlap() / r_min, membrane_->radial_stress_all(),
+                  membrane_->membrane_axial_strain(), membrane_->membrane_axial_stress(), astm_correction());
     lateral = text;
   }
   char text[4096];
@@ -480,6 +482,14 @@ void TriaxialRun::write_summary() const {
   });
 }
 
+double TriaxialRun::astm_correction() const {
+  // ASTM D4767: the membrane as a compression shell, Delta sigma_1 = 4 E_m t_m eps / D, D the
+  // membrane's diameter as mounted, eps its shortening since.
+  const fem::MaterialParameters &mat = membrane_->membrane().parameters().material;
+  const double D = 2.0 * membrane_->membrane().parameters().mesh.radius;
+  return 4.0 * mat.youngs_modulus * mat.thickness * membrane_->membrane_axial_strain() / D;
+}
+
 void TriaxialRun::print_timing() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
@@ -495,6 +505,10 @@ void TriaxialRun::print_timing() const {
               t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces - t.external,
               t.integration, t.images, membrane_s, coupling_s, t.external, coupling_s - t.external, steps,
               n * steps / t.total());
+  if (membrane_)
+    std::printf("the membrane's own axial stress %.1f Pa at its shortening of %.2f%% (ASTM D4767's correction "
+                "4 E t eps / D: %.1f Pa)\n",
+                membrane_->membrane_axial_stress(), 100.0 * membrane_->membrane_axial_strain(), astm_correction());
   if (membrane_)
     std::printf("membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps)\n",
                 100.0 * (membrane_s + coupling_s) / (t_setup_ + t_preparation_ + t_consolidation_ + t_shear_),

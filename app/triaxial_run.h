@@ -105,6 +105,8 @@ private:
   void write_final_packing() const;
   void write_summary() const;
   void print_timing() const;
+  /// ASTM D4767's membrane correction 4 E_m t_m eps / D for the membrane now (Pa; membrane runs).
+  double astm_correction() const;
 
   TriaxialParameters prm_;
   std::string dir_;

@@ -94,6 +94,15 @@ public:
   double area() const;
   /// The contact forces along e_r over the whole membrane's radial area (Pa).
   double radial_stress_all() const { return contacts_->radial_force() / area(); }
+  /// The membrane's own axial stress on the top platen (Pa, compression positive): its sealed
+  /// edge's force (fem::Membrane::edge_axial_force, at the last exchange's state) over
+  /// platen_area(); what ASTM D4767's membrane correction 4 E_m t_m eps / D estimates for a
+  /// membrane that carries compression (a tension-field one wrinkles instead).
+  double membrane_axial_stress() const {
+    return membrane_->edge_axial_force(membrane_->displacement(), true) / platen_area();
+  }
+  /// The membrane's shortening since it was mounted, 1 - H / H_mount.
+  double membrane_axial_strain() const { return 1.0 - height() / (z_top0_ - z_bottom0_); }
 
 private:
   void exchange();

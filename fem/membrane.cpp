@@ -445,4 +445,42 @@ double Membrane::strain_energy(const Vector<double> &u) const {
   return energy;
 }
 
+double Membrane::edge_axial_force(const Vector<double> &u, bool top) const {
+  // The edge's nodes lie at z = 0 or z = H in the reference; their internal forces are raw
+  // (every node, the periodic images too: each is a node of the wedge's edge).
+  const double t0 = parameters_.material.thickness, z_edge = top ? parameters_.mesh.height : 0.0;
+  const double tol = 1e-9 * parameters_.mesh.height;
+  const unsigned int nb = nodes_per_cell_;
+  std::vector<Tensor<1, 3>> u_nodes(nb);
+  double f_z = 0.0; // sum of the edge nodes' internal forces along +z (N)
+  for (unsigned int c = 0; c < n_cells(); ++c) {
+    bool on_edge = false;
+    for (unsigned int b = 0; b < nb; ++b) {
+      on_edge = on_edge || std::abs(support_points_[dof(c, b, 2)][2] - z_edge) < tol;
+      for (unsigned int i = 0; i < 3; ++i)
+        u_nodes[b][i] = u[dof(c, b, i)];
+    }
+    if (!on_edge)
+      continue;
+    for (unsigned int q = 0; q < n_q_; ++q) {
+      const QuadraturePointData &d = qp_data_[c * n_q_ + q];
+      const Tensor<1, 2> *dN = &shape_grad_[(c * n_q_ + q) * nb];
+      Tensor<1, 3> f[2];
+      deformed_tangents(c, q, u_nodes.data(), f);
+      const SymmetricTensor<2, 2> S = material_->evaluate(surface_metric(f)).stress;
+      for (unsigned int b = 0; b < nb; ++b) {
+        if (std::abs(support_points_[dof(c, b, 2)][2] - z_edge) >= tol)
+          continue;
+        // dE/du_Iz : S with dE_ab = sym(f_a,z dN_b)
+        const double dE00 = f[0][2] * dN[b][0], dE11 = f[1][2] * dN[b][1],
+                     dE01 = 0.5 * (f[0][2] * dN[b][1] + f[1][2] * dN[b][0]);
+        f_z += d.JxW * t0 * (S[0][0] * dE00 + S[1][1] * dE11 + 2.0 * S[0][1] * dE01);
+      }
+    }
+  }
+  // The platen holds the edge's nodes with f_ext = f_int (in balance) and takes -f_int from
+  // them; compression positive is along +z at the top, -z at the bottom.
+  return top ? -f_z : f_z;
+}
+
 } // namespace fem

@@ -78,6 +78,12 @@ public:
   const dealii::Vector<double> &lumped_mass() const { return lumped_mass_; }
   /// Strain energy (J) of u, for checks.
   double strain_energy(const dealii::Vector<double> &u) const;
+  /// The axial force (N) the membrane's own stress at u exerts on the top platen (top = true)
+  /// or the bottom one, compression positive (a shortened membrane that carries compression
+  /// pushes the platens apart): the internal nodal forces f_I = int t0 S : dE/du_I dA of its
+  /// sealed edge's nodes, along the edge's outward axis.  What a load cell on the platen reads
+  /// of the membrane besides the particles (ASTM D4767's membrane correction models it).
+  double edge_axial_force(const dealii::Vector<double> &u, bool top) const;
 
   // --- the discretisation, for the steppers, the queries and the output -----------------
   const MembraneParameters &parameters() const { return parameters_; }

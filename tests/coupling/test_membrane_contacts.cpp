@@ -280,3 +280,68 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
   history = touch_at(inside, 0);
   EXPECT_LT((*history - h).norm(), 1e-15) << history->transpose();
 }
+
+// The contact linearised for the membrane's Newton (take_loads): its normal spring is
+// k_n + gamma_n / T (the membrane moving to its new state over the next interval T changes the
+// contact's mean viscous force by gamma_n Delta / T), its tangential one k_t, and it is relaxed
+// where the membrane keeps the overlap as the particle goes on at its mean normal velocity of
+// the interval: anchor = u_h(xi) + (v_mean . n) T n.
+TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
+  fem::Membrane m(wedge_parameters());
+  deform(m);
+  fem::SurfaceQueries q(m);
+  coupling::MembraneContacts mc(m, q, 1, 1e-3);
+  const dem::PeriodicWedge wedge(4);
+  Scene s = sphere_at(wedge, 0.4, 0.5 * H);
+  rebuilt(mc, wedge, s);
+  const double dt = 1e-7, T = 4e-7, kn = 1e5, kt = 2e4, gamma = 3.0; // s, s, N/m, N/m, N s/m
+  const dem::Vec3 velocities[3] = {{0.01, 0.02, 0.005}, {0.03, -0.01, 0.0}, {-0.01, 0.02, 0.01}}; // m/s
+  dem::Vec3 inward = dem::Vec3::Zero();
+  for (const dem::Vec3 &v : velocities) {
+    s.particles.v[0] = v;
+    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
+    std::vector<dem::ExternalContact> contacts;
+    mc.find_contacts(view, contacts);
+    ASSERT_EQ(contacts.size(), 1u);
+    ASSERT_EQ(contacts[0].row, 0u);
+    inward = contacts[0].contact.normal;
+    mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
+  }
+  const coupling::ContactLoads loads = mc.take_loads(T);
+  ASSERT_EQ(loads.springs.size(), 1u);
+  const fem::PointSpring &spring = loads.springs[0];
+  // n: the membrane's outward normal at the spring's point (the contact's inward normal is
+  // minus it to the closest point's tolerance only, ~4e-7 here); the stiffness to round-off.
+  const Tensor<1, 3> n = q.evaluate(spring.cell, spring.xi).normal;
+  EXPECT_LT((n + Tensor<1, 3>({inward[0], inward[1], inward[2]})).norm(), 1e-5);
+  const Tensor<1, 3> along_n = spring.stiffness * n;
+  EXPECT_LT((along_n - (kn + gamma / T) * n).norm(), 1e-12 * (kn + gamma / T));
+  Tensor<1, 3> t = cross_product_3d(n, Tensor<1, 3>({0.0, 0.0, 1.0}));
+  t /= t.norm();
+  EXPECT_LT((spring.stiffness * t - kt * t).norm(), 1e-12 * (kn + gamma / T));
+  // The anchor: u_h at the contact point plus the mean velocity's normal part times T.
+  double N[9];
+  const unsigned int nb = q.shape_values(spring.xi, N);
+  Tensor<1, 3> uh;
+  for (unsigned int b = 0; b < nb; ++b)
+    for (unsigned int i = 0; i < 3; ++i)
+      uh[i] += N[b] * m.displacement()[m.dof(spring.cell, b, i)];
+  const dem::Vec3 mean = (velocities[0] + velocities[1] + velocities[2]) / 3.0;
+  const double vn = mean[0] * n[0] + mean[1] * n[1] + mean[2] * n[2];
+  ASSERT_GT(std::abs(vn * T), 1e-9); // m: the shift the test looks for is there
+  EXPECT_LT((spring.anchor - uh - (vn * T) * n).norm(), 1e-12 * uh.norm());
+  // The next interval starts afresh: a sphere at rest gives an anchor at u_h.
+  s.particles.v[0].setZero();
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
+  std::vector<dem::ExternalContact> contacts;
+  mc.find_contacts(view, contacts);
+  mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
+  const coupling::ContactLoads next = mc.take_loads(T);
+  ASSERT_EQ(next.springs.size(), 1u);
+  Tensor<1, 3> uh_next;
+  const unsigned int nb_next = q.shape_values(next.springs[0].xi, N);
+  for (unsigned int b = 0; b < nb_next; ++b)
+    for (unsigned int i = 0; i < 3; ++i)
+      uh_next[i] += N[b] * m.displacement()[m.dof(next.springs[0].cell, b, i)];
+  EXPECT_LT((next.springs[0].anchor - uh_next).norm(), 1e-18);
+}

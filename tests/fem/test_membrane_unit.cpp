@@ -668,3 +668,42 @@ TEST(TensionField, ShortenedSleeveWrinklesInsteadOfCompressing) {
     EXPECT_TRUE(!nh.converged || nh.min_stress < -1e-2 * mu);
   }
 }
+
+// ------------------------------------------------------------------ the membrane's axial load
+// ASTM D4767's membrane correction, Delta sigma_1 = 4 E_m t_m eps_a / D, models the membrane as
+// a shell that shortens with the specimen and carries compression.  A St Venant-Kirchhoff sleeve
+// with nu = 0 shortened by eps with its edges sealed is exactly that shell (uniaxial, no hoop
+// strain, it stays a cylinder): each edge takes F = E t eps (theta R) (1 - 1.5 eps), the
+// Green strain's (-eps + eps^2/2) times the stretch 1 - eps: 0.15% below Hooke at eps = 1e-3,
+// hence 0.5%.  Over the wedge's cross-section theta R^2 / 2 that is 4 E t eps / D.  The
+// tension-field sleeve (the default latex) wrinkles instead: its regularisation keeps 1e-3 of
+// the taut stiffness, so it carries well under 1% of the correction, which therefore does not
+// apply to it as it stands.
+TEST(MembraneAxialForce, CompressionShellCarriesTheAstmCorrection) {
+  const double eps = 1e-3;
+  for (const MaterialModel model : {MaterialModel::st_venant_kirchhoff, MaterialModel::tension_field_neo_hookean}) {
+    MembraneParameters p = scenes::tube(4, 4, 6, 1, EdgeCondition::sealed);
+    p.material.model = model;
+    p.material.poissons_ratio = 0.0;
+    Membrane m(p);
+    QuasiStaticSolver solver(m, p.newton);
+    MembraneLoads loads;
+    loads.top_displacement = -eps * p.mesh.height;
+    solver.solve(loads);
+    const double R = p.mesh.radius, theta = 2.0 * scenes::pi / p.mesh.n_wedges;
+    const double E = p.material.youngs_modulus, t = p.material.thickness;
+    const double top = m.edge_axial_force(m.displacement(), true), bottom = m.edge_axial_force(m.displacement(), false);
+    const double astm = 4.0 * E * t * eps / (2.0 * R), stress = top / (0.5 * theta * R * R);
+    std::printf("%s sleeve shortened by %.0e: edge forces %.6e / %.6e N, membrane axial stress %.2f Pa, ASTM "
+                "4 E t eps / D = %.2f Pa\n",
+                model == MaterialModel::st_venant_kirchhoff ? "St Venant-Kirchhoff (nu = 0)" : "tension-field",
+                eps, top, bottom, stress, astm);
+    if (model == MaterialModel::st_venant_kirchhoff) {
+      EXPECT_NEAR(top / (E * t * eps * theta * R), 1.0, 5e-3);
+      EXPECT_NEAR(stress / astm, 1.0, 5e-3);
+      EXPECT_NEAR(bottom, top, 1e-9 * top); // the shell in balance: what one platen gives, the other takes
+    } else {
+      EXPECT_LT(std::abs(stress), 1e-2 * astm);
+    }
+  }
+}
