@@ -16,4 +16,4 @@ add_library(wedge_membrane_coupling
   membrane_contacts.cpp
   stabilised_staggered.cpp
 )
-target_link_libraries(wedge_membrane_coupling PUBLIC wedge_coupling wedge_fem)
+target_link_libraries(wedge_membrane_coupling PUBLIC wedge_coupling wedge_fem PRIVATE OpenMP::OpenMP_CXX)

@@ -155,22 +155,35 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   dt_ = view.dt;
   seen_ids_.clear();
 
-  // The nearest point of each candidate row; of a particle's rows the nearest wins.
-  for (std::uint32_t q = 0; q < rows_.size(); ++q) {
-    const std::uint32_t row = rows_[q];
+  // The nearest point of each candidate row (in parallel over the DEM's threads: each row's
+  // search reads the surface and the last step's contacts only and writes its own entries), then
+  // of a particle's rows the nearest wins, in row order (the same contacts at any thread count).
+  const std::int64_t n_rows = static_cast<std::int64_t>(rows_.size());
+  hits_.resize(rows_.size());
+  touches_.resize(rows_.size());
+#pragma omp parallel for schedule(static) num_threads(view.threads) if (view.threads > 1 && n_rows > 64)
+  for (std::int64_t k = 0; k < n_rows; ++k) {
+    const std::uint32_t q = static_cast<std::uint32_t>(k), row = rows_[q];
     Clearance &clear = clearance_[q];
+    touches_[q] = 0;
     const double slack = clear.gap - (travel_ - clear.travel);
     if (slack > 0.0 && (p.x[row] - clear.x).squaredNorm() < slack * slack)
       continue;
-    const std::int64_t id = p.id[row];
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
-    const RowHit hit = nearest(view, q, id, turn);
-    const double depth = overlap(hit, p.r[row]);
+    hits_[q] = nearest(view, q, p.id[row], turn);
+    const double depth = overlap(hits_[q], p.r[row]);
     if (!(depth > 0.0)) {
       clear = {p.x[row], -depth, travel_ - interval_motion_}; // the surface moves all through the interval
       continue;
     }
     clear.gap = 0.0;
+    touches_[q] = 1;
+  }
+  for (std::uint32_t q = 0; q < rows_.size(); ++q) {
+    if (!touches_[q])
+      continue;
+    const RowHit &hit = hits_[q];
+    const std::int64_t id = p.id[rows_[q]];
     RowHit &b = best_[static_cast<std::size_t>(id)];
     if (b.row == std::numeric_limits<std::uint32_t>::max()) {
       seen_ids_.push_back(id);

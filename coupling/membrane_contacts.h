@@ -159,6 +159,8 @@ private:
     double gap = 0.0, travel = 0.0;
   };
   std::vector<Clearance> clearance_; // per candidate
+  std::vector<RowHit> hits_;         // per candidate: its nearest point this step
+  std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
   std::vector<Touch> touch_;           // by particle id

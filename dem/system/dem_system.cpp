@@ -327,7 +327,7 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
                                                  : std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < externals_.size(); ++k) {
     ExternalBoundary &b = *externals_[k];
-    const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_};
+    const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, settings_.threads};
     external_contacts_.clear();
     b.find_contacts(view, external_contacts_);
     external_forces<Law>(p_, pair_constants_, external_contacts_, b.material(), n_builtin_surfaces() + k, dt_,

@@ -50,6 +50,19 @@ void deform(fem::Membrane &m) {
   m.constraints().distribute(u);
 }
 
+/// The bulged wedge membrane, its surface queries, its contacts (membrane material 1, skin
+/// 1 mm) and the 90 degree wedge: the scene of every test here.
+fem::Membrane &deformed(fem::Membrane &m) {
+  deform(m);
+  return m;
+}
+struct BulgedWedge {
+  fem::Membrane m{wedge_parameters()};
+  fem::SurfaceQueries q{deformed(m)};
+  coupling::MembraneContacts mc{m, q, 1, 1e-3};
+  const dem::PeriodicWedge wedge{4};
+};
+
 /// One sphere at the physical angle psi (may be < 0: across the seam) and height z, a distance
 /// R + u_r(psi, z) - r + overlap0 from the axis; stored as the wedge stores it: the owner turned
 /// into [0, theta], with the image that lies on the other side of the nearer periodic plane.
@@ -112,11 +125,8 @@ Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, do
 /// crease seen from inside) the nearest point passes from one face to the other at equal
 /// distance: |F| stays continuous and n turns at once by the crease's angle (~5e-3 rad here).
 double walk(const char *what, double psi0, double psi1, double z0, double z1, int n) {
-  fem::Membrane m(wedge_parameters());
-  deform(m);
-  fem::SurfaceQueries q(m);
-  coupling::MembraneContacts mc(m, q, 1, 1e-3);
-  const dem::PeriodicWedge wedge(4);
+  BulgedWedge scene;
+  auto &[m, q, mc, wedge] = scene;
   Sample last{0, 0.0, dem::Vec3::Zero()};
   double worst = 0.0, worst_t = 0.0, worst_turn = 0.0;
   for (int k = 0; k <= n; ++k) {
@@ -169,11 +179,8 @@ TEST(MembraneContacts, OneContactContinuousAcrossThePeriodicSeam) {
 // moment about the axis is that of the reactions applied at the interpolated points x_h(xi)
 // (the exact cylinder between the nodes differs from x_h by O(h^2), 0.3% of R here).
 TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
-  fem::Membrane m(wedge_parameters());
-  deform(m);
-  fem::SurfaceQueries q(m);
-  coupling::MembraneContacts mc(m, q, 1, 1e-3);
-  const dem::PeriodicWedge wedge(4);
+  BulgedWedge scene;
+  auto &[m, q, mc, wedge] = scene;
   dem::Vec3 sum = dem::Vec3::Zero(), total = dem::Vec3::Zero();
   double moment = 0.0, Mz = 0.0;
   const int steps = 7;
@@ -245,11 +252,8 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
 // circumferential force at phi = 0 is radial at phi = theta, and the contact law projects it
 // away (measured in the wedge-vs-cylinder replication: a sphere sliding over the seam).
 TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
-  fem::Membrane m(wedge_parameters());
-  deform(m);
-  fem::SurfaceQueries q(m);
-  coupling::MembraneContacts mc(m, q, 1, 1e-3);
-  const dem::PeriodicWedge wedge(4);
+  BulgedWedge scene;
+  auto &[m, q, mc, wedge] = scene;
   const double z = 0.55 * H, delta = 2e-3; // rad: the centre 0.1 mm from the plane phi = 0
   // The owner at psi (< 0: drifted across, not yet turned in), its image turned by theta.
   const auto at = [&](double psi) {
@@ -287,11 +291,8 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
 // where the membrane keeps the overlap as the particle goes on at its mean normal velocity of
 // the interval: anchor = u_h(xi) + (v_mean . n) T n.
 TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
-  fem::Membrane m(wedge_parameters());
-  deform(m);
-  fem::SurfaceQueries q(m);
-  coupling::MembraneContacts mc(m, q, 1, 1e-3);
-  const dem::PeriodicWedge wedge(4);
+  BulgedWedge scene;
+  auto &[m, q, mc, wedge] = scene;
   Scene s = sphere_at(wedge, 0.4, 0.5 * H);
   rebuilt(mc, wedge, s);
   const double dt = 1e-7, T = 4e-7, kn = 1e5, kt = 2e4, gamma = 3.0; // s, s, N/m, N/m, N s/m
