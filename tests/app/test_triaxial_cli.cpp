@@ -112,11 +112,33 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
 // membrane of 6 x 7 cells of 6 mm): consolidated in the mould, then under the vacuum until at
 // rest, then sheared to 0.5%.  The membrane holds sigma_3: the contact pressure on it (its
 // middle half, sigma_radial) within 2% of sigma_3 at the end of consolidation (measured
-// -1.4%; the last consolidation rows -1.4 to -2.1%, the whole specimen's Love-Weber lateral
-// stress -2.6 to -3%) and within 3% on every shear row (the first rows are the consolidated
-// state, down to -2.3%; by 0.5% strain +1.6%, rising further with strain: the linearised
-// contacts' share, README); the overlaps of its contacts below 1% of r; its snapshots written
-// as a ParaView series.  A membrane that does not hold the vacuum misses by tens of %.
+// -0.8%, the whole specimen's Love-Weber lateral stress -2.7%) and within 3% on every shear row
+// (to 3% strain the rows read -2.1 .. +3.0%, mean +0.9%: 15 contacts a row; before the springs
+// answered the contacts' damping, +5% by 1.8%); the overlaps of its contacts below 1% of r;
+// its snapshots written as a ParaView series.  A membrane that does not hold the vacuum
+// misses by tens of %.
+// The membrane test at a fixed thread count is bit-for-bit deterministic: the contact search
+// runs over the DEM's threads, each candidate row writing only its own entries, the contacts
+// merged in row order.  Two runs with 2 threads give the same history.csv byte for byte.
+TEST(TriaxialCli, MembraneRunAtTwoThreadsIsDeterministic) {
+  const std::string prm = write_file("membrane_threads.prm", tiny_case);
+  std::string histories[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = work_dir() / ("membrane_threads_" + std::to_string(k));
+    fs::remove_all(out);
+    std::string log;
+    ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() +
+                           " --set \"Lateral boundary/Type=membrane\" --set \"Loading/Final axial strain=0.002\""
+                           " --set \"Numerics/Threads=2\"",
+                       log),
+              0)
+        << log;
+    histories[k] = read_text(out / "history.csv");
+  }
+  EXPECT_GT(histories[0].size(), 1000u);
+  EXPECT_EQ(histories[0], histories[1]);
+}
+
 TEST(TriaxialCli, MembraneHoldsTheVacuum) {
   const std::string prm = write_file("membrane.prm", tiny_case);
   const fs::path out = work_dir() / "membrane_out";
