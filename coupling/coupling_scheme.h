@@ -8,8 +8,8 @@
 //  2. advance(membrane, loads, T): `loads` holds the vacuum pressure, the platen displacements
 //     (the edges follow the platens), the contact reactions averaged over the interval
 //     (impulse / time, MembraneContacts::take_loads) and the contacts linearised at their
-//     last state (springs relaxed where the membrane keeps their overlaps as the particles go
-//     on at their mean normal velocity); on return
+//     last state (springs relaxed where the membrane keeps the contacts as they are while the
+//     particles go on at their mean velocity); on return
 //     membrane.displacement() is the state the DEM moves the membrane to over the next
 //     interval;
 //  3. the boundary hands the new state to the surface (update(u1, u2, T)) and the DEM goes on.

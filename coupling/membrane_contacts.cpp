@@ -295,12 +295,15 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   loads.nodal_forces = impulse_;
   if (elapsed_ > 0.0)
     loads.nodal_forces /= elapsed_;
-  // Relaxed where the membrane keeps the contact's overlap: at u_h(xi) now plus the particle's
-  // mean normal velocity over the interval times T (v_n T n, n the membrane's outward normal):
-  // a particle held still by its springs (anchor u_h) made a membrane that follows a moving
-  // specimen lag, and the springs then carried a standing share (k_n + gamma_n / T) v_n T of the
-  // contact force: in the tiny specimen's shear 2.3 N of the 86 N the contacts put on the
-  // membrane, read as sigma_radial +3%; anchored on the particles' motion, 0.01 N.
+  // Relaxed where the membrane keeps the contact as it is (its overlap and its tangential
+  // spring) while the particle goes on at its mean velocity v of the interval: at u_h(xi) now
+  // plus v T.  A particle held still by its springs (anchor u_h) made a membrane that follows a
+  // moving specimen lag, and the springs then carried a standing share (k_n + gamma_n / T) v_n T
+  // of the normal force (in the tiny specimen's shear 2.3 N of the 86 N the contacts put on the
+  // membrane, sigma_radial +3%; anchored on v_n T n, 0.01 N) and k_t v_t T of the tangential one:
+  // the membrane, held back along the specimen's axial motion, added friction to the axial
+  // stress (the tiny specimen's mean ratio over 1-3% strain 1.395 / 1.426 / 1.480 / 1.562 for
+  // m = 1 / 2 / 4 / 16 with v_n only; 1.357 / 1.362 / - / 1.387 with v).
   const dealii::Vector<double> &u = membrane_.displacement();
   double N[9];
   loads.springs = springs_;
@@ -330,9 +333,8 @@ ContactLoads MembraneContacts::take_loads(double interval) {
         s.anchor[i] += N[b] * u[membrane_.dof(s.cell, b, i)];
     const Touch &t = touch_[static_cast<std::size_t>(last_[q].id)];
     if (t.interval == taken_ && t.time > 0.0) {
-      const Tensor<1, 3> &n = last_[q].normal;
-      const double vn = (t.travel[0] * n[0] + t.travel[1] * n[1] + t.travel[2] * n[2]) / t.time;
-      s.anchor += (vn * interval) * n;
+      for (unsigned int i = 0; i < 3; ++i)
+        s.anchor[i] += t.travel[i] * (interval / t.time);
     }
   }
   ++taken_;

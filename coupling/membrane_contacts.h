@@ -60,7 +60,7 @@ namespace coupling {
 /// What the contacts gave the membrane over an interval.
 struct ContactLoads {
   dealii::Vector<double> nodal_forces;   ///< impulse / time per raw dof (N)
-  std::vector<fem::PointSpring> springs; ///< of the last force evaluation, relaxed at u_h(xi) + v_n T n
+  std::vector<fem::PointSpring> springs; ///< of the last force evaluation, relaxed at u_h(xi) + v T
   double elapsed = 0.0;                  ///< the time they were gathered over (s)
 };
 

@@ -3,8 +3,8 @@
 // against the particles': a node weighs ~3e-5 kg, a 5 mm steel ball 5e-4 kg) and each exchange
 // solves its equilibrium with Newton (fem::QuasiStaticSolver) under the vacuum, the platen
 // displacements, the averaged contact loads F and the contacts linearised about the state the
-// particles left them in, moving on at their mean normal velocity v_n over the next interval T:
-//   r(u) = f_int(u) + f_p(u) - sum_c N_c [F_c - K_c (u_h(xi_c) - u_h^0(xi_c) - v_n T n)] = 0,
+// particles left them in, moving on at their mean velocity v over the next interval T:
+//   r(u) = f_int(u) + f_p(u) - sum_c N_c [F_c - K_c (u_h(xi_c) - u_h^0(xi_c) - v T)] = 0,
 //   K_c = (k_n + gamma_n / T) n n + k_t (I - n n)
 // (gamma_n the viscous normal damping: the membrane moving at Delta / T over the interval
 // changes the contact's mean viscous force by gamma_n Delta / T; k_t also while the contact

@@ -288,8 +288,8 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
 // The contact linearised for the membrane's Newton (take_loads): its normal spring is
 // k_n + gamma_n / T (the membrane moving to its new state over the next interval T changes the
 // contact's mean viscous force by gamma_n Delta / T), its tangential one k_t, and it is relaxed
-// where the membrane keeps the overlap as the particle goes on at its mean normal velocity of
-// the interval: anchor = u_h(xi) + (v_mean . n) T n.
+// where the membrane keeps the contact as it is while the particle goes on at its mean
+// velocity of the interval: anchor = u_h(xi) + v_mean T.
 TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   BulgedWedge scene;
   auto &[m, q, mc, wedge] = scene;
@@ -320,7 +320,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   Tensor<1, 3> t = cross_product_3d(n, Tensor<1, 3>({0.0, 0.0, 1.0}));
   t /= t.norm();
   EXPECT_LT((spring.stiffness * t - kt * t).norm(), 1e-12 * (kn + gamma / T));
-  // The anchor: u_h at the contact point plus the mean velocity's normal part times T.
+  // The anchor: u_h at the contact point plus the mean velocity times T.
   double N[9];
   const unsigned int nb = q.shape_values(spring.xi, N);
   Tensor<1, 3> uh;
@@ -328,9 +328,9 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
     for (unsigned int i = 0; i < 3; ++i)
       uh[i] += N[b] * m.displacement()[m.dof(spring.cell, b, i)];
   const dem::Vec3 mean = (velocities[0] + velocities[1] + velocities[2]) / 3.0;
-  const double vn = mean[0] * n[0] + mean[1] * n[1] + mean[2] * n[2];
-  ASSERT_GT(std::abs(vn * T), 1e-9); // m: the shift the test looks for is there
-  EXPECT_LT((spring.anchor - uh - (vn * T) * n).norm(), 1e-12 * uh.norm());
+  const Tensor<1, 3> shift({mean[0] * T, mean[1] * T, mean[2] * T});
+  ASSERT_GT(shift.norm(), 1e-9); // m: the shift the test looks for is there
+  EXPECT_LT((spring.anchor - uh - shift).norm(), 1e-12 * uh.norm());
   // The next interval starts afresh: a sphere at rest gives an anchor at u_h.
   s.particles.v[0].setZero();
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};

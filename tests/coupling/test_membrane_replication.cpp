@@ -416,12 +416,13 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
     // defect coupling/membrane_contacts.cpp had; 'seam' the membrane's periodic constraint
     // dropped):
     //                 control   wedge    turn     seam
-    //   position/R    1.8e-12   8.1e-12  1.5e-6   8.9e-4     tolerance 1e-10
-    //   contact force 2.5e-11   4.6e-10  2.4e-4   2.4e-1     tolerance 5e-9
-    //   membrane u    2.1e-11   2.9e-10  1.7e-4   4.2e-1     tolerance 5e-9
-    //   platen force  4.7e-11   1.2e-10  3.4e-5   2.2e-2     tolerance 2e-9
+    //   position/R    2.0e-11   6.1e-12  1.5e-6   8.9e-4     tolerance 1e-9
+    //   contact force 7.2e-11   2.7e-11  2.4e-4   2.4e-1     tolerance 5e-9
+    //   membrane u    7.4e-11   5.5e-11  1.7e-4   4.2e-1     tolerance 5e-9
+    //   platen force  9.7e-10   1.1e-10  3.4e-5   2.2e-2     tolerance 2e-8
     // (control and wedge with the springs that answer the contacts' damping and follow the
-    // particles (MembraneContacts::take_loads); before them the floor was 1.8e-9, 2.8e-6,
+    // particles (MembraneContacts::take_loads; following their normal motion only, the floor was
+    // 1.8e-12, 2.5e-11, 2.1e-11 and 4.7e-11); before them the floor was 1.8e-9, 2.8e-6,
     // 4.6e-7 and 1.2e-8: two membrane nodes flipped at every exchange, clipped by the speed
     // limit, and amplified the closest-point jumps.  'turn' and 'seam' were measured then.)
     // (the defect 'turn' first shows at step 1,250, as the sphere slides over the seam: position
@@ -432,18 +433,18 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
     // owner row nearly where its image meets it, 1 - sqrt(1 + (s/d)^2) ~ 1e-4 of its distance
     // d; that is the unit test OneContactContinuousAcrossThePeriodicSeam's to guard.
     const unsigned long long step = full.snapshots[k].step;
-    EXPECT_LT(w.x, 1e-10) << "position, step " << step;
+    EXPECT_LT(w.x, 1e-9) << "position, step " << step;
     EXPECT_LT(w.f, 5e-9) << "membrane contact force, step " << step;
     EXPECT_LT(w.u, 5e-9) << "membrane displacement, step " << step;
-    EXPECT_LT(w.platen, 2e-9) << "platen force, step " << step;
+    EXPECT_LT(w.platen, 2e-8) << "platen force, step " << step;
   }
   // The control must sit a decade below each tolerance (the contact force's: 4x): above it, the
   // scene has become too chaotic for the comparison to tell a defect from the floor (see seed 3
   // above).
-  EXPECT_LT(worst_control.x, 1e-11);
+  EXPECT_LT(worst_control.x, 1e-10);
   EXPECT_LT(worst_control.f, 5e-10);
   EXPECT_LT(worst_control.u, 5e-10);
-  EXPECT_LT(worst_control.platen, 2e-10);
+  EXPECT_LT(worst_control.platen, 2e-9);
   EXPECT_GT(worst_control.f, 0.0); // the control differs: it is a floor, not an identity
   // The sphere turned to 10 um from the seam no longer drifts across it: the membrane holds
   // still where two of its nodes flipped at every exchange before (0 membrane contacts through
