@@ -303,7 +303,7 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // membrane, sigma_radial +3%; anchored on v_n T n, 0.01 N) and k_t v_t T of the tangential one:
   // the membrane, held back along the specimen's axial motion, added friction to the axial
   // stress (the tiny specimen's mean ratio over 1-3% strain 1.395 / 1.426 / 1.480 / 1.562 for
-  // m = 1 / 2 / 4 / 16 with v_n only; 1.357 / 1.362 / - / 1.387 with v).
+  // m = 1 / 2 / 4 / 16 with v_n only; 1.357 / 1.362 / 1.372 / 1.390 with v).
   const dealii::Vector<double> &u = membrane_.displacement();
   double N[9];
   loads.springs = springs_;
