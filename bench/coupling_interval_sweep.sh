@@ -2,8 +2,9 @@
 # The coupling interval sweep: the same membrane triaxial test (a small 90 degree wedge,
 # R = 20 mm, H = 40 mm, 3 mm balls, sigma_3 = 80 kPa, sheared at 1/s to 3%) with the exchange
 # every m DEM steps, m = 1 ... 1000 and automatic.  Prints, per m: the peak stress ratio, the
-# axial strain and the volumetric strain at the peak, the exchanges and the membrane + coupling
-# share of the run time.  Usage: bench/coupling_interval_sweep.sh [build dir] [m ...]
+# axial strain and the volumetric strain at the peak, the mean stress ratio of the shear rows
+# between 1% and 3% (steadier than the peak: this specimen's curve has near-equal maxima), the
+# exchanges and the membrane + coupling share of the run time.  Usage: bench/coupling_interval_sweep.sh [build dir] [m ...]
 set -euo pipefail
 build=${1:-build}
 shift || true
@@ -41,7 +42,7 @@ subsection Membrane
   end
 end
 PRM
-printf "%10s %10s %12s %12s %10s %14s %8s\n" "interval" "peak" "eps_a(peak)" "eps_v(peak)" "exchanges" "membrane+coupl" "exit"
+printf "%10s %10s %12s %12s %10s %10s %14s %8s\n" "interval" "peak" "eps_a(peak)" "eps_v(peak)" "mean(1-3%)" "exchanges" "membrane+coupl" "exit"
 for m in $intervals; do
   out="$work/m$m"
   set +e
@@ -49,7 +50,7 @@ for m in $intervals; do
   rc=$?
   set -e
   if [ $rc -ne 0 ]; then
-    printf "%10s %10s %12s %12s %10s %14s %8s  %s\n" "$m" "-" "-" "-" "-" "-" "$rc" "$(tail -n 1 "$work/log$m" | cut -c1-120)"
+    printf "%10s %10s %12s %12s %10s %10s %14s %8s  %s\n" "$m" "-" "-" "-" "-" "-" "-" "$rc" "$(tail -n 1 "$work/log$m" | cut -c1-120)"
     continue
   fi
   peak=$(grep -o '"peak_stress_ratio": [^,]*' "$out/summary.json" | cut -d' ' -f2)
@@ -59,8 +60,10 @@ for m in $intervals; do
   # The volumetric strain of the shear row at the peak's axial strain.
   ev=$(awk -F, -v a="$at" '$2 == "shear" { d = $3 - a; if (d < 0) d = -d; if (best == "" || d < best) { best = d; v = $4 } }
                           END { print v }' "$out/history.csv")
+  mean=$(awk -F, '$2 == "shear" && $3 >= 0.01 && $3 <= 0.03 { s += $8; n++ } END { if (n) printf "%.4f", s / n; else print "nan" }' \
+             "$out/history.csv")
   share=$(grep -o 'membrane and coupling: [0-9.]*%' "$work/log$m" | cut -d' ' -f4)
   label=$m
   [ "$m" = 0 ] && label="auto($used)"
-  printf "%10s %10.4f %12.5f %12.6f %10s %14s %8s\n" "$label" "$peak" "$at" "${ev:-nan}" "$exchanges" "$share" "$rc"
+  printf "%10s %10.4f %12.5f %12.6f %10s %10s %14s %8s\n" "$label" "$peak" "$at" "${ev:-nan}" "$mean" "$exchanges" "$share" "$rc"
 done

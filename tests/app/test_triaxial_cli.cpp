@@ -113,7 +113,7 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
 // rest, then sheared to 0.5%.  The membrane holds sigma_3: the contact pressure on it (its
 // middle half, sigma_radial) within 2% of sigma_3 at the end of consolidation (measured
 // -0.8%, the whole specimen's Love-Weber lateral stress -2.7%) and within 3% on every shear row
-// (to 3% strain the rows read -2.1 .. +3.0%, mean +0.9%: 15 contacts a row; before the springs
+// (to 3% strain the rows read -2.0 .. +4.8%, mean +1.7%: 15 contacts a row; before the springs
 // answered the contacts' damping, +5% by 1.8%); the overlaps of its contacts below 1% of r;
 // its snapshots written as a ParaView series.  A membrane that does not hold the vacuum
 // misses by tens of %.
