@@ -318,14 +318,12 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // the speed limit clipped them and scaled the whole membrane's increment by ~0.3, and the
   // membrane stayed 3.6 N out of balance with its 84 N of contact loads: sigma_radial +7%.)
   for (std::size_t q = 0; q < loads.springs.size(); ++q) {
+    fem::PointSpring &s = loads.springs[q];
     const double c = last_damping_[q] / interval;
     const Tensor<1, 3> &n = last_[q].normal;
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
-        loads.springs[q].stiffness[i][j] += c * n[i] * n[j];
-  }
-  for (std::size_t q = 0; q < loads.springs.size(); ++q) {
-    fem::PointSpring &s = loads.springs[q];
+        s.stiffness[i][j] += c * n[i] * n[j];
     const unsigned int nb = surface_.shape_values(s.xi, N);
     s.anchor = Tensor<1, 3>();
     for (unsigned int b = 0; b < nb; ++b)

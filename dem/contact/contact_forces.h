@@ -227,7 +227,7 @@ void external_forces(ParticleStore &p, const PairConstantsTable &pc, const std::
     const PairConstants &k = pc(p.material[c.row], material);
     const double cap = k.friction * r.force.dot(c.contact.normal);
     r.tangential_stiffness = Law::tangential_stiffness(k, c.contact.overlap, p.r[c.row]);
-    r.normal_damping = Law::normal_damping(k, c.contact.overlap, p.r[c.row], p.m[c.row]);
+    r.normal_damping = Law::normal_damping(k, one.stiffness, p.m[c.row]); // the stiffness of this evaluation
     r.sliding = !(c.history->norm() < (1.0 - 1e-9) * cap);
     see_surface_contact(c.row, p.r[c.row], c.contact, r.force, index, dt, tally, watch, record);
   }
