@@ -19,34 +19,55 @@ MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::Sur
     : membrane_(membrane), surface_(surface), material_(material), skin_(skin) {
   impulse_.reinit(membrane_.n_dofs());
   corners_.resize(membrane_.triangulation().n_vertices());
+  neighbour_.resize(membrane_.n_cells());
+  vertex_.resize(membrane_.n_cells());
   for (const auto &cell : membrane_.triangulation().active_cell_iterators()) {
     const unsigned int c = cell->active_cell_index();
-    for (unsigned int v = 0; v < 4; ++v)
+    for (unsigned int v = 0; v < 4; ++v) {
       corners_[cell->vertex_index(v)].emplace_back(c, v);
+      vertex_[c][v] = cell->vertex_index(v);
+    }
+    for (unsigned int f = 0; f < 4; ++f)
+      neighbour_[c][f] = cell->at_boundary(f) ? no_cell : cell->neighbor(f)->active_cell_index();
   }
+  // Across face f the neighbour continues the cell's xi when their shared vertices sit where
+  // the two cells' faces put them (make_wedge_surface's cells all have one orientation): the
+  // point on the edge is then the same in both, a start on the edge exact.
+  aligned_.resize(membrane_.n_cells());
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
+    for (unsigned int f = 0; f < 4; ++f) {
+      const unsigned int n = neighbour_[c][f];
+      const auto &a = vertex_[c];
+      aligned_[c][f] = n != no_cell && ((f == 0 && a[0] == vertex_[n][1] && a[2] == vertex_[n][3]) ||
+                                        (f == 1 && a[1] == vertex_[n][0] && a[3] == vertex_[n][2]) ||
+                                        (f == 2 && a[0] == vertex_[n][2] && a[1] == vertex_[n][3]) ||
+                                        (f == 3 && a[2] == vertex_[n][0] && a[3] == vertex_[n][1]));
+    }
   cell_size_.resize(membrane_.n_cells());
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
     cell_size_[c] = {surface_.position(c, Point<2>(1, 0.5)).distance(surface_.position(c, Point<2>(0, 0.5))),
                      surface_.position(c, Point<2>(0.5, 1)).distance(surface_.position(c, Point<2>(0.5, 0)))};
-  cell_kink_.resize(membrane_.n_cells());
+  vertex_kink_tan_.resize(corners_.size());
+  corner_normal_.resize(membrane_.n_cells());
   measure_kinks();
 }
 
 void MembraneContacts::measure_kinks() {
-  // Corner v of a quad sits at xi = (v % 2, v / 2).  A cell's kink: the largest angle between
-  // the normals of the cells meeting at any of its vertices (its edges' creases end there).
-  std::fill(cell_kink_.begin(), cell_kink_.end(), 0.0);
-  const auto corner = [](unsigned int v) { return Point<2>(v % 2, v / 2); };
-  for (const auto &at : corners_) {
+  // Corner v of a quad sits at xi = (v % 2, v / 2).  A vertex's kink: the largest angle between
+  // the normals there of the cells meeting at it (the creases of its edges end there).  Each
+  // cell's corner normals once (4 evaluations a cell, not 2 per pair of cells at a vertex).
+  for (unsigned int c = 0; c < corner_normal_.size(); ++c)
+    for (unsigned int v = 0; v < 4; ++v)
+      corner_normal_[c][v] = surface_.evaluate(c, Point<2>(v % 2, v / 2)).normal;
+  for (std::size_t vertex = 0; vertex < corners_.size(); ++vertex) {
+    const auto &at = corners_[vertex];
     double angle = 0.0;
     for (std::size_t i = 0; i < at.size(); ++i)
       for (std::size_t j = i + 1; j < at.size(); ++j) {
-        const Tensor<1, 3> a = surface_.evaluate(at[i].first, corner(at[i].second)).normal,
-                           b = surface_.evaluate(at[j].first, corner(at[j].second)).normal;
+        const Tensor<1, 3> &a = corner_normal_[at[i].first][at[i].second], &b = corner_normal_[at[j].first][at[j].second];
         angle = std::max(angle, std::atan2(cross_product_3d(a, b).norm(), a * b));
       }
-    for (const auto &[cell, v] : at)
-      cell_kink_[cell] = std::max(cell_kink_[cell], angle);
+    vertex_kink_tan_[vertex] = std::tan(0.5 * angle);
   }
 }
 
@@ -97,39 +118,104 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
   }
   clearance_.assign(rows_.size(), Clearance{});
+  hits_.assign(rows_.size(), RowHit{});
+  // The merge visits a particle's rows together, the owner's (the lowest row) first.
+  by_id_.resize(rows_.size());
+  for (std::uint32_t q = 0; q < rows_.size(); ++q)
+    by_id_[q] = q;
+  std::sort(by_id_.begin(), by_id_.end(), [&](std::uint32_t a, std::uint32_t b) {
+    return p.id[rows_[a]] != p.id[rows_[b]] ? p.id[rows_[a]] < p.id[rows_[b]] : rows_[a] < rows_[b];
+  });
   // Every id gets its record now: the contacts point at the histories, which must not move.
   for (std::uint32_t row = 0; row < p.n_rows(); ++row)
     touch(p.id[row]);
-  if (best_.size() < touch_.size())
-    best_.resize(touch_.size(), RowHit{std::numeric_limits<std::uint32_t>::max(), {}});
   touching_.resize(touch_.size(), 0);
   stale_ = false;
 }
 
 MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id,
-                                                   int turn) const {
+                                                   int turn, const RowHit &previous) const {
   const std::uint32_t row = rows_[q];
   const Point<3> x = point(view.particles.x[row]);
   const unsigned int *begin = &cells_[cells_begin_[q]], *end = &cells_[cells_begin_[q + 1]];
+  const auto candidate = [&](unsigned int c) { return c != no_cell && std::find(begin, end, c) != end; };
   RowHit hit{row, {}};
   hit.point.distance = std::numeric_limits<double>::infinity();
-  // The last step's cell first: inside it (not on its boundary) its closest point is the
-  // surface's, the sphere having moved by a fraction of the cell.
+  // Warm: the row's nearest point of the last step, or (the first step after a rebuild) its
+  // particle's last contact seen through this row's turn.  The sphere has moved by a fraction
+  // of the cell since: inside the cell (not near its boundary, see the header) the closest
+  // point there is the surface's.
   const Touch *last = static_cast<std::size_t>(id) < touch_.size() ? &touch_[static_cast<std::size_t>(id)] : nullptr;
-  if (last && last->turn == turn && std::find(begin, end, last->cell) != end) {
-    hit.point = surface_.closest_point_in_cell(last->cell, x, last->xi);
-    const double margin = 2.0 * view.particles.r[row] * std::sin(cell_kink_[last->cell]) + 1e-9;
-    if (!hit.point.on_edge && to_boundary(last->cell, hit.point.xi) > margin)
-      return hit;
-  }
-  const bool searched = last && last->turn == turn && hit.point.distance < std::numeric_limits<double>::infinity();
-  for (const unsigned int *c = begin; c != end; ++c) {
-    if (searched && *c == last->cell)
-      continue;
-    const fem::ClosestPoint cp = surface_.closest_point_in_cell(*c, x, surface_.reference_guess(*c, x));
+  unsigned int cell = no_cell;
+  Point<2> xi;
+  const bool consecutive = previous.search != 0 && previous.search + 1 == searches_;
+  if (consecutive)
+    cell = previous.point.cell, xi = previous.point.xi;
+  else if (last && last->turn == turn)
+    cell = last->cell, xi = last->xi;
+  Point<3> chart; // of x, when a search needs a guess
+  bool charted = false;
+  // A start outside the unit cell: the guess from the centre's chart.
+  const auto search = [&](unsigned int c, const Point<2> &start) {
+    if (start[0] < 0.0 && !charted)
+      chart = surface_.chart_of(x), charted = true;
+    const fem::ClosestPoint cp =
+        surface_.closest_point_in_cell(c, x, start[0] >= 0.0 ? start : surface_.guess_in_chart(c, chart));
     if (cp.distance < hit.point.distance)
       hit.point = cp;
+  };
+  if (candidate(cell)) {
+    hit.point = surface_.closest_point_in_cell(cell, x, xi);
+    // Near an edge (within its margin, or clamped on it) the other minimum lies in the cell
+    // across it; near two edges at a vertex, in any cell at that vertex.  An edge's margin is
+    // 2 d tan(alpha / 2), alpha the larger kink of its two vertices (see the header).  Faces 0, 1:
+    // xi_0 = 0, 1; 2, 3: xi_1 = 0, 1; vertex v at (v % 2, v / 2), between faces v % 2 and
+    // 2 + v / 2.  The search there starts where the sphere's foot leaves this cell: the same
+    // point of the edge in the cell across (aligned_), the vertex in a cell at a vertex.
+    const Point<2> &at = hit.point.xi;
+    const std::array<double, 2> &size = cell_size_[cell];
+    const std::array<unsigned int, 4> &v = vertex_[cell];
+    const double two_d = 2.0 * hit.point.distance;
+    const double gap[4] = {at[0] * size[0], (1.0 - at[0]) * size[0], at[1] * size[1], (1.0 - at[1]) * size[1]};
+    const unsigned int ends[4][2] = {{0, 2}, {1, 3}, {0, 1}, {2, 3}};
+    bool near[4];
+    for (unsigned int f = 0; f < 4; ++f)
+      near[f] = gap[f] <= two_d * std::max(vertex_kink_tan_[v[ends[f][0]]], vertex_kink_tan_[v[ends[f][1]]]) + 1e-9;
+    std::array<std::pair<unsigned int, Point<2>>, 16> others;
+    unsigned int n = 0;
+    const auto add = [&](unsigned int c, const Point<2> &start) {
+      for (unsigned int k = 0; k < n; ++k)
+        if (others[k].first == c)
+          return;
+      if (c != cell && c != no_cell && n < others.size())
+        others[n++] = {c, start};
+    };
+    const Point<2> across[4] = {Point<2>(1, at[1]), Point<2>(0, at[1]), Point<2>(at[0], 1), Point<2>(at[0], 0)};
+    for (unsigned int f = 0; f < 4; ++f)
+      if (near[f])
+        add(neighbour_[cell][f], aligned_[cell][f] ? across[f] : Point<2>(-1, -1));
+    for (unsigned int k = 0; k < 4; ++k)
+      if (near[k % 2] && near[2 + k / 2])
+        for (const auto &[c, corner] : corners_[v[k]])
+          add(c, Point<2>(corner % 2, corner / 2));
+    if (n == 0 && (consecutive || !hit.point.on_edge))
+      return hit; // clear of the edges, or on the mesh's boundary (the seam's other side is another row's)
+    // From the last step's point the sphere has moved by a fraction of a cell: the cells across
+    // hold the other minimum unless it lies beyond them too (the nearest point still clamped on
+    // an edge: a ridge, or a sphere gone farther).  After a rebuild (a particle's last contact,
+    // perhaps turned), and in those cases, every candidate.
+    if (consecutive) {
+      for (unsigned int k = 0; k < n; ++k)
+        if (candidate(others[k].first))
+          search(others[k].first, others[k].second);
+      if (!hit.point.on_edge)
+        return hit;
+    }
   }
+  // Every candidate cell (the warm one searched already).
+  for (const unsigned int *c = begin; c != end; ++c)
+    if (*c != cell)
+      search(*c, Point<2>(-1, -1));
   return hit;
 }
 
@@ -155,9 +241,10 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   dt_ = view.dt;
   seen_ids_.clear();
 
-  // The nearest point of each candidate row (in parallel over the DEM's threads: each row's
-  // search reads the surface and the last step's contacts only and writes its own entries), then
-  // of a particle's rows the nearest wins, in row order (the same contacts at any thread count).
+  // The nearest point of each candidate row and, where it touches, the contact's normal,
+  // overlap and surface velocity (in parallel over the DEM's threads: each row's search reads
+  // the surface and the last step's contacts only and writes its own entries); then of a
+  // particle's rows the nearest wins (the same contacts at any thread count).
   const std::int64_t n_rows = static_cast<std::int64_t>(rows_.size());
   hits_.resize(rows_.size());
   touches_.resize(rows_.size());
@@ -170,35 +257,36 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     if (slack > 0.0 && (p.x[row] - clear.x).squaredNorm() < slack * slack)
       continue;
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
-    hits_[q] = nearest(view, q, p.id[row], turn);
-    const double depth = overlap(hits_[q], p.r[row]);
-    if (!(depth > 0.0)) {
-      clear = {p.x[row], -depth, travel_ - interval_motion_}; // the surface moves all through the interval
+    RowHit &hit = hits_[q];
+    hit = nearest(view, q, p.id[row], turn, hit);
+    hit.search = searches_;
+    hit.overlap = overlap(hit, p.r[row]);
+    if (!(hit.overlap > 0.0)) {
+      clear = {p.x[row], -hit.overlap, travel_ - interval_motion_}; // the surface moves all through the interval
       continue;
     }
     clear.gap = 0.0;
     touches_[q] = 1;
+    hit.normal = inward_normal(hit, p.x[row]);
+    hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
   }
-  for (std::uint32_t q = 0; q < rows_.size(); ++q) {
-    if (!touches_[q])
-      continue;
-    const RowHit &hit = hits_[q];
-    const std::int64_t id = p.id[rows_[q]];
-    RowHit &b = best_[static_cast<std::size_t>(id)];
-    if (b.row == std::numeric_limits<std::uint32_t>::max()) {
-      seen_ids_.push_back(id);
-      b = hit;
-    } else if (hit.point.distance < b.point.distance ||
-               (hit.point.distance == b.point.distance && hit.row < b.row))
-      b = hit; // nearer; ties to the lower row (the owner): the same contact every time
-  }
-  // Contacts in id order (deterministic whatever the rows' order), histories by id.
-  std::sort(seen_ids_.begin(), seen_ids_.end());
+  // Contacts in id order (deterministic whatever the rows' order), histories by id: the
+  // candidates visited by (id, row), a particle's touching rows together; the nearest wins,
+  // ties to the lower row (the owner): the same contact every time.
   contacts.clear();
   last_.clear();
-  for (const std::int64_t id : seen_ids_) {
-    RowHit &b = best_[static_cast<std::size_t>(id)];
-    const std::uint32_t row = b.row;
+  for (std::size_t k = 0; k < by_id_.size();) {
+    const std::int64_t id = p.id[rows_[by_id_[k]]];
+    const RowHit *b = nullptr;
+    for (; k < by_id_.size() && p.id[rows_[by_id_[k]]] == id; ++k) {
+      const std::uint32_t q = by_id_[k];
+      if (touches_[q] && (b == nullptr || hits_[q].point.distance < b->point.distance))
+        b = &hits_[q];
+    }
+    if (b == nullptr)
+      continue;
+    seen_ids_.push_back(id);
+    const std::uint32_t row = b->row;
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
     Touch &t = touch_[static_cast<std::size_t>(id)];
     touching_[static_cast<std::size_t>(id)] = 1;
@@ -215,19 +303,18 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
       t.travel.setZero(), t.time = 0.0, t.interval = taken_;
     t.travel += p.v[row] * view.dt;
     t.time += view.dt;
-    t.cell = b.point.cell;
-    t.xi = b.point.xi;
+    t.cell = b->point.cell;
+    t.xi = b->point.xi;
     t.turn = turn;
     dem::SurfaceContact sc;
-    sc.normal = inward_normal(b, p.x[row]);
-    sc.overlap = overlap(b, p.r[row]);
-    sc.velocity = vec(surface_.velocity(b.point.cell, b.point.xi));
-    sc.feature = static_cast<int>(b.point.cell);
+    sc.normal = b->normal;
+    sc.overlap = b->overlap;
+    sc.velocity = b->velocity;
+    sc.feature = static_cast<int>(b->point.cell);
     contacts.push_back({row, sc, &t.history});
-    const Point<3> &at = b.point.point;
+    const Point<3> &at = b->point.point;
     const double rho = std::hypot(at[0], at[1]);
-    last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0})});
-    b.row = std::numeric_limits<std::uint32_t>::max();
+    last_.push_back({id, b->point.cell, b->point.xi, b->point.normal, Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0})});
   }
   // A contact of the last step that ended forgets its tangential force and its place (only those
   // are looked at: no pass over every particle per step).

@@ -6,16 +6,23 @@
 // One contact per particle: the closest point of the whole surface near the sphere.  At every
 // neighbour rebuild each row (owned and image) whose sphere could reach the surface before
 // the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
-// cells_near); each step the closest point is searched in the cell of the last step's contact
-// first, warm-started at its reference point, and in the other candidates when that point
-// lies on the cell's boundary (the minimum lies beyond it), or near it, or there is no last
-// contact.  Near it: the surface has kinks at the edges (u_h is only continuous there), and a
-// sphere over a kink of angle alpha has a second local minimum in the neighbour cell while
-// its foot lies within d sin(alpha) (d <= r its distance) of the edge; within twice that margin
-// (alpha the cell's largest kink at a vertex, measured at each exchange) every candidate is
-// searched.  (The membrane's largest kink, near its sealed edges, applied everywhere sent ~40%
-// of the rows to the full search: the contact search cost twice the DEM's forces.)
+// cells_near).  Each step a row's closest point is searched in the cell of its nearest point
+// of the last step (or, first after a rebuild, of its particle's last contact), warm-started
+// at that reference point, and then in the cells across the edges it lies near: the surface
+// has kinks at the edges (u_h is only continuous there), and for a sphere at distance d from
+// a cell, its foot at e from an edge whose kink is alpha, the cell across holds a nearer
+// point only where e < d tan(alpha / 2) (two flat facets: the concave side's foot is at
+// e sin(alpha) + d cos(alpha), nearer than d below that e; the convex side's never).  Each
+// edge is searched across within twice that (alpha the larger kink of its two vertices,
+// measured at each exchange; the factor for the facets' curvature), the cells at a vertex
+// when both its edges are; there the search starts on the shared edge or vertex, the same
+// point in both cells.  Without a warm start, every candidate cell (from the sphere's chart).
 // A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
+// (Every candidate searched within 2 r sin(alpha) of any edge, alpha the cell's largest kink:
+// the physical specimen's shear sent ~220 rows a step, 1,700 cells, to the full search by 10%
+// strain, the contact search then costing the DEM's forces.  A check of every 20th step's
+// local result against the full search over the candidates found no nearer point in the tiny
+// and the physical specimens' runs.)
 //
 // Candidates clear of the surface are not searched every step.  A row found at a gap g (m)
 // from the surface, with its centre at x_0, cannot touch it while
@@ -65,6 +72,8 @@ struct ContactLoads {
 };
 
 class MembraneContacts : public dem::ExternalBoundary {
+  using Tensor3 = dealii::Tensor<1, 3>;
+
 public:
   /// `surface` must follow the membrane (the coupling updates it at each exchange); `skin` is
   /// the DEM's neighbour skin (m); `material` the membrane's material in the DEM's table.
@@ -114,25 +123,28 @@ private:
     double time = 0.0;
     unsigned long interval = 0;
   };
-  /// The nearest point of a row's candidate cells.
+  /// The nearest point of a row's candidate cells, and where it touches: what the contact is
+  /// made of (found in the parallel search, so that merging the rows is bookkeeping only).
   struct RowHit {
     std::uint32_t row;
     fem::ClosestPoint point;
+    dem::Vec3 normal = dem::Vec3::Zero();   ///< from the surface into the sphere
+    dem::Vec3 velocity = dem::Vec3::Zero(); ///< the surface's at the point (m/s)
+    double overlap = 0.0;                   ///< m, > 0 in contact
+    unsigned long search = 0;               ///< the find_contacts call that found it (0: none)
   };
   void build_candidates(const dem::ParticleView &view);
-  RowHit nearest(const dem::ParticleView &view, std::uint32_t row, std::int64_t id, int turn) const;
+  /// The nearest point of candidate q's cells; `previous` is its nearest point of an earlier
+  /// step (a warm start if found at the last one).
+  RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn, const RowHit &previous) const;
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
   static double overlap(const RowHit &hit, double radius);
   static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);
-  /// Per cell, the largest angle (rad) between the normals of the cells meeting at one of its
-  /// vertices.
+  /// Per vertex, tan(alpha / 2), alpha the largest angle between the normals of the cells
+  /// meeting there.
   void measure_kinks();
-  /// Distance (m) from a cell point to the cell's boundary, in the reference cell sizes.
-  double to_boundary(unsigned int cell, const dealii::Point<2> &xi) const {
-    return std::min(std::min(xi[0], 1.0 - xi[0]) * cell_size_[cell][0], std::min(xi[1], 1.0 - xi[1]) * cell_size_[cell][1]);
-  }
 
   const fem::Membrane &membrane_;
   const fem::SurfaceQueries &surface_;
@@ -142,8 +154,13 @@ private:
   double interval_motion_ = 0.0; // the surface's motion over the current interval (m)
   bool stale_ = true;            // candidates to be rebuilt at the next evaluation
   int n_sectors_ = 1;
-  std::vector<double> cell_kink_;                        // measure_kinks() at the last exchange
+  std::vector<std::array<Tensor3, 4>> corner_normal_;    // measure_kinks()'s scratch: per cell, at its corners
+  std::vector<double> vertex_kink_tan_;                  // measure_kinks() at the last exchange
   std::vector<std::array<double, 2>> cell_size_;         // reference edge lengths (m)
+  static constexpr unsigned int no_cell = ~0u;
+  std::vector<std::array<unsigned int, 4>> neighbour_;   // per cell and face (deal.II's order): the cell across, or no_cell
+  std::vector<std::array<unsigned int, 4>> vertex_;      // per cell: its vertices' indices
+  std::vector<std::array<char, 4>> aligned_;             // per cell and face: the cell across continues xi
   std::vector<std::vector<std::pair<unsigned int, unsigned int>>> corners_; // per vertex: (cell, corner)
 
   // Candidates: rows, each with its cells (CSR).
@@ -159,12 +176,13 @@ private:
     double gap = 0.0, travel = 0.0;
   };
   std::vector<Clearance> clearance_; // per candidate
+  std::vector<std::uint32_t> by_id_; // the candidates ordered by (particle id, row)
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
+  unsigned long searches_ = 0;       // find_contacts calls
   std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
   std::vector<Touch> touch_;           // by particle id
-  std::vector<RowHit> best_;           // per particle id this step (row = none when absent)
   std::vector<std::int64_t> seen_ids_;     // ids in contact this step
   std::vector<std::int64_t> previous_ids_; // ids in contact the step before
   std::vector<char> touching_;             // per id: in contact this step (reset after the step)

@@ -5,6 +5,8 @@
 #include <deal.II/grid/tria_accessor.h>
 #include <deal.II/grid/tria_iterator.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -14,7 +16,7 @@ using namespace dealii;
 
 SleeveGeometry::SleeveGeometry(const Triangulation<2, 3> &tria)
     : manifold_(dynamic_cast<const ChartManifold<2, 3, 3> &>(tria.get_manifold(sleeve_manifold_id))),
-      chart_(tria.n_active_cells()) {
+      cell_frame_(tria.n_active_cells()), chart_(tria.n_active_cells()) {
   constexpr double pi = 3.14159265358979323846;
   // The chart's frame, read off the manifold: the images of (r, phi, z) = (1, 0, 0), (1, pi/2, 0)
   // and (0, 0, 1) (the last minus the image of the origin, which the check below requires on
@@ -32,6 +34,16 @@ SleeveGeometry::SleeveGeometry(const Triangulation<2, 3> &tria)
       else if (chart[v][1] - chart[0][1] < -pi)
         chart[v][1] += 2.0 * pi;
     }
+  }
+  for (unsigned int c = 0; c < chart_.size(); ++c) {
+    CellFrame &f = cell_frame_[c];
+    double lo = chart_[c][0][1], hi = lo;
+    for (const Point<3> &v : chart_[c])
+      lo = std::min(lo, v[1]), hi = std::max(hi, v[1]);
+    f.phi = 0.25 * (chart_[c][0][1] + chart_[c][1][1] + chart_[c][2][1] + chart_[c][3][1]);
+    f.e_r = std::cos(f.phi) * frame_[0] + std::sin(f.phi) * frame_[1];
+    f.e_phi = std::cos(f.phi) * frame_[1] - std::sin(f.phi) * frame_[0];
+    f.series = std::max(hi - f.phi, f.phi - lo) <= 0.8;
   }
   // The closed form must reproduce the manifold (see the header).
   for (unsigned int c = 0; c < chart_.size(); ++c)

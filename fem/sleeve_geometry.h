@@ -16,7 +16,8 @@
 // and phi = pi/2 directions; deal.II 9.4 takes e_0 = (-1, -1, 0)/sqrt 2 for the z axis, so the
 // chart's phi is NOT the azimuth atan2(y, x)) and its axis e_z through the origin,
 //   X = r (cos phi e_0 + sin phi e_1) + z e_z,
-//   dX/dr = cos phi e_0 + sin phi e_1,  dX/dphi = r (-sin phi e_0 + cos phi e_1),  dX/dz = e_z.
+//   dX/dr = cos phi e_0 + sin phi e_1,  dX/dphi = r (-sin phi e_0 + cos phi e_1),  dX/dz = e_z,
+// the angle's cos and sin by angle addition from the cell's centre (see evaluate_inline).
 // The constructor checks the two paths against each other at every cell's vertices and centre
 // and throws std::logic_error if they differ by more than 1e-13 R (round-off is ~1e-16 R).
 #include <deal.II/base/point.h>
@@ -41,14 +42,29 @@ public:
   explicit SleeveGeometry(const dealii::Triangulation<2, 3> &tria);
   /// Through the manifold (virtual calls).
   ReferencePoint evaluate(unsigned int cell, const dealii::Point<2> &xi) const;
-  /// The closed form: equal to evaluate() to round-off, no virtual calls.
+  /// The closed form: equal to evaluate() to round-off, no virtual calls and no sincos: with
+  /// phi = phi_c + delta (phi_c the cell's centre, cos and sin of it kept per cell),
+  ///   e_r(phi) = cos delta e_r(phi_c) + sin delta e_phi(phi_c),
+  /// cos delta and sin delta by their Taylor series (Horner in delta^2) where the cell spans
+  /// |delta| <= 0.8 rad (truncation < 2e-19, below round-off), std::sin / std::cos on coarser
+  /// cells.  (The sincos was 40% of the coupling's closest-point searches.)
   ReferencePoint evaluate_inline(unsigned int cell, const dealii::Point<2> &xi) const {
     dealii::Point<3> chart;
     dealii::Tensor<1, 3> dchart[2];
     interpolate_chart(cell, xi, chart, dchart);
-    const double c = std::cos(chart[1]), s = std::sin(chart[1]);
-    const dealii::Tensor<1, 3> e_r = c * frame_[0] + s * frame_[1];
-    const dealii::Tensor<1, 3> r_e_phi = chart[0] * (c * frame_[1] - s * frame_[0]);
+    const CellFrame &f = cell_frame_[cell];
+    const double delta = chart[1] - f.phi;
+    double c, s;
+    if (f.series) {
+      const double d2 = delta * delta;
+      c = 1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 +
+          d2 * (1.0 / 479001600 + d2 * (-1.0 / 87178291200 + d2 * (1.0 / 20922789888000.0 + d2 * (-1.0 / 6402373705728000.0)))))))));
+      s = delta * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800 +
+          d2 * (1.0 / 6227020800 + d2 * (-1.0 / 1307674368000.0 + d2 * (1.0 / 355687428096000.0)))))))));
+    } else
+      c = std::cos(delta), s = std::sin(delta);
+    const dealii::Tensor<1, 3> e_r = c * f.e_r + s * f.e_phi;
+    const dealii::Tensor<1, 3> r_e_phi = chart[0] * (c * f.e_phi - s * f.e_r);
     ReferencePoint p;
     p.X = dealii::Point<3>(chart[0] * e_r + chart[2] * frame_[2]);
     for (unsigned int a = 0; a < 2; ++a)
@@ -81,7 +97,17 @@ private:
     }
   }
 
+  /// Per cell: the chart's phi at its centre, e_r and e_phi there, and whether the series for
+  /// cos and sin of phi - phi_c holds over the whole cell (its vertices within 0.8 rad; phi is
+  /// bilinear in xi, so its extremes are at the vertices).
+  struct CellFrame {
+    double phi = 0.0;
+    dealii::Tensor<1, 3> e_r, e_phi;
+    bool series = false;
+  };
+
   const dealii::ChartManifold<2, 3, 3> &manifold_;
+  std::vector<CellFrame> cell_frame_;
   std::vector<std::array<dealii::Point<3>, 4>> chart_; ///< (r, phi, z) of the vertices, phi unwrapped
   std::array<dealii::Tensor<1, 3>, 3> frame_;          ///< e_0, e_1, e_z of the manifold's chart
 };

@@ -282,12 +282,11 @@ ClosestPoint SurfaceQueries::descend(unsigned int cell, const Point<3> &p, Point
   return r;
 }
 
-Point<2> SurfaceQueries::reference_guess(unsigned int cell, const Point<3> &p) const {
+Point<2> SurfaceQueries::guess_in_chart(unsigned int cell, const Point<3> &c) const {
   // The cells of make_wedge_surface are rectangles of the chart: phi = phi_0 + xi_0 (phi_1 -
   // phi_0), z = z_0 + xi_1 (z_2 - z_0), vertex v at (v % 2, v / 2).  p's phi is taken within
   // half a turn of the cell's centre.
   const std::array<Point<3>, 4> &v = geometry_.chart(cell);
-  const Point<3> c = geometry_.chart_of(p);
   const double centre = 0.5 * (v[0][1] + v[3][1]);
   const double phi = c[1] - 2.0 * pi * std::round((c[1] - centre) / (2.0 * pi));
   return Point<2>(std::clamp((phi - v[0][1]) / (v[1][1] - v[0][1]), 0.0, 1.0),

@@ -86,7 +86,11 @@ public:
   /// reference_guess): no sampling, so it finds the local minimum nearest to `start`.
   ClosestPoint closest_point_in_cell(unsigned int cell, const Point<3> &p, const Point<2> &start) const;
   /// The (phi, z) of p mapped into the cell's chart, clamped to [0, 1]^2: a start for the above.
-  Point<2> reference_guess(unsigned int cell, const Point<3> &p) const;
+  Point<2> reference_guess(unsigned int cell, const Point<3> &p) const { return guess_in_chart(cell, chart_of(p)); }
+  /// The reference cylinder's chart (r, phi, z) of p (SleeveGeometry::chart_of: a hypot and an
+  /// atan2), and the guess from it: for many cells near one point, the chart once.
+  Point<3> chart_of(const Point<3> &p) const { return geometry_.chart_of(p); }
+  Point<2> guess_in_chart(unsigned int cell, const Point<3> &chart) const;
   /// The closest point of the whole surface (branch and bound over the box hierarchy).
   ClosestPoint closest_point(const Point<3> &p) const;
   /// Cells whose bounding box lies within `radius` of p (the coupling's broad phase).
