@@ -201,14 +201,29 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
     if (n == 0 && (consecutive || !hit.point.on_edge))
       return hit; // clear of the edges, or on the mesh's boundary (the seam's other side is another row's)
     // From the last step's point the sphere has moved by a fraction of a cell: the cells across
-    // hold the other minimum unless it lies beyond them too (the nearest point still clamped on
-    // an edge: a ridge, or a sphere gone farther).  After a rebuild (a particle's last contact,
-    // perhaps turned), and in those cases, every candidate.
+    // hold the other minimum unless it lies beyond them too (the nearest point clamped on an
+    // edge whose other side was not searched: a sphere gone farther).  After a rebuild (a
+    // particle's last contact, perhaps turned), and in that case, every candidate.
     if (consecutive) {
       for (unsigned int k = 0; k < n; ++k)
         if (candidate(others[k].first))
           search(others[k].first, others[k].second);
-      if (!hit.point.on_edge)
+      else
+        others[k].first = no_cell; // not searched
+      // Clamped on an edge: a ridge if the cell across that edge was searched too (or there
+      // is none: the mesh's boundary).
+      const auto searched = [&](unsigned int c) {
+        if (c == no_cell || c == cell)
+          return true;
+        for (unsigned int k = 0; k < n; ++k)
+          if (others[k].first == c)
+            return true;
+        return false;
+      };
+      const unsigned int b = hit.point.cell;
+      const Point<2> &y = hit.point.xi;
+      if ((y[0] > 0.0 || searched(neighbour_[b][0])) && (y[0] < 1.0 || searched(neighbour_[b][1])) &&
+          (y[1] > 0.0 || searched(neighbour_[b][2])) && (y[1] < 1.0 || searched(neighbour_[b][3])))
         return hit;
     }
   }

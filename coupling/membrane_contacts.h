@@ -18,11 +18,15 @@
 // when both its edges are; there the search starts on the shared edge or vertex, the same
 // point in both cells.  Without a warm start, every candidate cell (from the sphere's chart).
 // A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
+// A nearest point clamped on an edge whose other side was not searched (a sphere that moved
+// farther; on a ridge both sides are), and the first search after a rebuild near an edge,
+// search every candidate.
 // (Every candidate searched within 2 r sin(alpha) of any edge, alpha the cell's largest kink:
 // the physical specimen's shear sent ~220 rows a step, 1,700 cells, to the full search by 10%
-// strain, the contact search then costing the DEM's forces.  A check of every 20th step's
-// local result against the full search over the candidates found no nearer point in the tiny
-// and the physical specimens' runs.)
+// strain, the contact search then costing as much as the DEM's forces.  A diagnostic run
+// against the full search over every candidate (from the chart's guess and from 3 x 3
+// samples), without the clamped-edge fallback: no nearer point in 1.7e6 checks over the tiny
+// specimen's run and 1.2e8 over the physical one's to 6% strain.)
 //
 // Candidates clear of the surface are not searched every step.  A row found at a gap g (m)
 // from the surface, with its centre at x_0, cannot touch it while
