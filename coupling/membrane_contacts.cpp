@@ -30,19 +30,6 @@ MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::Sur
     for (unsigned int f = 0; f < 4; ++f)
       neighbour_[c][f] = cell->at_boundary(f) ? no_cell : cell->neighbor(f)->active_cell_index();
   }
-  // Across face f the neighbour continues the cell's xi when their shared vertices sit where
-  // the two cells' faces put them (make_wedge_surface's cells all have one orientation): the
-  // point on the edge is then the same in both, a start on the edge exact.
-  aligned_.resize(membrane_.n_cells());
-  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
-    for (unsigned int f = 0; f < 4; ++f) {
-      const unsigned int n = neighbour_[c][f];
-      const auto &a = vertex_[c];
-      aligned_[c][f] = n != no_cell && ((f == 0 && a[0] == vertex_[n][1] && a[2] == vertex_[n][3]) ||
-                                        (f == 1 && a[1] == vertex_[n][0] && a[3] == vertex_[n][2]) ||
-                                        (f == 2 && a[0] == vertex_[n][2] && a[1] == vertex_[n][3]) ||
-                                        (f == 3 && a[2] == vertex_[n][0] && a[3] == vertex_[n][1]));
-    }
   cell_size_.resize(membrane_.n_cells());
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
     cell_size_[c] = {surface_.position(c, Point<2>(1, 0.5)).distance(surface_.position(c, Point<2>(0, 0.5))),
@@ -118,7 +105,6 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
   }
   clearance_.assign(rows_.size(), Clearance{});
-  hits_.assign(rows_.size(), RowHit{});
   // The merge visits a particle's rows together, the owner's (the lowest row) first.
   by_id_.resize(rows_.size());
   for (std::uint32_t q = 0; q < rows_.size(); ++q)
@@ -134,103 +120,46 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
 }
 
 MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id,
-                                                   int turn, const RowHit &previous) const {
+                                                   int turn) const {
   const std::uint32_t row = rows_[q];
   const Point<3> x = point(view.particles.x[row]);
   const unsigned int *begin = &cells_[cells_begin_[q]], *end = &cells_[cells_begin_[q + 1]];
-  const auto candidate = [&](unsigned int c) { return c != no_cell && std::find(begin, end, c) != end; };
   RowHit hit{row, {}};
   hit.point.distance = std::numeric_limits<double>::infinity();
-  // Warm: the row's nearest point of the last step, or (the first step after a rebuild) its
-  // particle's last contact seen through this row's turn.  The sphere has moved by a fraction
-  // of the cell since: inside the cell (not near its boundary, see the header) the closest
-  // point there is the surface's.
+  // The last step's cell first: inside it, away from the edges across which a nearer point can
+  // lie (see the header), its closest point is the surface's, the sphere having moved by a
+  // fraction of the cell.
   const Touch *last = static_cast<std::size_t>(id) < touch_.size() ? &touch_[static_cast<std::size_t>(id)] : nullptr;
-  unsigned int cell = no_cell;
-  Point<2> xi;
-  const bool consecutive = previous.search != 0 && previous.search + 1 == searches_;
-  if (consecutive)
-    cell = previous.point.cell, xi = previous.point.xi;
-  else if (last && last->turn == turn)
-    cell = last->cell, xi = last->xi;
-  Point<3> chart; // of x, when a search needs a guess
-  bool charted = false;
-  // A start outside the unit cell: the guess from the centre's chart.
-  const auto search = [&](unsigned int c, const Point<2> &start) {
-    if (start[0] < 0.0 && !charted)
-      chart = surface_.chart_of(x), charted = true;
-    const fem::ClosestPoint cp =
-        surface_.closest_point_in_cell(c, x, start[0] >= 0.0 ? start : surface_.guess_in_chart(c, chart));
-    if (cp.distance < hit.point.distance)
-      hit.point = cp;
-  };
-  if (candidate(cell)) {
-    hit.point = surface_.closest_point_in_cell(cell, x, xi);
-    // Near an edge (within its margin, or clamped on it) the other minimum lies in the cell
-    // across it; near two edges at a vertex, in any cell at that vertex.  An edge's margin is
-    // 2 d tan(alpha / 2), alpha the larger kink of its two vertices (see the header).  Faces 0, 1:
-    // xi_0 = 0, 1; 2, 3: xi_1 = 0, 1; vertex v at (v % 2, v / 2), between faces v % 2 and
-    // 2 + v / 2.  The search there starts where the sphere's foot leaves this cell: the same
-    // point of the edge in the cell across (aligned_), the vertex in a cell at a vertex.
+  const bool warm = last && last->turn == turn && std::find(begin, end, last->cell) != end;
+  if (warm) {
+    const unsigned int cell = last->cell;
+    hit.point = surface_.closest_point_in_cell(cell, x, last->xi);
+    // Faces 0, 1: xi_0 = 0, 1; 2, 3: xi_1 = 0, 1; an edge's margin 2 d tan(alpha / 2), alpha
+    // the larger kink of its two vertices; an edge on the mesh's boundary has nothing across
+    // (the seam's other side is another row's).
     const Point<2> &at = hit.point.xi;
     const std::array<double, 2> &size = cell_size_[cell];
     const std::array<unsigned int, 4> &v = vertex_[cell];
-    const double two_d = 2.0 * hit.point.distance;
     const double gap[4] = {at[0] * size[0], (1.0 - at[0]) * size[0], at[1] * size[1], (1.0 - at[1]) * size[1]};
     const unsigned int ends[4][2] = {{0, 2}, {1, 3}, {0, 1}, {2, 3}};
-    bool near[4];
+    bool near = false;
     for (unsigned int f = 0; f < 4; ++f)
-      near[f] = gap[f] <= two_d * std::max(vertex_kink_tan_[v[ends[f][0]]], vertex_kink_tan_[v[ends[f][1]]]) + 1e-9;
-    std::array<std::pair<unsigned int, Point<2>>, 16> others;
-    unsigned int n = 0;
-    const auto add = [&](unsigned int c, const Point<2> &start) {
-      for (unsigned int k = 0; k < n; ++k)
-        if (others[k].first == c)
-          return;
-      if (c != cell && c != no_cell && n < others.size())
-        others[n++] = {c, start};
-    };
-    const Point<2> across[4] = {Point<2>(1, at[1]), Point<2>(0, at[1]), Point<2>(at[0], 1), Point<2>(at[0], 0)};
-    for (unsigned int f = 0; f < 4; ++f)
-      if (near[f])
-        add(neighbour_[cell][f], aligned_[cell][f] ? across[f] : Point<2>(-1, -1));
-    for (unsigned int k = 0; k < 4; ++k)
-      if (near[k % 2] && near[2 + k / 2])
-        for (const auto &[c, corner] : corners_[v[k]])
-          add(c, Point<2>(corner % 2, corner / 2));
-    if (n == 0 && (consecutive || !hit.point.on_edge))
-      return hit; // clear of the edges, or on the mesh's boundary (the seam's other side is another row's)
-    // From the last step's point the sphere has moved by a fraction of a cell: the cells across
-    // hold the other minimum unless it lies beyond them too (the nearest point clamped on an
-    // edge whose other side was not searched: a sphere gone farther).  After a rebuild (a
-    // particle's last contact, perhaps turned), and in that case, every candidate.
-    if (consecutive) {
-      for (unsigned int k = 0; k < n; ++k)
-        if (candidate(others[k].first))
-          search(others[k].first, others[k].second);
-      else
-        others[k].first = no_cell; // not searched
-      // Clamped on an edge: a ridge if the cell across that edge was searched too (or there
-      // is none: the mesh's boundary).
-      const auto searched = [&](unsigned int c) {
-        if (c == no_cell || c == cell)
-          return true;
-        for (unsigned int k = 0; k < n; ++k)
-          if (others[k].first == c)
-            return true;
-        return false;
-      };
-      const unsigned int b = hit.point.cell;
-      const Point<2> &y = hit.point.xi;
-      if ((y[0] > 0.0 || searched(neighbour_[b][0])) && (y[0] < 1.0 || searched(neighbour_[b][1])) &&
-          (y[1] > 0.0 || searched(neighbour_[b][2])) && (y[1] < 1.0 || searched(neighbour_[b][3])))
-        return hit;
-    }
+      near = near || (neighbour_[cell][f] != no_cell &&
+                      gap[f] <= 2.0 * hit.point.distance *
+                                        std::max(vertex_kink_tan_[v[ends[f][0]]], vertex_kink_tan_[v[ends[f][1]]]) +
+                                    1e-9);
+    if (!near && !hit.point.on_edge)
+      return hit;
   }
-  // Every candidate cell (the warm one searched already).
-  for (const unsigned int *c = begin; c != end; ++c)
-    if (*c != cell)
-      search(*c, Point<2>(-1, -1));
+  // Every candidate cell (the warm one searched already), started from the sphere's chart.
+  const Point<3> chart = surface_.chart_of(x);
+  for (const unsigned int *c = begin; c != end; ++c) {
+    if (warm && *c == last->cell)
+      continue;
+    const fem::ClosestPoint cp = surface_.closest_point_in_cell(*c, x, surface_.guess_in_chart(*c, chart));
+    if (cp.distance < hit.point.distance)
+      hit.point = cp;
+  }
   return hit;
 }
 
@@ -273,8 +202,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
       continue;
     const int turn = row < owned ? 0 : view.image_turn[row - owned];
     RowHit &hit = hits_[q];
-    hit = nearest(view, q, p.id[row], turn, hit);
-    hit.search = searches_;
+    hit = nearest(view, q, p.id[row], turn);
     hit.overlap = overlap(hit, p.r[row]);
     if (!(hit.overlap > 0.0)) {
       clear = {p.x[row], -hit.overlap, travel_ - interval_motion_}; // the surface moves all through the interval

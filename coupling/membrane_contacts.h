@@ -6,27 +6,25 @@
 // One contact per particle: the closest point of the whole surface near the sphere.  At every
 // neighbour rebuild each row (owned and image) whose sphere could reach the surface before
 // the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
-// cells_near).  Each step a row's closest point is searched in the cell of its nearest point
-// of the last step (or, first after a rebuild, of its particle's last contact), warm-started
-// at that reference point, and then in the cells across the edges it lies near: the surface
-// has kinks at the edges (u_h is only continuous there), and for a sphere at distance d from
-// a cell, its foot at e from an edge whose kink is alpha, the cell across holds a nearer
-// point only where e < d tan(alpha / 2) (two flat facets: the concave side's foot is at
-// e sin(alpha) + d cos(alpha), nearer than d below that e; the convex side's never).  Each
-// edge is searched across within twice that (alpha the larger kink of its two vertices,
-// measured at each exchange; the factor for the facets' curvature), the cells at a vertex
-// when both its edges are; there the search starts on the shared edge or vertex, the same
-// point in both cells.  Without a warm start, every candidate cell (from the sphere's chart).
-// A sphere on an edge or a vertex thus gets one contact, its distance continuous across it.
-// A nearest point clamped on an edge whose other side was not searched (a sphere that moved
-// farther; on a ridge both sides are), and the first search after a rebuild near an edge,
-// search every candidate.
-// (Every candidate searched within 2 r sin(alpha) of any edge, alpha the cell's largest kink:
-// the physical specimen's shear sent ~220 rows a step, 1,700 cells, to the full search by 10%
-// strain, the contact search then costing as much as the DEM's forces.  A diagnostic run
-// against the full search over every candidate (from the chart's guess and from 3 x 3
-// samples), without the clamped-edge fallback: no nearer point in 1.7e6 checks over the tiny
-// specimen's run and 1.2e8 over the physical one's to 6% strain.)
+// cells_near); each step the closest point is searched in the cell of the last step's contact
+// first, warm-started at its reference point, and in every candidate (started from the
+// sphere's chart) when that point lies on the cell's boundary (the minimum lies beyond it), or
+// near an edge across which a nearer point can lie, or there is no last contact.  Near an
+// edge: the surface has kinks at the edges (u_h is only continuous there); for a sphere at
+// distance d from a cell, its foot at e from an edge whose kink is alpha, the cell across
+// holds a nearer point only where e < d tan(alpha / 2) (two flat facets: the concave side's
+// foot is at e sin(alpha) + d cos(alpha), nearer than d below that e; the convex side's
+// never).  Within twice that (alpha the larger kink of the edge's two vertices, measured at
+// each exchange; the factor for the facets' curvature) every candidate is searched; an edge
+// on the mesh's boundary has nothing across.  A sphere on an edge or a vertex thus gets one
+// contact, its distance continuous across it.  (Within 2 r sin(alpha) of any edge, alpha the
+// cell's largest kink, as before: the kinks grow as the membrane drapes and wrinkles, and by
+// 10% strain the physical specimen sent ~220 rows a step, 1,700 cells, to the full search.
+// A variant that searched only the cells across the near edges, checked against the full
+// search over every candidate in a diagnostic run, found no nearer point in 1.7e6 checks over
+// the tiny specimen's run and 1.2e8 over the physical one's to 6% strain, but moved the tiny
+// specimen's mean ratio by +0.2% through the cell its contacts on an edge were given; see the
+// issue's notes.)
 //
 // Candidates clear of the surface are not searched every step.  A row found at a gap g (m)
 // from the surface, with its centre at x_0, cannot touch it while
@@ -135,12 +133,10 @@ private:
     dem::Vec3 normal = dem::Vec3::Zero();   ///< from the surface into the sphere
     dem::Vec3 velocity = dem::Vec3::Zero(); ///< the surface's at the point (m/s)
     double overlap = 0.0;                   ///< m, > 0 in contact
-    unsigned long search = 0;               ///< the find_contacts call that found it (0: none)
   };
   void build_candidates(const dem::ParticleView &view);
-  /// The nearest point of candidate q's cells; `previous` is its nearest point of an earlier
-  /// step (a warm start if found at the last one).
-  RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn, const RowHit &previous) const;
+  /// The nearest point of candidate q's cells (the row of particle `id`, seen through `turn`).
+  RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn) const;
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
   static double overlap(const RowHit &hit, double radius);
@@ -164,7 +160,6 @@ private:
   static constexpr unsigned int no_cell = ~0u;
   std::vector<std::array<unsigned int, 4>> neighbour_;   // per cell and face (deal.II's order): the cell across, or no_cell
   std::vector<std::array<unsigned int, 4>> vertex_;      // per cell: its vertices' indices
-  std::vector<std::array<char, 4>> aligned_;             // per cell and face: the cell across continues xi
   std::vector<std::vector<std::pair<unsigned int, unsigned int>>> corners_; // per vertex: (cell, corner)
 
   // Candidates: rows, each with its cells (CSR).
@@ -182,7 +177,6 @@ private:
   std::vector<Clearance> clearance_; // per candidate
   std::vector<std::uint32_t> by_id_; // the candidates ordered by (particle id, row)
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
-  unsigned long searches_ = 0;       // find_contacts calls
   std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
