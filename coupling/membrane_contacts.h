@@ -74,8 +74,6 @@ struct ContactLoads {
 };
 
 class MembraneContacts : public dem::ExternalBoundary {
-  using Tensor3 = dealii::Tensor<1, 3>;
-
 public:
   /// `surface` must follow the membrane (the coupling updates it at each exchange); `skin` is
   /// the DEM's neighbour skin (m); `material` the membrane's material in the DEM's table.
@@ -154,11 +152,11 @@ private:
   double interval_motion_ = 0.0; // the surface's motion over the current interval (m)
   bool stale_ = true;            // candidates to be rebuilt at the next evaluation
   int n_sectors_ = 1;
-  std::vector<std::array<Tensor3, 4>> corner_normal_;    // measure_kinks()'s scratch: per cell, at its corners
+  std::vector<std::array<dealii::Tensor<1, 3>, 4>> corner_normal_;    // measure_kinks()'s scratch: per cell, at its corners
   std::vector<double> vertex_kink_tan_;                  // measure_kinks() at the last exchange
   std::vector<std::array<double, 2>> cell_size_;         // reference edge lengths (m)
   static constexpr unsigned int no_cell = ~0u;
-  std::vector<std::array<unsigned int, 4>> neighbour_;   // per cell and face (deal.II's order): the cell across, or no_cell
+  std::vector<std::array<unsigned int, 4>> neighbour_;   // per cell and face (deal.II's order): the cell across, or no_cell (the mesh's boundary)
   std::vector<std::array<unsigned int, 4>> vertex_;      // per cell: its vertices' indices
   std::vector<std::vector<std::pair<unsigned int, unsigned int>>> corners_; // per vertex: (cell, corner)
 

@@ -47,7 +47,8 @@ public:
   ///   e_r(phi) = cos delta e_r(phi_c) + sin delta e_phi(phi_c),
   /// cos delta and sin delta by their Taylor series (Horner in delta^2) where the cell spans
   /// |delta| <= 0.8 rad (truncation < 2e-19, below round-off), std::sin / std::cos on coarser
-  /// cells.  (The sincos was 40% of the coupling's closest-point searches.)
+  /// cells.  (perf put the sincos at ~40% of a closest point; without it the physical
+  /// specimen's contact search fell by ~7%, the search's other work being most of it.)
   ReferencePoint evaluate_inline(unsigned int cell, const dealii::Point<2> &xi) const {
     dealii::Point<3> chart;
     dealii::Tensor<1, 3> dchart[2];
