@@ -34,6 +34,10 @@ public:
   /// time the next interval lasts.  Returns false when the membrane was left as it was (it
   /// balances its loads already).
   virtual bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) = 0;
+  /// Whether advance may be called again for the same interval, the membrane's displacement
+  /// reset to the interval's start, with other loads (the boundary re-solves with the nodes
+  /// that outran the speed limit held): true for a scheme that keeps no state of the interval.
+  virtual bool repeatable() const = 0;
   /// The longest interval (s) over which the scheme stays stable with contacts of normal
   /// stiffness up to `contact_stiffness` (N/m) on the membrane; infinity if unbounded.
   virtual double stable_interval(const fem::Membrane &membrane, double contact_stiffness) const = 0;

@@ -19,6 +19,7 @@ public:
   explicit ExplicitStaggered(const fem::ExplicitParameters &parameters) : parameters_(parameters) {}
   const char *name() const override { return "explicit"; }
   bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
+  bool repeatable() const override { return false; } // its membrane velocity has advanced
   double stable_interval(const fem::Membrane &membrane, double contact_stiffness) const override;
 
 private:

@@ -226,35 +226,37 @@ void MembraneBoundary::exchange() {
     total += f * f;
   u_previous_ = u;
 
+  // Resting: the contacts carry at least half the vacuum's load p A (the membrane lies on the
+  // specimen; before, it approaches it).
+  const bool resting = contacts_->radial_force() >= 0.5 * pressure_ * area();
   const auto solve = Clock::now();
-  try {
-    solves_ += scheme_->advance(*membrane_, loads, interval_ * dt) ? 1 : 0;
-  } catch (const fem::ConvergenceError &e) {
-    fail(std::string("the membrane could not follow its loads (") + scheme_->name() + " scheme): " + e.what());
-  } catch (const fem::MaterialBreakdown &e) {
-    fail(std::string("the membrane collapsed (") + e.what() + ")");
+  advance(loads);
+  const double limit = parameters_.approach_speed * interval_ * dt;
+  // The speed limit, on the radial motion (towards or away from the axis).  Resting on the
+  // specimen, the nodes that would move faster are held radially at the limit and the membrane
+  // re-solved around them: a node whose particles moved off (held only by the support floor,
+  // up to 0.1 r an interval) must not slow the rest.  (Scaling the whole increment by its
+  // limit / motion instead, the physical specimen's membrane lagged its bulging specimen at
+  // 4.2% axial strain for 80 exchanges in a row, ~half speed: the contact forces on it rose
+  // by 12%, sigma_radial read 85.7 instead of 80.3 kPa and sigma_axial 161 instead of 142 kPa
+  // for one output row, the run's reported peak.)  Whatever motion is still above the limit,
+  // and all of it while the membrane approaches, is scaled back whole, so that the membrane
+  // moves along the path of its solution.  (Its radial parts alone scaled back left the others
+  // whole: the membrane drawn onto Thornton's FCC array moved 11.6 um in one interval of 13
+  // steps, its radial part capped at 1.2 um, a state far from any equilibrium that the
+  // instability check below stopped.)  The platens' values are restored.
+  if (resting && scheme_->repeatable() && largest_radial_motion() > limit && hold_fast_nodes(loads, limit)) {
+    membrane_->displacement() = u_previous_;
+    advance(loads);
+    ++held_exchanges_;
   }
   const double membrane_time = seconds_since(solve);
   membrane_seconds_ += membrane_time;
-  for (const double x : membrane_->displacement())
-    if (!std::isfinite(x))
-      fail("the membrane's displacement is no longer finite");
 
   double radial_motion = 0.0; // the largest node motion towards or away from the axis (m)
-  // The speed limit, on the radial motion (towards or away from the axis): the whole increment
-  // scaled back, so that the membrane moves along the path of its solution.  (Its radial parts
-  // alone scaled back left the others whole: the membrane drawn onto Thornton's FCC array moved
-  // 11.6 um in one interval of 13 steps, its radial part capped at 1.2 um, a state far from any
-  // equilibrium that the instability check below stopped.)  The platens' values are restored.
   {
     dealii::Vector<double> &u_new = membrane_->displacement();
-    const auto &X = membrane_->support_points();
-    double largest = 0.0;
-    for (dealii::types::global_dof_index k = 0; k + 2 < u_new.size(); k += 3) {
-      const double rho = std::hypot(X[k][0], X[k][1]), ex = X[k][0] / rho, ey = X[k][1] / rho;
-      largest = std::max(largest, std::abs(ex * (u_new[k] - u_previous_[k]) + ey * (u_new[k + 1] - u_previous_[k + 1])));
-    }
-    const double limit = parameters_.approach_speed * interval_ * dt;
+    const double largest = largest_radial_motion();
     if (largest > limit) {
       const double s = limit / largest;
       for (dealii::types::global_dof_index k = 0; k < u_new.size(); ++k)
@@ -281,7 +283,6 @@ void MembraneBoundary::exchange() {
   // overlaps start from zero (the membrane mounted just touching the FCC array was stopped at
   // its first exchange: 12 um of motion against an overlap of 8e-10 m).
   const double overlap = contacts_->max_overlap();
-  const bool resting = contacts_->radial_force() >= 0.5 * pressure_ * area();
   too_fast_ = resting && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
   // ... or once by ten times as much (an interval that long may see few exchanges in all).
   if (too_fast_ >= 5 || (resting && motion > 10.0 * parameters_.max_motion_fraction * overlap)) {
@@ -300,6 +301,73 @@ void MembraneBoundary::exchange() {
   radial_areas(a1_, m1_);
   surface_->set_time(0.0);
   coupling_seconds_ += seconds_since(start) - membrane_time;
+}
+
+void MembraneBoundary::advance(const fem::MembraneLoads &loads) {
+  try {
+    solves_ += scheme_->advance(*membrane_, loads, interval_ * sys_.time_step()) ? 1 : 0;
+  } catch (const fem::ConvergenceError &e) {
+    fail(std::string("the membrane could not follow its loads (") + scheme_->name() + " scheme): " + e.what());
+  } catch (const fem::MaterialBreakdown &e) {
+    fail(std::string("the membrane collapsed (") + e.what() + ")");
+  }
+  for (const double x : membrane_->displacement())
+    if (!std::isfinite(x))
+      fail("the membrane's displacement is no longer finite");
+}
+
+double MembraneBoundary::radial_motion(dealii::types::global_dof_index k) const {
+  // k: a node's x dof; its motion since the last exchange along the reference e_r there.
+  const auto &X = membrane_->support_points();
+  const dealii::Vector<double> &u = membrane_->displacement();
+  const double rho = std::hypot(X[k][0], X[k][1]);
+  return (X[k][0] * (u[k] - u_previous_[k]) + X[k][1] * (u[k + 1] - u_previous_[k + 1])) / rho;
+}
+
+double MembraneBoundary::largest_radial_motion() const {
+  double largest = 0.0;
+  for (dealii::types::global_dof_index k = 0; k + 2 < membrane_->n_dofs(); k += 3)
+    largest = std::max(largest, std::abs(radial_motion(k)));
+  return largest;
+}
+
+bool MembraneBoundary::hold_fast_nodes(fem::MembraneLoads &loads, double limit) const {
+  // A radial spring k e_r e_r on each free node that moved by more than `limit` towards or
+  // away from the axis, relaxed at its last position moved by the limit that way.  k: 1e3 times
+  // the stiffest contact or support floor (p A_node / (0.1 r)), so that the node stays within
+  // ~1e-3 of its load's free motion of the limit (a few nm) while the rest of the membrane
+  // finds its balance around it.  Only for a few nodes (at most a tenth of them): a local
+  // event.  Most of the membrane outrunning the limit is the membrane still settling onto the
+  // specimen, which moves along its solution's path (scaled back whole): on Thornton's FCC
+  // array 34 of its 36 nodes outrun it at once, and held each on its own they left the
+  // array's lateral stress 30-500% off sigma_3.
+  const fem::Membrane &m = *membrane_;
+  std::vector<const FreeNode *> fast;
+  for (const FreeNode &n : nodes_)
+    if (std::abs(radial_motion(n.dof)) > limit)
+      fast.push_back(&n);
+  if (fast.empty() || 10 * fast.size() > nodes_.size())
+    return false;
+  const auto &points = m.fe().base_element(0).get_unit_support_points();
+  const auto &X = m.support_points();
+  const double rho_t = m.parameters().material.density * m.parameters().material.thickness;
+  for (const FreeNode *n : fast) {
+    const double dr = radial_motion(n->dof);
+    const double floor = pressure_ * m.lumped_mass()[n->dof] / rho_t / (0.1 * r_min_);
+    const double k = 1e3 * std::max(contacts_->max_stiffness(), floor);
+    const double rho = std::hypot(X[n->dof][0], X[n->dof][1]);
+    const dealii::Tensor<1, 3> e({X[n->dof][0] / rho, X[n->dof][1] / rho, 0.0});
+    fem::PointSpring s;
+    s.cell = n->cell;
+    s.xi = points[n->node];
+    for (unsigned int i = 0; i < 3; ++i) {
+      s.anchor[i] = u_previous_[n->dof + i] + std::copysign(limit, dr) * e[i];
+      for (unsigned int j = 0; j < 3; ++j)
+        s.stiffness[i][j] = k * e[i] * e[j];
+    }
+    loads.springs.push_back(s);
+  }
+  return true;
 }
 
 void MembraneBoundary::watch_oscillation(double total_load) {

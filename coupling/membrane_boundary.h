@@ -85,6 +85,8 @@ public:
   unsigned long exchanges() const { return exchanges_; }
   /// The exchanges that advanced the membrane (the others found it in balance with its loads).
   unsigned long solves() const { return solves_; }
+  /// The exchanges whose fastest nodes were held at the speed limit (and the membrane re-solved).
+  unsigned long held_exchanges() const { return held_exchanges_; }
   /// Wall time (s) in the membrane's advance, and in the exchange around it (loads, surface
   /// update, volume and area); the contact search is timed by the DEM (external boundaries).
   double membrane_seconds() const { return membrane_seconds_; }
@@ -114,6 +116,15 @@ private:
   /// Throws dem::NumericalInstability with the step, time and `what`.
   [[noreturn]] void fail(const std::string &what) const;
   void watch_oscillation(double total_load);
+  /// The scheme advances the membrane under `loads` (failures named with the step and time).
+  void advance(const fem::MembraneLoads &loads);
+  /// A node's motion since the last exchange towards (< 0) or away from the axis (m), by its x
+  /// dof; and the largest over the nodes.
+  double radial_motion(dealii::types::global_dof_index x_dof) const;
+  double largest_radial_motion() const;
+  /// Adds to `loads` the springs that hold the nodes faster than `limit` (see the definition);
+  /// false if there is none.
+  bool hold_fast_nodes(fem::MembraneLoads &loads, double limit) const;
   /// Springs on the free nodes, relaxed where they are (see the definition).
   void add_support_floor(fem::MembraneLoads &loads) const;
 
@@ -132,6 +143,7 @@ private:
   unsigned int interval_ = 1, steps_in_interval_ = 0;
   bool started_ = false;
   unsigned long exchanges_ = 0, solves_ = 0;
+  unsigned long held_exchanges_ = 0; // exchanges re-solved with nodes held at the speed limit
   unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
   // volume, area, and area of the cells away from the platens at the start and the end of the
   // current interval

@@ -29,6 +29,7 @@ public:
       : solver_(membrane, newton), tolerance_(tolerance), absolute_tolerance_(newton.absolute_tolerance) {}
   const char *name() const override { return "stabilised"; }
   bool advance(fem::Membrane &membrane, const fem::MembraneLoads &loads, double interval) override;
+  bool repeatable() const override { return true; } // a quasi-static solve from the given state
   double stable_interval(const fem::Membrane &, double) const override;
 
 private:
