@@ -340,7 +340,7 @@ bool MembraneBoundary::hold_fast_nodes(fem::MembraneLoads &loads, double limit) 
   // event.  Most of the membrane outrunning the limit is the membrane still settling onto the
   // specimen, which moves along its solution's path (scaled back whole): on Thornton's FCC
   // array 34 of its 36 nodes outrun it at once, and held each on its own they left the
-  // array's lateral stress 30-500% off sigma_3.
+  // array's lateral stress 37-500% off sigma_3 (its drift in shear).
   const fem::Membrane &m = *membrane_;
   std::vector<const FreeNode *> fast;
   for (const FreeNode &n : nodes_)

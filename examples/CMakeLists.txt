@@ -15,3 +15,14 @@ if(WEDGE_BUILD_TESTS)
             --set "Loading/Final axial strain=0.005" --set "Numerics/Threads=1")
   set_tests_properties(example_wedge_triaxial PROPERTIES LABELS "regression;app" TIMEOUT 300)
 endif()
+if(WEDGE_BUILD_TESTS)
+  # The default example (scripts/setup.sh example: the membrane test of the physical specimen)
+  # through the same file, so that it cannot rot: a quarter of the height (H = 50 mm, ~920
+  # spheres, which densify to 0.404 at most there: target 0.41), 0.3% axial strain, one thread.
+  add_test(NAME example_physical_specimen
+    COMMAND triaxial run ${CMAKE_CURRENT_SOURCE_DIR}/wedge_triaxial/physical_specimen.prm
+            --output ${CMAKE_CURRENT_BINARY_DIR}/physical_specimen_out --overwrite
+            --set "Geometry/Height=0.05" --set "Preparation/Target porosity=0.41"
+            --set "Loading/Final axial strain=0.003" --set "Numerics/Threads=1")
+  set_tests_properties(example_physical_specimen PROPERTIES LABELS "regression;app" TIMEOUT 300)
+endif()

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # One command for the whole set-up on a fresh Debian 12 machine:
-#   scripts/setup.sh example   install what is missing, build (Release), run the default example
+#   scripts/setup.sh example   install what is missing, build (Release), run the default example:
+#                              the membrane triaxial test of examples/wedge_triaxial/physical_specimen.prm
+#                              into physical_out/ (replaced if there)
 #   scripts/setup.sh test      install what is missing, build (Release), run the whole test suite
 # Packages come from Debian's archive only; nothing is downloaded from elsewhere.
 set -euo pipefail
@@ -31,7 +33,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 
 if [ "$what" = example ]; then
-  build/examples/platen_compression
+  build/app/triaxial run examples/wedge_triaxial/physical_specimen.prm --output physical_out --overwrite
 else
   ctest --test-dir build --output-on-failure -j"$jobs"
 fi
