@@ -264,6 +264,22 @@ void MembraneBoundary::exchange() {
       membrane_->constraints().distribute(u_new); // the platen values and the periodic images exactly
     }
     radial_motion = std::min(largest, limit);
+    // A speed limit below the specimen's own speed: the membrane, scaled back, cannot follow
+    // the bulging specimen, which presses into it; its contacts then carry more than the
+    // vacuum's load p A_r (the tiny test specimen at 0.02 m/s: sigma_radial 148 kPa for
+    // sigma_3 = 80 kPa, silently; stopped here at 0.4% strain with 1.26 p A_r).  Stopped after
+    // 50 such exchanges in a row with the contacts above 1.25 p A_r: at the default limit they
+    // carry at most 1.03 of it (the tiny specimen's whole run; the physical specimen's middle
+    // rows 1.02 on every row, its whole membrane 1.006 at 10%); approaching, less than 1.
+    const double carried = contacts_->radial_force() / (pressure_ * area());
+    outrun_ = largest > limit && carried > 1.25 ? outrun_ + 1 : 0;
+    if (outrun_ >= 50) {
+      std::ostringstream s;
+      s << "the membrane cannot follow the specimen at Coupling/Membrane speed limit = " << parameters_.approach_speed
+        << " m/s: scaled back to it " << outrun_ << " exchanges in a row, the specimen pressing on it with " << carried
+        << " times the vacuum's load (raise Coupling/Membrane speed limit)";
+      fail(s.str());
+    }
   }
   surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
   // The motion the contacts must follow: towards or away from the particles (radial), and the

@@ -38,7 +38,9 @@
 // its edges with the platens) in one interval by more than
 // `max_motion_fraction` of the largest contact overlap five exchanges in a row, once the
 // contacts carry half the vacuum's load (the interval too long for the contacts to follow: the
-// lag would be silently wrong; while the membrane approaches, the speed limit sets its motion).
+// lag would be silently wrong; while the membrane approaches, the speed limit sets its motion),
+// or the speed limit holding the membrane back while the specimen presses on it with more than
+// 1.25 times the vacuum's load, 50 exchanges in a row (the limit too low for the specimen).
 #include "coupling_parameters.h"
 #include "coupling_scheme.h"
 #include "lateral_boundary.h"
@@ -145,6 +147,7 @@ private:
   unsigned long exchanges_ = 0, solves_ = 0;
   unsigned long held_exchanges_ = 0; // exchanges re-solved with nodes held at the speed limit
   unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
+  unsigned int outrun_ = 0;   // exchanges in a row at the speed limit with the specimen pressing on it
   // volume, area, and area of the cells away from the platens at the start and the end of the
   // current interval
   double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0, m0_ = 0.0, m1_ = 0.0;

@@ -199,6 +199,28 @@ TEST(TriaxialCli, MembraneIntervalTooLongIsAnInstability) {
   EXPECT_NE(log.find("coupling interval of 5000 DEM steps is too long"), std::string::npos) << log;
 }
 
+// A membrane speed limit below the specimen's own speed is detected and reported (exit 3), not
+// left silently wrong: at 0.02 m/s the membrane, scaled back to it, cannot follow the tiny
+// specimen sheared at 1/s, which presses on it with 1.26 times the vacuum's load by 0.4% strain
+// (unchecked, sigma_radial read 148 kPa for 80 over 1-3%); at the default 0.15 m/s
+// (MembraneHoldsTheVacuum) the contacts carry at most 1.03 of it.
+TEST(TriaxialCli, MembraneSpeedLimitTooLowIsAnInstability) {
+  const std::string prm = write_file("membrane_slow.prm", tiny_case);
+  const fs::path out = work_dir() / "membrane_slow_out";
+  fs::remove_all(out);
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() +
+                         " --set \"Lateral boundary/Type=membrane\" --set \"Coupling/Membrane speed limit=0.02\"" +
+                         " --set \"Loading/Final axial strain=0.01\"",
+                     log),
+            3)
+      << log;
+  EXPECT_NE(log.find("numerical instability at step"), std::string::npos) << log;
+  EXPECT_NE(log.find("the membrane cannot follow the specimen at Coupling/Membrane speed limit = 0.02 m/s"),
+            std::string::npos)
+      << log;
+}
+
 // Scheme 1, the explicit dynamic membrane under lagged loads: stable at its automatic interval
 // (capped at 0.5 / omega of the lightest node on the stiffest contact: 1 DEM step here), and
 // an interval of 50 steps is caught at its first exchange (the membrane moved 0.13 mm, eleven
