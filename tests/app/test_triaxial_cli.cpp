@@ -178,6 +178,23 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
   EXPECT_NE(pvd.find("membrane_00000.vtu"), std::string::npos) << pvd;
 }
 
+namespace {
+// Runs the tiny case under the membrane with `sets` (--set options) into `name`_out and
+// expects the run stopped as a numerical instability (exit 3) whose message contains `what`.
+void expect_membrane_instability(const std::string &name, const std::string &sets, const std::string &what) {
+  const std::string prm = write_file(name + ".prm", tiny_case);
+  const fs::path out = work_dir() / (name + "_out");
+  fs::remove_all(out);
+  std::string log;
+  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() + " --set \"Lateral boundary/Type=membrane\"" + sets,
+                     log),
+            3)
+      << log;
+  EXPECT_NE(log.find("numerical instability at step"), std::string::npos) << log;
+  EXPECT_NE(log.find(what), std::string::npos) << log;
+}
+} // namespace
+
 // A coupling interval far too long for the contacts is detected and reported (exit 3, naming
 // the step and what went wrong), not left silently wrong: 5,000 steps (~250x the automatic
 // interval) move the membrane's edges with the shearing platen by ~0.2 mm per interval, ten
@@ -185,18 +202,9 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
 // came to rest with 76 kPa on the membrane, the automatic interval with 79 kPa; hence the
 // looser consolidation tolerance here.)
 TEST(TriaxialCli, MembraneIntervalTooLongIsAnInstability) {
-  const std::string prm = write_file("membrane_long.prm", tiny_case);
-  const fs::path out = work_dir() / "membrane_long_out";
-  fs::remove_all(out);
-  std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() +
-                         " --set \"Lateral boundary/Type=membrane\" --set \"Coupling/Interval=5000\"" +
-                         " --set \"Loading/Consolidation tolerance=0.1\"",
-                     log),
-            3)
-      << log;
-  EXPECT_NE(log.find("numerical instability at step"), std::string::npos) << log;
-  EXPECT_NE(log.find("coupling interval of 5000 DEM steps is too long"), std::string::npos) << log;
+  expect_membrane_instability("membrane_long",
+                              " --set \"Coupling/Interval=5000\" --set \"Loading/Consolidation tolerance=0.1\"",
+                              "coupling interval of 5000 DEM steps is too long");
 }
 
 // A membrane speed limit below the specimen's own speed is detected and reported (exit 3), not
@@ -205,20 +213,9 @@ TEST(TriaxialCli, MembraneIntervalTooLongIsAnInstability) {
 // (unchecked, sigma_radial read 148 kPa for 80 over 1-3%); at the default 0.15 m/s
 // (MembraneHoldsTheVacuum) the contacts carry at most 1.03 of it.
 TEST(TriaxialCli, MembraneSpeedLimitTooLowIsAnInstability) {
-  const std::string prm = write_file("membrane_slow.prm", tiny_case);
-  const fs::path out = work_dir() / "membrane_slow_out";
-  fs::remove_all(out);
-  std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() +
-                         " --set \"Lateral boundary/Type=membrane\" --set \"Coupling/Membrane speed limit=0.02\"" +
-                         " --set \"Loading/Final axial strain=0.01\"",
-                     log),
-            3)
-      << log;
-  EXPECT_NE(log.find("numerical instability at step"), std::string::npos) << log;
-  EXPECT_NE(log.find("the membrane cannot follow the specimen at Coupling/Membrane speed limit = 0.02 m/s"),
-            std::string::npos)
-      << log;
+  expect_membrane_instability("membrane_slow",
+                              " --set \"Coupling/Membrane speed limit=0.02\" --set \"Loading/Final axial strain=0.01\"",
+                              "the membrane cannot follow the specimen at Coupling/Membrane speed limit = 0.02 m/s");
 }
 
 // Scheme 1, the explicit dynamic membrane under lagged loads: stable at its automatic interval
