@@ -85,7 +85,8 @@ public:
   /// The interval in use (DEM steps), decided at the first exchange under pressure.
   unsigned int interval() const { return interval_; }
   unsigned long exchanges() const { return exchanges_; }
-  /// The exchanges that advanced the membrane (the others found it in balance with its loads).
+  /// The membrane's solves: the exchanges that advanced it (the others found it in balance with
+  /// its loads), plus the re-solves with nodes held at the speed limit (held_exchanges()).
   unsigned long solves() const { return solves_; }
   /// The exchanges whose fastest nodes were held at the speed limit (and the membrane re-solved).
   unsigned long held_exchanges() const { return held_exchanges_; }
