@@ -12,6 +12,8 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace coupling {
 
@@ -245,10 +247,12 @@ void MembraneBoundary::exchange() {
   // whole: the membrane drawn onto Thornton's FCC array moved 11.6 um in one interval of 13
   // steps, its radial part capped at 1.2 um, a state far from any equilibrium that the
   // instability check below stopped.)  The platens' values are restored.
-  if (resting && scheme_->repeatable() && largest_radial_motion() > limit && hold_fast_nodes(loads, limit)) {
+  double largest = largest_radial_motion();
+  if (resting && scheme_->repeatable() && largest > limit && hold_fast_nodes(loads, limit)) {
     membrane_->displacement() = u_previous_;
     advance(loads);
     ++held_exchanges_;
+    largest = largest_radial_motion();
   }
   const double membrane_time = seconds_since(solve);
   membrane_seconds_ += membrane_time;
@@ -256,7 +260,6 @@ void MembraneBoundary::exchange() {
   double radial_motion = 0.0; // the largest node motion towards or away from the axis (m)
   {
     dealii::Vector<double> &u_new = membrane_->displacement();
-    const double largest = largest_radial_motion();
     if (largest > limit) {
       const double s = limit / largest;
       for (dealii::types::global_dof_index k = 0; k < u_new.size(); ++k)
@@ -358,17 +361,16 @@ bool MembraneBoundary::hold_fast_nodes(fem::MembraneLoads &loads, double limit) 
   // array 34 of its 36 nodes outrun it at once, and held each on its own they left the
   // array's lateral stress 37-500% off sigma_3 (its drift in shear).
   const fem::Membrane &m = *membrane_;
-  std::vector<const FreeNode *> fast;
+  std::vector<std::pair<const FreeNode *, double>> fast; // the node and its radial motion (m)
   for (const FreeNode &n : nodes_)
-    if (std::abs(radial_motion(n.dof)) > limit)
-      fast.push_back(&n);
+    if (const double dr = radial_motion(n.dof); std::abs(dr) > limit)
+      fast.emplace_back(&n, dr);
   if (fast.empty() || 10 * fast.size() > nodes_.size())
     return false;
   const auto &points = m.fe().base_element(0).get_unit_support_points();
   const auto &X = m.support_points();
   const double rho_t = m.parameters().material.density * m.parameters().material.thickness;
-  for (const FreeNode *n : fast) {
-    const double dr = radial_motion(n->dof);
+  for (const auto &[n, dr] : fast) {
     const double floor = pressure_ * m.lumped_mass()[n->dof] / rho_t / (0.1 * r_min_);
     const double k = 1e3 * std::max(contacts_->max_stiffness(), floor);
     const double rho = std::hypot(X[n->dof][0], X[n->dof][1]);
