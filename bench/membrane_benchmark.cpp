@@ -216,8 +216,9 @@ int main(int argc, char **argv) {
   // A DEM step for the steel spheres of the validation tests: 0.2 T_R, T_R ~ 2.7 us.
   const double dem_step = 0.2 * 2.7e-6;
   std::string json = "[";
-  std::printf("%6s %3s %9s %7s %12s %12s %12s %12s %10s %12s %12s %10s\n", "dofs", "deg", "cells", "newton",
-              "residual_s", "tangent_s", "lu_solve_s", "lu_kept_s", "newton_s", "explicit_s", "stable_dt_s", "dem_steps");
+  std::printf("%6s %3s %9s %7s %12s %12s %12s %12s %12s %5s %8s %10s %12s %12s %10s\n", "dofs", "deg", "cells", "newton",
+              "residual_s", "tangent_s", "lu_solve_s", "band_kept_s", "umf_kept_s", "kl", "chosen", "newton_s",
+              "explicit_s", "stable_dt_s", "dem_steps");
   for (unsigned int degree : {1u, 2u})
     for (double target : {1e3, 1e4, 5e4}) {
       if (quick && target > 1e3)
@@ -249,29 +250,39 @@ int main(int argc, char **argv) {
             lu.solve(x);
           },
           std::max(1, repeats / 3));
-      SparseLU kept; // the Newton's: the analysis of the first call kept
-      kept.factorize(K);
-      const double kept_s = seconds_per_call(
-          [&] {
-            kept.factorize(K);
-            dealii::Vector<double> x = r;
-            kept.solve(x);
-          },
-          std::max(1, repeats / 3));
+      // SparseLU as the Newton uses it (its analysis of the first call kept): each back-end.
+      double kept_s[2];
+      unsigned int bandwidth = 0;
+      const SparseLU::Method methods[2] = {SparseLU::Method::band, SparseLU::Method::umfpack};
+      for (unsigned int b = 0; b < 2; ++b) {
+        SparseLU kept(methods[b]);
+        kept.factorize(K);
+        bandwidth = kept.lower_bandwidth();
+        kept_s[b] = seconds_per_call(
+            [&] {
+              kept.factorize(K);
+              dealii::Vector<double> x = r;
+              kept.solve(x);
+            },
+            std::max(1, repeats / 3));
+      }
+      SparseLU chosen;
+      chosen.factorize(K);
+      const char *method = chosen.method() == SparseLU::Method::band ? "band" : "umfpack";
 
       ExplicitDynamicSolver dynamic(m, p.explicit_dynamics);
       const double explicit_s = seconds_per_call([&] { dynamic.advance(1); }, repeats * 5);
       const double dt = dynamic.time_step();
-      std::printf("%6u %3u %9u %7u %12.3e %12.3e %12.3e %12.3e %10.3f %12.3e %12.3e %10.0f\n", m.n_dofs(), degree,
-                  m.n_cells(), report.iterations, residual_s, tangent_s, lu_s, kept_s, newton_s, explicit_s, dt,
-                  dt / dem_step);
-      char entry[512];
+      std::printf("%6u %3u %9u %7u %12.3e %12.3e %12.3e %12.3e %12.3e %5u %8s %10.3f %12.3e %12.3e %10.0f\n",
+                  m.n_dofs(), degree, m.n_cells(), report.iterations, residual_s, tangent_s, lu_s, kept_s[0], kept_s[1],
+                  bandwidth, method, newton_s, explicit_s, dt, dt / dem_step);
+      char entry[640];
       std::snprintf(entry, sizeof entry,
                     "%s{\"dofs\":%u,\"degree\":%u,\"cells\":%u,\"newton_iterations\":%u,\"residual_s\":%.4e,"
-                    "\"tangent_s\":%.4e,\"lu_solve_s\":%.4e,\"lu_kept_solve_s\":%.4e,\"newton_s\":%.4e,\"explicit_step_s\":%.4e,"
+                    "\"tangent_s\":%.4e,\"lu_solve_s\":%.4e,\"band_kept_solve_s\":%.4e,\"umfpack_kept_solve_s\":%.4e,\"bandwidth\":%u,\"chosen\":\"%s\",\"newton_s\":%.4e,\"explicit_step_s\":%.4e,"
                     "\"stable_dt_s\":%.4e,\"dem_steps_per_explicit_step\":%.1f}",
                     json.size() > 1 ? "," : "", m.n_dofs(), degree, m.n_cells(), report.iterations, residual_s,
-                    tangent_s, lu_s, kept_s, newton_s, explicit_s, dt, dt / dem_step);
+                    tangent_s, lu_s, kept_s[0], kept_s[1], bandwidth, method, newton_s, explicit_s, dt, dt / dem_step);
       json += entry;
     }
   std::printf("%s]\n", json.c_str());

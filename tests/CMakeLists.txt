@@ -43,6 +43,7 @@ endfunction()
 
 wedge_add_fem_test(test_fem_membrane fem/test_membrane_unit.cpp unit)
 wedge_add_fem_test(test_fem_surface_queries fem/test_surface_queries.cpp unit)
+wedge_add_fem_test(test_fem_sparse_lu fem/test_sparse_lu.cpp unit)
 wedge_add_fem_test(test_fem_validation fem/test_membrane_validation.cpp validation)
 
 # coupling: the membrane as the DEM's lateral boundary (deal.II through fem/).
