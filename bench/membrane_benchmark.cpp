@@ -5,8 +5,9 @@
 // R = 50.5 mm, H = 200 mm, latex E = 1.4 MPa, t0 = 0.3 mm, sealed to the platens, inflated
 // by 1 kPa (the Newton solve; the tube's limit pressure is mu t0 / R = 2.8 kPa) -- near-square cells.
 // Then the coupling's per-call geometry cost (SurfaceQueries): ns per evaluate and per
-// closest point in a cell, warm-started from the previous DEM step's xi after a 1 um move (the
-// coupling's case), from reference_guess, and robust (3x3 sampling); 10^6 calls each, on a
+// closest point in a cell, warm-started from the previous DEM step's xi after a 1 um move
+// (converged, and by one Gauss-Newton step, SurfaceQueries::follow, the coupling's warm path,
+// with its distance's error), from reference_guess, and robust (3x3 sampling); 10^6 calls each, on a
 // deformed 8 x 16-cell membrane of degree 1 and 2, with the deal.II-based evaluation
 // (manifold push_forward + FE_Q shape functions, the former evaluate) for comparison.
 // The materials: ns per evaluate (S and CC) of the neo-Hookean and the tension-field
@@ -119,18 +120,37 @@ std::string query_costs(unsigned int degree) {
     a.xi = c.xi;
     return c.distance;
   });
+  // The same with one Gauss-Newton step a call (SurfaceQueries::follow, the coupling's warm
+  // path), and its distance's largest difference from the converged one over 10^4 of its calls.
+  const double follow_ns = ns_per_call([&](Particle &a, int k) {
+    a.x += ((k / particles) % 2 ? -1.0 : 1.0) * moves[k % particles];
+    const ClosestPoint c = q.follow(a.cell, a.x, a.xi);
+    a.xi = c.xi;
+    return c.distance;
+  });
+  double follow_error = 0.0;
+  for (int k = 0; k < 10000; ++k) {
+    Particle &a = ps[k % particles];
+    a.x += ((k / particles) % 2 ? -1.0 : 1.0) * moves[k % particles];
+    const ClosestPoint c = q.follow(a.cell, a.x, a.xi);
+    a.xi = c.xi;
+    follow_error = std::max(follow_error, std::abs(c.distance - q.closest_point_in_cell(a.cell, a.x, a.xi).distance));
+  }
   const double guess_ns = ns_per_call([&](const Particle &a, int) {
     return q.closest_point_in_cell(a.cell, a.x, q.reference_guess(a.cell, a.x)).distance;
   });
   const double robust_ns = ns_per_call([&](const Particle &a, int) { return q.closest_point_in_cell(a.cell, a.x).distance; });
   std::printf("queries Q%u, %u cells: evaluate %.1f ns (deal.II-based %.1f ns); closest point in cell: warm %.1f ns, "
-              "from reference_guess %.1f ns, robust %.1f ns   [%g]\n",
-              degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, guess_ns, robust_ns, sink * 1e-300);
-  char entry[256];
+              "one Gauss-Newton step (follow) %.1f ns, its distance within %.1e m of the converged one; from "
+              "reference_guess %.1f ns, robust %.1f ns   [%g]\n",
+              degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, follow_ns, follow_error, guess_ns, robust_ns,
+              sink * 1e-300);
+  char entry[320];
   std::snprintf(entry, sizeof entry,
                 "{\"degree\":%u,\"cells\":%u,\"evaluate_ns\":%.1f,\"dealii_evaluate_ns\":%.1f,"
-                "\"closest_warm_ns\":%.1f,\"closest_guess_ns\":%.1f,\"closest_robust_ns\":%.1f}",
-                degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, guess_ns, robust_ns);
+                "\"closest_warm_ns\":%.1f,\"follow_ns\":%.1f,\"follow_distance_error_m\":%.2e,"
+                "\"closest_guess_ns\":%.1f,\"closest_robust_ns\":%.1f}",
+                degree, m.n_cells(), evaluate_ns, dealii_ns, warm_ns, follow_ns, follow_error, guess_ns, robust_ns);
   return entry;
 }
 

@@ -99,13 +99,20 @@ void SurfaceQueries::update(const dealii::Vector<double> &u_start, const dealii:
   duration_ = duration;
   inverse_duration_ = moving ? 1.0 / duration : 0.0;
   set_time(0.0);
+  // The coupling's motions follow on each other (this start is the last end): the start's boxes
+  // are then the last end's (sampled at start + 1 (end - start), within round-off of the end;
+  // the boxes are widened by far more), half of the sampling (~16 evaluations a cell) saved.
+  const bool continues = end_boxes_.size() == boxes_.size() && end_state_.size() == start.size() && end_state_ == start;
+  end_boxes_.resize(boxes_.size());
   for (unsigned int c = 0; c < membrane_.n_cells(); ++c) {
-    const Box a = cell_box(c, 0.0), b = moving ? cell_box(c, 1.0) : a;
+    const Box a = continues ? end_boxes_[c] : cell_box(c, 0.0), b = moving ? cell_box(c, 1.0) : a;
     for (unsigned int d = 0; d < 3; ++d) {
       boxes_[c].lo[d] = std::min(a.lo[d], b.lo[d]);
       boxes_[c].hi[d] = std::max(a.hi[d], b.hi[d]);
     }
+    end_boxes_[c] = b;
   }
+  end_state_ = u_end;
   tree_.refit(boxes_);
 }
 
@@ -212,6 +219,47 @@ ClosestPoint SurfaceQueries::closest_point_in_cell(unsigned int cell, const Poin
   SurfacePoint s;
   interpolate(cell, xi, fraction_, s);
   return descend(cell, p, xi, s);
+}
+
+ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const {
+  return degree_ == 1 ? follow<1>(cell, p, xi) : follow<2>(cell, p, xi);
+}
+
+template <unsigned int degree>
+ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const {
+  // One Gauss-Newton step from xi, the closest point of a point near p (the last DEM step's):
+  // delta = -H^-1 g, H_ab = t_a . t_b, g_a = (x - p) . t_a, and the point taken to first order,
+  // x(xi) + t_a delta_a, without a second evaluation.  Its error is the surface's curvature
+  // term, |x(xi + delta) - x(xi) - t delta| <= kappa |t delta|^2 / 2: a particle moves ~0.1 um
+  // a step, so ~1e-13 m on the membrane (kappa ~ 20 1/m), against overlaps of ~1e-5 m; the
+  // distance, stationary at the minimum, is off by less.  What Gauss-Newton leaves of xi's
+  // error (a contraction ~ d kappa ~ 0.05, d the distance) the next step's iteration takes up,
+  // so the error stays at that level instead of adding up.  The normal is the one at xi (its
+  // direction off by kappa |t delta| ~ 1e-6: it only orients the contact's spring).  A step
+  // that leaves the cell, or a long one (> 0.05 of the cell: a sphere that jumped), goes to the
+  // bounded descent from xi instead.
+  SurfacePoint s;
+  interpolate<degree>(cell, xi, fraction_, s);
+  const Tensor<1, 3> d = s.position - p;
+  const double g[2] = {d * s.tangent[0], d * s.tangent[1]};
+  const double H00 = s.tangent[0] * s.tangent[0], H01 = s.tangent[0] * s.tangent[1],
+               H11 = s.tangent[1] * s.tangent[1];
+  const double det = H00 * H11 - H01 * H01;
+  const double step[2] = {-(H11 * g[0] - H01 * g[1]) / det, -(H00 * g[1] - H01 * g[0]) / det};
+  const Point<2> next(xi[0] + step[0], xi[1] + step[1]);
+  if (!(next[0] > 0.0 && next[0] < 1.0 && next[1] > 0.0 && next[1] < 1.0) ||
+      std::max(std::abs(step[0]), std::abs(step[1])) > 0.05)
+    return descend<degree>(cell, p, xi, s);
+  ClosestPoint r;
+  r.cell = cell;
+  r.xi = next;
+  r.point = s.position + step[0] * s.tangent[0] + step[1] * s.tangent[1];
+  const Tensor<1, 3> n = cross_product_3d(s.tangent[0], s.tangent[1]);
+  r.normal = n / n.norm();
+  r.distance = (p - r.point).norm();
+  r.signed_distance = (p - r.point) * r.normal;
+  r.on_edge = false;
+  return r;
 }
 
 ClosestPoint SurfaceQueries::descend(unsigned int cell, const Point<3> &p, const Point<2> &xi,

@@ -85,6 +85,11 @@ public:
   /// The same Gauss-Newton warm-started at `start` (the previous step's xi, or
   /// reference_guess): no sampling, so it finds the local minimum nearest to `start`.
   ClosestPoint closest_point_in_cell(unsigned int cell, const Point<3> &p, const Point<2> &start) const;
+  /// The closest point of the cell to p by one Gauss-Newton step from `xi`, the closest point of
+  /// the last query of a point that has since moved a little (the DEM step's case): one
+  /// evaluation, the point to first order in the step (see the definition for its error).
+  /// Steps that leave the cell or exceed 0.05 of it fall back to closest_point_in_cell from xi.
+  ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
   /// The (phi, z) of p mapped into the cell's chart, clamped to [0, 1]^2: a start for the above.
   Point<2> reference_guess(unsigned int cell, const Point<3> &p) const { return guess_in_chart(cell, chart_of(p)); }
   /// The reference cylinder's chart (r, phi, z) of p (SleeveGeometry::chart_of: a hypot and an
@@ -125,6 +130,7 @@ private:
   void interpolate(unsigned int cell, const Point<2> &xi, double f, SurfacePoint &s) const;
   template <unsigned int degree>
   ClosestPoint descend(unsigned int cell, const Point<3> &p, Point<2> xi, SurfacePoint s) const;
+  template <unsigned int degree> ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
   ClosestPoint descend(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s) const;
   void check_basis() const;
   Box cell_box(unsigned int cell, double f) const;
@@ -139,6 +145,8 @@ private:
   double inverse_duration_ = 0.0;         ///< 1 / duration_ (0 when static)
   double max_node_motion_ = 0.0;
   std::vector<Box> boxes_;
+  dealii::Vector<double> end_state_; ///< the last update's u_end
+  std::vector<Box> end_boxes_;       ///< its cells' boxes at u_end
   CellBoxTree tree_;
   dealii::QGauss<2> quadrature_; ///< degree + 2 points per direction, for areas and the volume
 };
