@@ -112,6 +112,12 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   std::sort(by_id_.begin(), by_id_.end(), [&](std::uint32_t a, std::uint32_t b) {
     return p.id[rows_[a]] != p.id[rows_[b]] ? p.id[rows_[a]] < p.id[rows_[b]] : rows_[a] < rows_[b];
   });
+  // A particle's rows, one group each (merge()).
+  groups_.clear();
+  for (std::uint32_t k = 0; k < by_id_.size(); ++k)
+    if (k == 0 || p.id[rows_[by_id_[k]]] != p.id[rows_[by_id_[k - 1]]])
+      groups_.push_back(k);
+  groups_.push_back(static_cast<std::uint32_t>(by_id_.size()));
   // Every id gets its record now: the contacts point at the histories, which must not move.
   for (std::uint32_t row = 0; row < p.n_rows(); ++row)
     touch(p.id[row]);
@@ -124,7 +130,8 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
   const std::uint32_t row = rows_[q];
   const Point<3> x = point(view.particles.x[row]);
   const unsigned int *begin = &cells_[cells_begin_[q]], *end = &cells_[cells_begin_[q + 1]];
-  RowHit hit{row, {}};
+  RowHit hit;
+  hit.row = row;
   hit.point.distance = std::numeric_limits<double>::infinity();
   // The last step's cell first: inside it, away from the edges across which a nearer point can
   // lie (see the header), its closest point is the surface's, the sphere having moved by a
@@ -133,7 +140,7 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
   const bool warm = last && last->turn == turn && std::find(begin, end, last->cell) != end;
   if (warm) {
     const unsigned int cell = last->cell;
-    hit.point = surface_.closest_point_in_cell(cell, x, last->xi);
+    hit.point = surface_.follow(cell, x, last->xi);
     // Faces 0, 1: xi_0 = 0, 1; 2, 3: xi_1 = 0, 1; an edge's margin 2 d tan(alpha / 2), alpha
     // the larger kink of its two vertices; an edge on the mesh's boundary has nothing across
     // (the seam's other side is another row's).
@@ -187,77 +194,57 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
 
   // The nearest point of each candidate row and, where it touches, the contact's normal,
   // overlap and surface velocity (in parallel over the DEM's threads: each row's search reads
-  // the surface and the last step's contacts only and writes its own entries); then of a
-  // particle's rows the nearest wins (the same contacts at any thread count).
+  // the surface and the last step's contacts only and writes its own entries); then, also in
+  // parallel, of each particle's rows the nearest wins and its history record is updated (each
+  // particle's rows form one group of by_id_: the groups write disjoint records); last, in id
+  // order, the winners become the step's contacts (the same contacts at any thread count).
   const std::int64_t n_rows = static_cast<std::int64_t>(rows_.size());
+  const std::int64_t n_groups = static_cast<std::int64_t>(groups_.size()) - 1;
   hits_.resize(rows_.size());
   touches_.resize(rows_.size());
-#pragma omp parallel for schedule(static) num_threads(view.threads) if (view.threads > 1 && n_rows > 64)
-  for (std::int64_t k = 0; k < n_rows; ++k) {
-    const std::uint32_t q = static_cast<std::uint32_t>(k), row = rows_[q];
-    Clearance &clear = clearance_[q];
-    touches_[q] = 0;
-    const double slack = clear.gap - (travel_ - clear.travel);
-    if (slack > 0.0 && (p.x[row] - clear.x).squaredNorm() < slack * slack)
-      continue;
-    const int turn = row < owned ? 0 : view.image_turn[row - owned];
-    RowHit &hit = hits_[q];
-    hit = nearest(view, q, p.id[row], turn);
-    hit.overlap = overlap(hit, p.r[row]);
-    if (!(hit.overlap > 0.0)) {
-      clear = {p.x[row], -hit.overlap, travel_ - interval_motion_}; // the surface moves all through the interval
-      continue;
+  winner_.resize(static_cast<std::size_t>(n_groups));
+#pragma omp parallel num_threads(view.threads) if (view.threads > 1 && n_rows > 64)
+  {
+#pragma omp for schedule(static)
+    for (std::int64_t k = 0; k < n_rows; ++k) {
+      const std::uint32_t q = static_cast<std::uint32_t>(k), row = rows_[q];
+      Clearance &clear = clearance_[q];
+      touches_[q] = 0;
+      const double slack = clear.gap - (travel_ - clear.travel);
+      if (slack > 0.0 && (p.x[row] - clear.x).squaredNorm() < slack * slack)
+        continue;
+      const int turn = row < owned ? 0 : view.image_turn[row - owned];
+      RowHit &hit = hits_[q];
+      hit = nearest(view, q, p.id[row], turn);
+      hit.overlap = overlap(hit, p.r[row]);
+      if (!(hit.overlap > 0.0)) {
+        clear = {p.x[row], -hit.overlap, travel_ - interval_motion_}; // the surface moves all through the interval
+        continue;
+      }
+      clear.gap = 0.0;
+      touches_[q] = 1;
+      hit.normal = inward_normal(hit, p.x[row]);
+      hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
     }
-    clear.gap = 0.0;
-    touches_[q] = 1;
-    hit.normal = inward_normal(hit, p.x[row]);
-    hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
+#pragma omp for schedule(static)
+    for (std::int64_t g = 0; g < n_groups; ++g)
+      winner_[static_cast<std::size_t>(g)] = merge(view, groups_[g], groups_[g + 1]);
   }
-  // Contacts in id order (deterministic whatever the rows' order), histories by id: the
-  // candidates visited by (id, row), a particle's touching rows together; the nearest wins,
-  // ties to the lower row (the owner): the same contact every time.
   contacts.clear();
   last_.clear();
-  for (std::size_t k = 0; k < by_id_.size();) {
-    const std::int64_t id = p.id[rows_[by_id_[k]]];
-    const RowHit *b = nullptr;
-    for (; k < by_id_.size() && p.id[rows_[by_id_[k]]] == id; ++k) {
-      const std::uint32_t q = by_id_[k];
-      if (touches_[q] && (b == nullptr || hits_[q].point.distance < b->point.distance))
-        b = &hits_[q];
-    }
-    if (b == nullptr)
+  for (const std::uint32_t q : winner_) {
+    if (q == no_row)
       continue;
+    const RowHit &b = hits_[q];
+    const std::int64_t id = p.id[b.row];
     seen_ids_.push_back(id);
-    const std::uint32_t row = b->row;
-    const int turn = row < owned ? 0 : view.image_turn[row - owned];
-    Touch &t = touch_[static_cast<std::size_t>(id)];
-    touching_[static_cast<std::size_t>(id)] = 1;
-    // Seen through another row than at the last step (its nearest point crossed the seam
-    // between two rebuilds): the tangential force, kept in the frame of the row it was seen
-    // through, turns with the row, R^(k - k_last).  (Unturned, a circumferential force at one
-    // plane is radial at the other, and the contact law projects it away: the wedge then lost
-    // the friction of a sphere sliding over the seam that the full cylinder keeps.)
-    if (t.turn >= 0 && t.turn != turn) {
-      t.history = view.wedge.rotation(turn - t.turn) * t.history;
-      t.travel = view.wedge.rotation(turn - t.turn) * t.travel;
-    }
-    if (t.interval != taken_)
-      t.travel.setZero(), t.time = 0.0, t.interval = taken_;
-    t.travel += p.v[row] * view.dt;
-    t.time += view.dt;
-    t.cell = b->point.cell;
-    t.xi = b->point.xi;
-    t.turn = turn;
     dem::SurfaceContact sc;
-    sc.normal = b->normal;
-    sc.overlap = b->overlap;
-    sc.velocity = b->velocity;
-    sc.feature = static_cast<int>(b->point.cell);
-    contacts.push_back({row, sc, &t.history});
-    const Point<3> &at = b->point.point;
-    const double rho = std::hypot(at[0], at[1]);
-    last_.push_back({id, b->point.cell, b->point.xi, b->point.normal, Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0})});
+    sc.normal = b.normal;
+    sc.overlap = b.overlap;
+    sc.velocity = b.velocity;
+    sc.feature = static_cast<int>(b.point.cell);
+    contacts.push_back({b.row, sc, &touch_[static_cast<std::size_t>(id)].history});
+    last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, b.radial});
   }
   // A contact of the last step that ended forgets its tangential force and its place (only those
   // are looked at: no pass over every particle per step).
@@ -271,14 +258,53 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   previous_ids_.swap(seen_ids_);
 }
 
+std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::uint32_t begin, std::uint32_t end) {
+  // The nearest of a particle's touching rows wins, ties to the lower row (the owner): the same
+  // contact every time.
+  const dem::ParticleStore &p = view.particles;
+  std::uint32_t best = no_row;
+  for (std::uint32_t k = begin; k < end; ++k) {
+    const std::uint32_t q = by_id_[k];
+    if (touches_[q] && (best == no_row || hits_[q].point.distance < hits_[best].point.distance))
+      best = q;
+  }
+  if (best == no_row)
+    return no_row;
+  RowHit &b = hits_[best];
+  const std::int64_t id = p.id[b.row];
+  const int turn = b.row < p.size() ? 0 : view.image_turn[b.row - p.size()];
+  Touch &t = touch_[static_cast<std::size_t>(id)];
+  touching_[static_cast<std::size_t>(id)] = 1;
+  // Seen through another row than at the last step (its nearest point crossed the seam
+  // between two rebuilds): the tangential force, kept in the frame of the row it was seen
+  // through, turns with the row, R^(k - k_last).  (Unturned, a circumferential force at one
+  // plane is radial at the other, and the contact law projects it away: the wedge then lost
+  // the friction of a sphere sliding over the seam that the full cylinder keeps.)
+  if (t.turn >= 0 && t.turn != turn) {
+    t.history = view.wedge.rotation(turn - t.turn) * t.history;
+    t.travel = view.wedge.rotation(turn - t.turn) * t.travel;
+  }
+  if (t.interval != taken_)
+    t.travel.setZero(), t.time = 0.0, t.interval = taken_;
+  t.travel += p.v[b.row] * view.dt;
+  t.time += view.dt;
+  t.cell = b.point.cell;
+  t.xi = b.point.xi;
+  t.turn = turn;
+  const Point<3> &at = b.point.point;
+  const double rho = std::hypot(at[0], at[1]);
+  b.radial = Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0});
+  return best;
+}
+
 void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact> &contacts,
                                          const std::vector<dem::ExternalReaction> &reactions) {
-  // The reaction -F of each contact to the nodes, f_I += N_I(xi) (-F) dt; the springs of this
-  // evaluation replace the last ones.
+  // The reaction -F of each contact to the nodes, f_I += N_I(xi) (-F) dt; the stiffnesses of
+  // this evaluation replace the last ones (the springs are made of the interval's last ones, in
+  // take_loads).
   double N[9];
-  springs_.resize(contacts.size());
   last_radial_.resize(contacts.size());
-  last_damping_.resize(contacts.size());
+  last_stiffness_.resize(contacts.size());
   radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const Last &c = last_[q];
@@ -291,22 +317,8 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
     radial_force_ += last_radial_[q];
     max_overlap_ = std::max(max_overlap_, contacts[q].contact.overlap);
     sum_overlap_ += contacts[q].contact.overlap;
-
-    fem::PointSpring &s = springs_[q];
-    s.cell = c.cell;
-    s.xi = c.xi;
-    // The tangential spring also while the contact slides: a sliding contact's true tangent is 0
-    // along the slip, but a membrane node held by a contact that then slides and sticks in turn
-    // flips by (its load / the latex's stiffness) at each exchange (measured: a node +-5.5 um,
-    // period 2, tangential); with k_t the membrane moves along the slip by what the spring lets
-    // it, an under-relaxation that changes nothing at rest (the springs are relaxed where the
-    // membrane is).
-    const double kn = reactions[q].normal_stiffness, kt = reactions[q].tangential_stiffness;
-    last_damping_[q] = reactions[q].normal_damping;
-    max_stiffness_ = std::max(max_stiffness_, kn);
-    for (unsigned int i = 0; i < 3; ++i)
-      for (unsigned int j = 0; j < 3; ++j)
-        s.stiffness[i][j] = (kn - kt) * c.normal[i] * c.normal[j] + (i == j ? kt : 0.0);
+    last_stiffness_[q] = {reactions[q].normal_stiffness, reactions[q].tangential_stiffness, reactions[q].normal_damping};
+    max_stiffness_ = std::max(max_stiffness_, reactions[q].normal_stiffness);
   }
   elapsed_ += dt_;
 }
@@ -336,7 +348,7 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // m = 1 / 2 / 4 / 16 with v_n only; 1.357 / 1.362 / 1.372 / 1.390 with v).
   const dealii::Vector<double> &u = membrane_.displacement();
   double N[9];
-  loads.springs = springs_;
+  loads.springs.resize(last_.size());
   // The membrane moves to its new state at the speed Delta / T over the next interval T, and
   // the viscous normal force -gamma_n v_n answers that speed: the interval's mean contact force
   // changes by -(k_n + gamma_n / T) Delta_n.  Without gamma_n / T the membrane's Newton sees
@@ -347,13 +359,23 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // (Measured in the tiny specimen's shear, m = 2: two nodes flipped in turn at every exchange,
   // the speed limit clipped them and scaled the whole membrane's increment by ~0.3, and the
   // membrane stayed 3.6 N out of balance with its 84 N of contact loads: sigma_radial +7%.)
+  //
+  // The tangential spring also while the contact slides: a sliding contact's true tangent is 0
+  // along the slip, but a membrane node held by a contact that then slides and sticks in turn
+  // flips by (its load / the latex's stiffness) at each exchange (measured: a node +-5.5 um,
+  // period 2, tangential); with k_t the membrane moves along the slip by what the spring lets
+  // it, an under-relaxation that changes nothing at rest (the springs are relaxed where the
+  // membrane is).
   for (std::size_t q = 0; q < loads.springs.size(); ++q) {
     fem::PointSpring &s = loads.springs[q];
-    const double c = last_damping_[q] / interval;
+    s.cell = last_[q].cell;
+    s.xi = last_[q].xi;
+    const Stiffness &k = last_stiffness_[q];
+    const double normal = k.normal + k.damping / interval;
     const Tensor<1, 3> &n = last_[q].normal;
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
-        s.stiffness[i][j] += c * n[i] * n[j];
+        s.stiffness[i][j] = (normal - k.tangential) * n[i] * n[j] + (i == j ? k.tangential : 0.0);
     const unsigned int nb = surface_.shape_values(s.xi, N);
     s.anchor = Tensor<1, 3>();
     for (unsigned int b = 0; b < nb; ++b)

@@ -7,7 +7,8 @@
 // neighbour rebuild each row (owned and image) whose sphere could reach the surface before
 // the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
 // cells_near); each step the closest point is searched in the cell of the last step's contact
-// first, warm-started at its reference point, and in every candidate (started from the
+// first, by one Gauss-Newton step from its reference point (SurfaceQueries::follow), and in
+// every candidate (started from the
 // sphere's chart) when that point lies on the cell's boundary (the minimum lies beyond it), or
 // near an edge across which a nearer point can lie, or there is no last contact.  Near an
 // edge: the surface has kinks at the edges (u_h is only continuous there); for a sphere at
@@ -54,7 +55,7 @@
 // (unconstrained) vector; take_loads() divides by the time accumulated: the averaged nodal
 // loads of the interval (impulse / time), and it returns the linearised contacts of the last
 // step (PointSpring: K = (k_n + gamma_n / T) n n + k_t (I - n n), sliding contacts too: see
-// receive_reactions and take_loads).
+// take_loads), made there from the stiffnesses receive_reactions keeps of each step's contacts.
 #include "dem/boundaries/external_boundary.h"
 
 #include "fem/membrane.h"
@@ -126,17 +127,21 @@ private:
   /// The nearest point of a row's candidate cells, and where it touches: what the contact is
   /// made of (found in the parallel search, so that merging the rows is bookkeeping only).
   struct RowHit {
-    std::uint32_t row;
+    std::uint32_t row = 0;
     fem::ClosestPoint point;
     dem::Vec3 normal = dem::Vec3::Zero();   ///< from the surface into the sphere
     dem::Vec3 velocity = dem::Vec3::Zero(); ///< the surface's at the point (m/s)
     double overlap = 0.0;                   ///< m, > 0 in contact
+    dealii::Tensor<1, 3> radial;            ///< e_r at the point (the winner's only, merge())
   };
   void build_candidates(const dem::ParticleView &view);
   /// The nearest point of candidate q's cells (the row of particle `id`, seen through `turn`).
   RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn) const;
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
+  /// Of the rows by_id_[begin, end) of one particle, the touching one whose point is nearest
+  /// (or no_row); updates that particle's Touch record with it.
+  std::uint32_t merge(const dem::ParticleView &view, std::uint32_t begin, std::uint32_t end);
   static double overlap(const RowHit &hit, double radius);
   static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);
@@ -174,6 +179,9 @@ private:
   };
   std::vector<Clearance> clearance_; // per candidate
   std::vector<std::uint32_t> by_id_; // the candidates ordered by (particle id, row)
+  std::vector<std::uint32_t> groups_; // where each particle's rows begin in by_id_, and the end
+  static constexpr std::uint32_t no_row = ~0u;
+  std::vector<std::uint32_t> winner_; // per group: its contact's candidate, or no_row
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
   std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
@@ -191,9 +199,12 @@ private:
   };
   std::vector<Last> last_;            // the contacts of the last evaluation, in contact order
   std::vector<double> last_radial_;   // their forces on the membrane along e_r (N)
-  std::vector<double> last_damping_;  // their normal damping coefficients gamma_n (N s/m)
+  struct Stiffness {
+    double normal, tangential; // k_n, k_t (N/m)
+    double damping;            // gamma_n (N s/m)
+  };
+  std::vector<Stiffness> last_stiffness_; // theirs
   dealii::Vector<double> impulse_;    // N s per raw dof
-  std::vector<fem::PointSpring> springs_;
   double elapsed_ = 0.0, dt_ = 0.0;
   unsigned long taken_ = 0; // intervals taken (take_loads)
   double radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;

@@ -242,7 +242,11 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
       component += loads.nodal_forces[d];
     magnitude2 += component * component;
   }
-  EXPECT_NEAR(std::sqrt(magnitude2), 3.0, 1e-14);
+  // 1e-13: the three steps' normals differ at ~1e-7 rad (the first contact's point converged to
+  // the search's xi tolerance, the next steps' Gauss-Newton steps, SurfaceQueries::follow, take
+  // up the rest), which shortens the sum by ~1e-14 relative; a load of the last step or the sum
+  // would be off by 3 or 6 N.
+  EXPECT_NEAR(std::sqrt(magnitude2), 3.0, 1e-13);
 }
 
 // A sphere whose nearest point crosses the seam between two rebuilds (its owner row drifts
@@ -312,14 +316,16 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   ASSERT_EQ(loads.springs.size(), 1u);
   const fem::PointSpring &spring = loads.springs[0];
   // n: the membrane's outward normal at the spring's point (the contact's inward normal is
-  // minus it to the closest point's tolerance only, ~4e-7 here); the stiffness to round-off.
+  // minus it to the closest point's tolerance only, ~4e-7 here); the stiffness within 1e-8:
+  // its normal is the one of its last step's Gauss-Newton start (SurfaceQueries::follow), ~1e-9
+  // off the one at the point here, and a missing gamma_n / T would be off by 75x.
   const Tensor<1, 3> n = q.evaluate(spring.cell, spring.xi).normal;
   EXPECT_LT((n + Tensor<1, 3>({inward[0], inward[1], inward[2]})).norm(), 1e-5);
   const Tensor<1, 3> along_n = spring.stiffness * n;
-  EXPECT_LT((along_n - (kn + gamma / T) * n).norm(), 1e-12 * (kn + gamma / T));
+  EXPECT_LT((along_n - (kn + gamma / T) * n).norm(), 1e-8 * (kn + gamma / T));
   Tensor<1, 3> t = cross_product_3d(n, Tensor<1, 3>({0.0, 0.0, 1.0}));
   t /= t.norm();
-  EXPECT_LT((spring.stiffness * t - kt * t).norm(), 1e-12 * (kn + gamma / T));
+  EXPECT_LT((spring.stiffness * t - kt * t).norm(), 1e-8 * (kn + gamma / T));
   // The anchor: u_h at the contact point plus the mean velocity times T.
   double N[9];
   const unsigned int nb = q.shape_values(spring.xi, N);
