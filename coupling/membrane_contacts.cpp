@@ -226,7 +226,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
       hit.normal = inward_normal(hit, p.x[row]);
       hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
     }
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait // the region's end is the barrier
     for (std::int64_t g = 0; g < n_groups; ++g)
       winner_[static_cast<std::size_t>(g)] = merge(view, groups_[g], groups_[g + 1]);
   }

@@ -260,10 +260,14 @@ void Membrane::setup_lumped_mass() {
 
 void Membrane::set_loads(const MembraneLoads &loads) {
   require(std::isfinite(loads.pressure), "membrane pressure", loads.pressure, "finite (Pa)");
+  // The messages are built for a point out of range only: this runs for every contact spring at
+  // every coupling exchange.
   const auto check_point = [&](unsigned int cell, const Point<2> &xi, const char *what) {
-    require(cell < n_cells(), std::string(what) + " cell index", cell, "< " + std::to_string(n_cells()));
+    if (cell >= n_cells())
+      require(false, std::string(what) + " cell index", cell, "< " + std::to_string(n_cells()));
     for (unsigned int a = 0; a < 2; ++a)
-      require(xi[a] >= 0.0 && xi[a] <= 1.0, std::string(what) + " reference coordinate xi", xi[a], "in [0, 1]");
+      if (!(xi[a] >= 0.0 && xi[a] <= 1.0))
+        require(false, std::string(what) + " reference coordinate xi", xi[a], "in [0, 1]");
   };
   for (const PointForce &f : loads.point_forces)
     check_point(f.cell, f.xi, "point force");
