@@ -163,6 +163,10 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
   for (const unsigned int *c = begin; c != end; ++c) {
     if (warm && *c == last->cell)
       continue;
+    // A cell whose box lies as far as the nearest point found cannot hold a nearer one (the
+    // contacts found are the same: a cell is taken only if strictly nearer).
+    if (surface_.box_squared_distance(*c, x) >= hit.point.distance * hit.point.distance)
+      continue;
     const fem::ClosestPoint cp = surface_.closest_point_in_cell(*c, x, surface_.guess_in_chart(*c, chart));
     if (cp.distance < hit.point.distance)
       hit.point = cp;

@@ -100,6 +100,11 @@ public:
   ClosestPoint closest_point(const Point<3> &p) const;
   /// Cells whose bounding box lies within `radius` of p (the coupling's broad phase).
   std::vector<unsigned int> cells_near(const Point<3> &p, double radius) const;
+  /// The squared distance (m^2) from p to the cell's box, which holds the cell over the whole
+  /// motion: a lower bound of the squared distance to any of the cell's points at any time.
+  double box_squared_distance(unsigned int cell, const Point<3> &p) const {
+    return boxes_[cell].squared_distance({p[0], p[1], p[2]});
+  }
 
   /// The shape function values N_b(xi) of a cell's nodes b in the membrane's numbering
   /// (Membrane::dof(cell, b, i)) into N; returns the number of nodes.  For spreading a point
