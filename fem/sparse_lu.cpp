@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <string>
 
 namespace fem {
@@ -66,7 +65,8 @@ void SparseLU::analyse(const dealii::SparseMatrix<double> &A) {
   analyse_band(p);
   // The band runs at ~3 Gflop/s in its inner loops (membrane_benchmark: its time is its
   // envelope's flops / 3e9 from 1k to 50k dofs).  Below 1e8 flops (~30 ms) it beat UMFPACK in
-  // every case measured (567 dofs: ~8x; the 1k-dof sleeves of degree 1 and 2: 3.3x and 2.5x);
+  // every case measured (the 1k-dof sleeves of degree 1 and 2: 3.3x and 2.5x; the physical
+  // specimen's 567 dofs: its membrane time over 0.4% strain 8.05 -> 2.85 s);
   // above, UMFPACK's fill-reducing ordering can win (10k dofs of degree 2: UMFPACK 0.21 s, the
   // band 0.34 s), though not always (10k of degree 1: the band 1.5x faster).
   used_ = requested_ != Method::automatic ? requested_ : (envelope_flops_ <= 1e8 ? Method::band : Method::umfpack);
