@@ -10,6 +10,7 @@ endif()
 add_library(wedge_fem
   cell_box_tree.cpp
   explicit_dynamic_solver.cpp
+  lagrange_basis.cpp
   membrane.cpp
   membrane_material.cpp
   membrane_output.cpp

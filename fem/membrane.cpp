@@ -9,6 +9,7 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -86,7 +87,7 @@ Tensor<1, 3> unit(unsigned int j) {
 
 Membrane::Membrane(const MembraneParameters &parameters)
     : parameters_((parameters.validate(), parameters)), material_(make_material(parameters.material)),
-      fe_(FE_Q<2, 3>(parameters.mesh.degree), 3), dof_handler_(triangulation_) {
+      fe_(FE_Q<2, 3>(parameters.mesh.degree), 3), basis_(parameters.mesh.degree), dof_handler_(triangulation_) {
   make_grid();
   setup_system();
   setup_quadrature_data();
@@ -311,8 +312,10 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
     *K = 0.0;
 
   std::vector<Tensor<1, 3>> u_nodes(nb);
-  std::vector<SymmetricTensor<2, 2>> dE(nd), CdE(nd);
-  std::vector<Tensor<1, 3>> dn(nd); // d(f_0 x f_1)/du_Jj
+  std::vector<SymmetricTensor<2, 2>> dE(nd);
+  std::vector<std::array<double, 3>> w(nd), CdE(nd); // the tangent's strain variations, CC of them
+  std::vector<double> geometric(nb);
+  std::vector<Tensor<1, 3>> dn(nd); // d(f_0 x f_1)/du_Jj, times JxW p
   std::vector<global_dof_index> local_dofs(nd);
   FullMatrix<double> cell_K(nd, nd);
   Vector<double> cell_r(nd);
@@ -351,21 +354,37 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
       if (K == nullptr)
         continue;
 
-      for (unsigned int k = 0; k < nd; ++k)
-        CdE[k] = m.tangent * dE[k];
+      // K_(bi)(dj) = JxW [t0 dE_(bi) : CC : dE_(dj) (material) + t0 (dN_b . S dN_d) delta_ij
+      // (geometric) + p N_b (d(n da/dA)/du_dj)_i (the follower pressure)], in plain arrays so
+      // that each row is one vectorised pass over the columns: a strain variation as
+      // w = (dE_00, dE_11, 2 dE_01) and CC dE as (c_00, c_11, c_01), whose contraction is then
+      // w . c (the entry-by-entry loop over deal.II tensors took 3.3% of the physical
+      // specimen's run).
+      const double scale = d.JxW * t0;
+      double CC[3][3]; // CC_(rs)(cd) for rs, cd = 00, 11, 01
+      for (unsigned int a = 0; a < 3; ++a)
+        for (unsigned int b = 0; b < 3; ++b)
+          CC[a][b] = scale * m.tangent[a == 2 ? 0 : a][a == 2 ? 1 : a][b == 2 ? 0 : b][b == 2 ? 1 : b];
+      for (unsigned int k = 0; k < nd; ++k) {
+        const SymmetricTensor<2, 2> &v = dE[k];
+        w[k] = {v[0][0], v[1][1], 2.0 * v[0][1]};
+        for (unsigned int a = 0; a < 3; ++a)
+          CdE[k][a] = CC[a][0] * w[k][0] + CC[a][1] * w[k][1] + CC[a][2] * w[k][2];
+      }
       for (unsigned int b = 0; b < nb; ++b)
         for (unsigned int j = 0; j < 3; ++j)
-          dn[b * 3 + j] = dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]);
+          dn[b * 3 + j] = (d.JxW * p) * (dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]));
       for (unsigned int b = 0; b < nb; ++b) {
         const Tensor<1, 2> SdNb = m.stress * dN[b];
-        for (unsigned int dd = 0; dd < nb; ++dd) {
-          const double geometric = t0 * (SdNb * dN[dd]);
-          for (unsigned int i = 0; i < 3; ++i)
-            for (unsigned int j = 0; j < 3; ++j) {
-              const unsigned int row = b * 3 + i, col = dd * 3 + j;
-              cell_K(row, col) += d.JxW * ((i == j ? geometric : 0.0) + t0 * (dE[row] * CdE[col]) +
-                                           p * N[b] * dn[col][i]);
-            }
+        for (unsigned int dd = 0; dd < nb; ++dd)
+          geometric[dd] = scale * (SdNb * dN[dd]);
+        for (unsigned int i = 0; i < 3; ++i) {
+          double *row = &cell_K(b * 3 + i, 0);
+          const std::array<double, 3> &wr = w[b * 3 + i];
+          for (unsigned int col = 0; col < nd; ++col)
+            row[col] += wr[0] * CdE[col][0] + wr[1] * CdE[col][1] + wr[2] * CdE[col][2] + N[b] * dn[col][i];
+          for (unsigned int dd = 0; dd < nb; ++dd)
+            row[dd * 3 + i] += geometric[dd];
         }
       }
     }
@@ -392,10 +411,7 @@ void Membrane::add_point_loads(unsigned int c, const Tensor<1, 3> *u_nodes, Full
                                Vector<double> &cell_r) const {
   const unsigned int nb = nodes_per_cell_;
   double N[9];
-  const auto shape = [&](const Point<2> &xi) {
-    for (unsigned int b = 0; b < nb; ++b)
-      N[b] = fe_.base_element(0).shape_value(b, xi);
-  };
+  const auto shape = [&](const Point<2> &xi) { basis_.values(xi, N); };
   // Point forces enter with a minus sign: r = f_int + f_pressure - f_ext.
   for (unsigned int k = point_forces_begin_[c]; k < point_forces_begin_[c + 1]; ++k) {
     const PointForce &pf = loads_.point_forces[point_force_order_[k]];
@@ -425,11 +441,11 @@ void Membrane::add_point_loads(unsigned int c, const Tensor<1, 3> *u_nodes, Full
 }
 
 void Membrane::add_point_force(const PointForce &pf, Vector<double> &f) const {
-  for (unsigned int b = 0; b < nodes_per_cell_; ++b) {
-    const double Nb = fe_.base_element(0).shape_value(b, pf.xi);
+  double N[9];
+  basis_.values(pf.xi, N);
+  for (unsigned int b = 0; b < nodes_per_cell_; ++b)
     for (unsigned int i = 0; i < 3; ++i)
-      f[dof(pf.cell, b, i)] += Nb * pf.force[i];
-  }
+      f[dof(pf.cell, b, i)] += N[b] * pf.force[i];
 }
 
 double Membrane::strain_energy(const Vector<double> &u) const {

@@ -17,6 +17,7 @@
 //     + int p N_I [dN_J/dA_0 (e_j x f_1) + dN_J/dA_1 (f_0 x e_j)]_i dA,
 //   dE_Ii,ab = (f_a,i dN_I/dA_b + f_b,i dN_I/dA_a) / 2.
 // The pressure part is not symmetric: the linear solver is a general sparse LU (UMFPACK).
+#include "lagrange_basis.h"
 #include "membrane_loads.h"
 #include "membrane_material.h"
 #include "membrane_parameters.h"
@@ -90,6 +91,8 @@ public:
   const dealii::Triangulation<2, 3> &triangulation() const { return triangulation_; }
   const dealii::DoFHandler<2, 3> &dof_handler() const { return dof_handler_; }
   const dealii::FESystem<2, 3> &fe() const { return fe_; }
+  /// The base FE_Q's shape functions as plain arithmetic, in its node numbering.
+  const LagrangeBasis &basis() const { return basis_; }
   const dealii::MappingManifold<2, 3> &mapping() const { return mapping_; }
   const SleeveGeometry &geometry() const { return *geometry_; }
   const MembraneMaterial &material() const { return *material_; }
@@ -133,6 +136,7 @@ private:
   std::unique_ptr<MembraneMaterial> material_;
   dealii::Triangulation<2, 3> triangulation_;
   dealii::FESystem<2, 3> fe_;
+  LagrangeBasis basis_;
   dealii::DoFHandler<2, 3> dof_handler_;
   dealii::MappingManifold<2, 3> mapping_;
   std::unique_ptr<SleeveGeometry> geometry_;

@@ -1,8 +1,6 @@
 #include "surface_queries.h"
 
 #include <deal.II/base/quadrature_lib.h>
-#include <deal.II/fe/fe.h>
-#include <deal.II/fe/fe_tools.h>
 
 #include <algorithm>
 #include <cmath>
@@ -25,55 +23,15 @@ constexpr double xi_tolerance = 1e-7;
 
 std::array<double, 3> to_array(const Point<3> &p) { return {p[0], p[1], p[2]}; }
 
-/// The 1D Lagrange basis on the nodes 0, 1/degree, .., 1 and its derivative at x.
-template <unsigned int degree> void lagrange(double x, double *v, double *d);
-template <> void lagrange<1>(double x, double *v, double *d) {
-  v[0] = 1 - x, v[1] = x;
-  d[0] = -1, d[1] = 1;
-}
-template <> void lagrange<2>(double x, double *v, double *d) {
-  // Nodes 0, 1/2, 1: L_0 = (2x - 1)(x - 1), L_1 = 4x(1 - x), L_2 = x(2x - 1).
-  v[0] = (2 * x - 1) * (x - 1), v[1] = 4 * x * (1 - x), v[2] = x * (2 * x - 1);
-  d[0] = 4 * x - 3, d[1] = 4 - 8 * x, d[2] = 4 * x - 1;
-}
-void lagrange(unsigned int degree, double x, double *v, double *d) {
-  if (degree == 1)
-    lagrange<1>(x, v, d);
-  else
-    lagrange<2>(x, v, d);
-}
 } // namespace
 
 SurfaceQueries::SurfaceQueries(const Membrane &membrane)
-    : membrane_(membrane), geometry_(membrane.geometry()), degree_(membrane.fe().degree),
-      fe_node_(FETools::lexicographic_to_hierarchic_numbering<2>(degree_)), quadrature_(degree_ + 2) {
-  if (degree_ != 1 && degree_ != 2)
-    throw std::logic_error("SurfaceQueries: FE_Q degree " + std::to_string(degree_) + " (1 or 2 expected)");
-  check_basis();
+    : membrane_(membrane), geometry_(membrane.geometry()), basis_(membrane.basis()), degree_(basis_.degree()),
+      quadrature_(degree_ + 2) {
   nodal_.resize(membrane_.n_cells() * membrane_.nodes_per_cell());
   boxes_.resize(membrane_.n_cells());
   update();
   tree_.build(boxes_);
-}
-
-void SurfaceQueries::check_basis() const {
-  const FiniteElement<2, 3> &fe = membrane_.fe().base_element(0);
-  const unsigned int n = degree_ + 1;
-  for (const Point<2> &xi : {Point<2>(0.2, 0.7), Point<2>(0.9, 0.35), Point<2>(0.5, 0.5), Point<2>(1, 0)}) {
-    double v[2][3], d[2][3];
-    for (unsigned int a = 0; a < 2; ++a)
-      lagrange(degree_, xi[a], v[a], d[a]);
-    double error = 0.0;
-    for (unsigned int j = 0; j < n; ++j)
-      for (unsigned int i = 0; i < n; ++i) {
-        const unsigned int b = fe_node_[j * n + i];
-        const Tensor<1, 2> g = fe.shape_grad(b, xi);
-        error = std::max({error, std::abs(v[0][i] * v[1][j] - fe.shape_value(b, xi)),
-                          std::abs(d[0][i] * v[1][j] - g[0]), std::abs(v[0][i] * d[1][j] - g[1])});
-      }
-    if (!(error <= 1e-13))
-      throw std::logic_error("SurfaceQueries: the inline Lagrange basis differs from FE_Q by " + std::to_string(error));
-  }
 }
 
 void SurfaceQueries::update() { update(membrane_.displacement(), membrane_.displacement(), 0.0); }
@@ -90,7 +48,7 @@ void SurfaceQueries::update(const dealii::Vector<double> &u_start, const dealii:
     for (unsigned int l = 0; l < nb; ++l) {
       NodalMotion &m = nodal_[c * nb + l];
       for (unsigned int i = 0; i < 3; ++i) {
-        const global_dof_index k = membrane_.dof(c, fe_node_[l], i);
+        const global_dof_index k = membrane_.dof(c, basis_.fe_node(l), i);
         m.start[i] = start[k];
         m.delta[i] = u_end[k] - start[k];
       }
@@ -126,8 +84,8 @@ void SurfaceQueries::interpolate(unsigned int cell, const Point<2> &xi, double f
   // x = X + sum_ij L_i(xi_0) L_j(xi_1) (u_start + f delta)_ij, and its xi derivatives.
   constexpr unsigned int n = degree + 1;
   double v0[n], d0[n], v1[n], d1[n];
-  lagrange<degree>(xi[0], v0, d0);
-  lagrange<degree>(xi[1], v1, d1);
+  lagrange_1d<degree>(xi[0], v0, d0);
+  lagrange_1d<degree>(xi[1], v1, d1);
   const ReferencePoint r = geometry_.evaluate_inline(cell, xi);
   Tensor<1, 3> u, du0, du1;
   const NodalMotion *node = &nodal_[cell * n * n];
@@ -148,17 +106,6 @@ void SurfaceQueries::interpolate(unsigned int cell, const Point<2> &xi, double f
     interpolate<1>(cell, xi, f, s);
   else
     interpolate<2>(cell, xi, f, s);
-}
-
-unsigned int SurfaceQueries::shape_values(const Point<2> &xi, double *N) const {
-  const unsigned int n = degree_ + 1;
-  double v0[3], d0[3], v1[3], d1[3];
-  lagrange(degree_, xi[0], v0, d0);
-  lagrange(degree_, xi[1], v1, d1);
-  for (unsigned int j = 0; j < n; ++j)
-    for (unsigned int i = 0; i < n; ++i)
-      N[fe_node_[j * n + i]] = v0[i] * v1[j];
-  return n * n;
 }
 
 double SurfaceQueries::inner_radius() const {
@@ -187,7 +134,7 @@ Tensor<1, 3> SurfaceQueries::velocity(unsigned int cell, const Point<2> &xi) con
   const unsigned int n = degree_ + 1;
   double v[2][3], d[2][3];
   for (unsigned int a = 0; a < 2; ++a)
-    lagrange(degree_, xi[a], v[a], d[a]);
+    lagrange_1d(degree_, xi[a], v[a], d[a]);
   Tensor<1, 3> w;
   for (unsigned int j = 0; j < n; ++j)
     for (unsigned int i = 0; i < n; ++i)
@@ -235,21 +182,37 @@ ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const 
   // distance, stationary at the minimum, is off by less.  What Gauss-Newton leaves of xi's
   // error (a contraction ~ d kappa ~ 0.05, d the distance) the next step's iteration takes up,
   // so the error stays at that level instead of adding up.  The normal is the one at xi (its
-  // direction off by kappa |t delta| ~ 1e-6: it only orients the contact's spring).  A step
-  // that leaves the cell, or a long one (> 0.05 of the cell: a sphere that jumped), goes to the
-  // bounded descent from xi instead.
+  // direction off by kappa |t delta| ~ 1e-6: it only orients the contact's spring).
+  //
+  // A coordinate of xi on a bound whose gradient still points out of the cell is held there, as
+  // the bounded descent holds it: the minimum stays on that edge (or corner), and the step runs
+  // along the edge (the step -g_b / H_bb of the other coordinate; nothing at a corner, where the
+  // point is exact).  A full search visits the cells next to the contact's, whose nearest points
+  // mostly lie on the shared edge: so they too cost one evaluation a step.  A step that leaves
+  // the cell, or a long one (> 0.05 of the cell: a sphere that jumped), goes to the bounded
+  // descent from xi instead.
   SurfacePoint s;
   interpolate<degree>(cell, xi, fraction_, s);
   const Tensor<1, 3> d = s.position - p;
   const double g[2] = {d * s.tangent[0], d * s.tangent[1]};
   const double H00 = s.tangent[0] * s.tangent[0], H01 = s.tangent[0] * s.tangent[1],
                H11 = s.tangent[1] * s.tangent[1];
-  const double det = H00 * H11 - H01 * H01;
-  const double step[2] = {-(H11 * g[0] - H01 * g[1]) / det, -(H00 * g[1] - H01 * g[0]) / det};
+  bool held[2];
+  for (unsigned int a = 0; a < 2; ++a)
+    held[a] = (xi[a] <= 0.0 && g[a] > 0.0) || (xi[a] >= 1.0 && g[a] < 0.0);
+  double step[2] = {0.0, 0.0};
+  if (!held[0] && !held[1]) {
+    const double det = H00 * H11 - H01 * H01;
+    step[0] = -(H11 * g[0] - H01 * g[1]) / det;
+    step[1] = -(H00 * g[1] - H01 * g[0]) / det;
+  } else if (!held[0])
+    step[0] = -g[0] / H00;
+  else if (!held[1])
+    step[1] = -g[1] / H11;
   const Point<2> next(xi[0] + step[0], xi[1] + step[1]);
-  if (!(next[0] > 0.0 && next[0] < 1.0 && next[1] > 0.0 && next[1] < 1.0) ||
-      std::max(std::abs(step[0]), std::abs(step[1])) > 0.05)
-    return descend<degree>(cell, p, xi, s);
+  for (unsigned int a = 0; a < 2; ++a)
+    if ((!held[a] && !(next[a] > 0.0 && next[a] < 1.0)) || std::abs(step[a]) > 0.05)
+      return descend<degree>(cell, p, xi, s);
   ClosestPoint r;
   r.cell = cell;
   r.xi = next;
@@ -258,7 +221,7 @@ ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const 
   r.normal = n / n.norm();
   r.distance = (p - r.point).norm();
   r.signed_distance = (p - r.point) * r.normal;
-  r.on_edge = false;
+  r.on_edge = held[0] || held[1];
   return r;
 }
 

@@ -15,10 +15,9 @@
 //
 // Speed.  The coupling asks for ~600 closest points every DEM step, so evaluate() is plain
 // arithmetic: the cylinder in closed form (SleeveGeometry::evaluate_inline) and the
-// tensor-product Lagrange basis of FE_Q(degree) on the equidistant nodes 0, 1/degree, .., 1
-// with the nodal displacements stored in lexicographic order (FE_Q's own numbering is
-// hierarchic: vertices, lines, interior).  The constructor checks that basis against
-// FE_Q::shape_value / shape_grad and throws std::logic_error on a difference > 1e-13.
+// tensor-product Lagrange basis of FE_Q(degree) (LagrangeBasis, the membrane's, checked there
+// against FE_Q) with the nodal displacements stored in lexicographic order (FE_Q's own
+// numbering is hierarchic: vertices, lines, interior).
 //
 // Enclosed volume by the divergence theorem with the field w = (x, y, 0)/2, div w = 1:
 //   V = closed-surface integral of w . n da.  On the platens n = +-e_z, so w . n = 0; on a
@@ -26,6 +25,7 @@
 // membrane contributes: V = 1/2 int (x n_x + y n_y) da, whatever the membrane's shape, as long
 // as its edges stay on the (horizontal) platens.  For the undeformed wedge V = theta/2 R^2 H.
 #include "cell_box_tree.h"
+#include "lagrange_basis.h"
 #include "membrane.h"
 
 #include <deal.II/base/point.h>
@@ -87,8 +87,10 @@ public:
   ClosestPoint closest_point_in_cell(unsigned int cell, const Point<3> &p, const Point<2> &start) const;
   /// The closest point of the cell to p by one Gauss-Newton step from `xi`, the closest point of
   /// the last query of a point that has since moved a little (the DEM step's case): one
-  /// evaluation, the point to first order in the step (see the definition for its error).
-  /// Steps that leave the cell or exceed 0.05 of it fall back to closest_point_in_cell from xi.
+  /// evaluation, the point to first order in the step (see the definition for its error).  A
+  /// coordinate of xi on the cell's boundary whose gradient points outward stays there (the
+  /// step runs along the edge; on_edge is then set).  Steps that leave the cell or exceed 0.05
+  /// of it fall back to closest_point_in_cell from xi.
   ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
   /// The (phi, z) of p mapped into the cell's chart, clamped to [0, 1]^2: a start for the above.
   Point<2> reference_guess(unsigned int cell, const Point<3> &p) const { return guess_in_chart(cell, chart_of(p)); }
@@ -109,7 +111,7 @@ public:
   /// The shape function values N_b(xi) of a cell's nodes b in the membrane's numbering
   /// (Membrane::dof(cell, b, i)) into N; returns the number of nodes.  For spreading a point
   /// force f_b = N_b F without deal.II's virtual shape functions.
-  unsigned int shape_values(const Point<2> &xi, double *N) const;
+  unsigned int shape_values(const Point<2> &xi, double *N) const { return basis_.values(xi, N); }
   /// A lower bound of the distance (m) from the z axis to any point of the surface over the
   /// whole motion (from the boxes): spheres farther inside cannot touch it.
   double inner_radius() const;
@@ -137,13 +139,12 @@ private:
   ClosestPoint descend(unsigned int cell, const Point<3> &p, Point<2> xi, SurfacePoint s) const;
   template <unsigned int degree> ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
   ClosestPoint descend(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s) const;
-  void check_basis() const;
   Box cell_box(unsigned int cell, double f) const;
 
   const Membrane &membrane_;
   const SleeveGeometry &geometry_;
+  const LagrangeBasis &basis_;
   unsigned int degree_;
-  std::vector<unsigned int> fe_node_;     ///< lexicographic node -> FE_Q node
   std::vector<NodalMotion> nodal_;        ///< per (cell, lexicographic node)
   double duration_ = 0.0, time_ = 0.0;
   double fraction_ = 0.0;                 ///< time_ / duration_ (0 when static)
