@@ -83,6 +83,7 @@ TEST(SurfaceQueries, InlineEvaluateEqualsDealII) {
 // is < 1e-7 in xi, i.e. < 1e-7 |dx/dxi| < 1.5e-9 m here (cells <= 15 mm): the points agree to
 // 3e-9 m and the normals to kappa 3e-9 m (kappa < 100 / m).  The distance is stationary at the
 // minimum (or at a bound along a held coordinate), so it agrees to ~|dx|^2 / (2d): 1e-12 m.
+// The same for one Gauss-Newton step from the last xi (follow), at its first-order tolerance.
 TEST(SurfaceQueries, WarmStartClosestPointMatchesRobust) {
   for (unsigned int degree : {1u, 2u}) {
     Membrane m(scenes::tube(4, 6, 6, degree, EdgeCondition::free));
@@ -116,8 +117,21 @@ TEST(SurfaceQueries, WarmStartClosestPointMatchesRobust) {
             sampled = std::min(sampled, x.distance(q.position(c, Point<2>(i / 40.0, j / 40.0))));
         EXPECT_LE(w.distance, sampled + 1e-13);
       }
+      // One Gauss-Newton step from the last xi (follow, the coupling's warm path), a
+      // coordinate on the cell's boundary held while its gradient points out: the point to
+      // first order, off the surface by kappa |dx|^2 / 2 < 5e-11 m for the 1 um move (kappa
+      // < 100 / m), so its distance within 1e-10 m; along the surface Gauss-Newton leaves
+      // d kappa of the move (its Hessian lacks the curvature term), < 3e-3 100 1e-6 = 3e-7 m
+      // (measured 6e-8 m); its normal is the one at the last xi, turned by up to
+      // kappa |dx| = 1e-4.
+      const ClosestPoint followed = q.follow(c, p1, robust.xi);
+      EXPECT_NEAR(followed.distance, robust1.distance, 1e-10);
+      EXPECT_LE(followed.point.distance(robust1.point), 3e-7);
+      EXPECT_LE((followed.normal - robust1.normal).norm(), 2e-4);
+      EXPECT_EQ(followed.on_edge, robust1.on_edge);
       if (std::min(foot[0], foot[1]) < -0.05 || std::max(foot[0], foot[1]) > 1.05) {
         EXPECT_TRUE(guessed.on_edge);
+        EXPECT_TRUE(followed.on_edge);
         ++edges;
       }
     }
