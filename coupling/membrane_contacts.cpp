@@ -59,8 +59,10 @@ void MembraneContacts::measure_kinks() {
 }
 
 MembraneContacts::Touch &MembraneContacts::touch(std::int64_t id) {
-  if (static_cast<std::size_t>(id) >= touch_.size())
+  if (static_cast<std::size_t>(id) >= touch_.size()) {
     touch_.resize(static_cast<std::size_t>(id) + 1);
+    histories_.resize(touch_.size(), dem::Vec3::Zero());
+  }
   return touch_[static_cast<std::size_t>(id)];
 }
 
@@ -105,6 +107,8 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
   }
   clearance_.assign(rows_.size(), Clearance{});
+  slot_xi_.resize(cells_.size());
+  slot_step_.assign(cells_.size(), no_step);
   // The merge visits a particle's rows together, the owner's (the lowest row) first.
   by_id_.resize(rows_.size());
   for (std::uint32_t q = 0; q < rows_.size(); ++q)
@@ -126,7 +130,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
 }
 
 MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id,
-                                                   int turn) const {
+                                                   int turn) {
   const std::uint32_t row = rows_[q];
   const Point<3> x = point(view.particles.x[row]);
   const unsigned int *begin = &cells_[cells_begin_[q]], *end = &cells_[cells_begin_[q + 1]];
@@ -158,8 +162,11 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
     if (!near && !hit.point.on_edge)
       return hit;
   }
-  // Every candidate cell (the warm one searched already), started from the sphere's chart.
-  const Point<3> chart = surface_.chart_of(x);
+  // Every candidate cell (the warm one searched already), from the cell's nearest point of the
+  // last step where there is one (the row near an edge for some steps: one evaluation a cell),
+  // else from the sphere's chart.
+  Point<3> chart;
+  bool charted = false;
   for (const unsigned int *c = begin; c != end; ++c) {
     if (warm && *c == last->cell)
       continue;
@@ -167,7 +174,17 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
     // contacts found are the same: a cell is taken only if strictly nearer).
     if (surface_.box_squared_distance(*c, x) >= hit.point.distance * hit.point.distance)
       continue;
-    const fem::ClosestPoint cp = surface_.closest_point_in_cell(*c, x, surface_.guess_in_chart(*c, chart));
+    const std::size_t slot = static_cast<std::size_t>(c - cells_.data());
+    fem::ClosestPoint cp;
+    if (slot_step_[slot] + 1 == steps_)
+      cp = surface_.follow(*c, x, slot_xi_[slot]);
+    else {
+      if (!charted)
+        chart = surface_.chart_of(x), charted = true;
+      cp = surface_.closest_point_in_cell(*c, x, surface_.guess_in_chart(*c, chart));
+    }
+    slot_xi_[slot] = cp.xi;
+    slot_step_[slot] = steps_;
     if (cp.distance < hit.point.distance)
       hit.point = cp;
   }
@@ -194,6 +211,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   const dem::ParticleStore &p = view.particles;
   const std::size_t owned = p.size();
   dt_ = view.dt;
+  ++steps_;
   seen_ids_.clear();
 
   // The nearest point of each candidate row and, where it touches, the contact's normal,
@@ -247,7 +265,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     sc.overlap = b.overlap;
     sc.velocity = b.velocity;
     sc.feature = static_cast<int>(b.point.cell);
-    contacts.push_back({b.row, sc, &touch_[static_cast<std::size_t>(id)].history});
+    contacts.push_back({b.row, sc, &histories_[static_cast<std::size_t>(id)]});
     last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, b.radial});
   }
   // A contact of the last step that ended forgets its tangential force and its place (only those
@@ -255,7 +273,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   for (const std::int64_t id : previous_ids_)
     if (!touching_[static_cast<std::size_t>(id)]) {
       touch_[static_cast<std::size_t>(id)].turn = -1;
-      touch_[static_cast<std::size_t>(id)].history.setZero();
+      histories_[static_cast<std::size_t>(id)].setZero();
     }
   for (const std::int64_t id : seen_ids_)
     touching_[static_cast<std::size_t>(id)] = 0;
@@ -285,7 +303,8 @@ std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::uint32
   // plane is radial at the other, and the contact law projects it away: the wedge then lost
   // the friction of a sphere sliding over the seam that the full cylinder keeps.)
   if (t.turn >= 0 && t.turn != turn) {
-    t.history = view.wedge.rotation(turn - t.turn) * t.history;
+    dem::Vec3 &history = histories_[static_cast<std::size_t>(id)];
+    history = view.wedge.rotation(turn - t.turn) * history;
     t.travel = view.wedge.rotation(turn - t.turn) * t.travel;
   }
   if (t.interval != taken_)
@@ -328,10 +347,35 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
 }
 
 double MembraneContacts::radial_force(const std::vector<char> &cells) const {
+  // A contact on an edge or a vertex lies on every cell that shares it; it counts in equal
+  // shares for the marked ones among them, so the reading does not depend on which of them the
+  // search gave it (a tie decided by round-off).  Counted whole for its own cell, the tiny test
+  // specimen's sigma_radial over 1-3% strain moved by 0.3% with the order the cells were
+  // searched in, sigma_axial and the Love-Weber stresses unchanged.  On the edge: xi within
+  // 1e-6 of it (10 nm of a 10 mm cell; the search resolves xi to 1e-7, and a descent that ends
+  // at a vertex from inside can stop 1e-16 short of it).  Faces 0, 1: xi_0 = 0, 1; 2, 3:
+  // xi_1 = 0, 1; the mesh is structured, so the cell across face f of a neighbour across face
+  // g is the diagonal one.
+  constexpr double on_edge = 1e-6;
   double f = 0.0;
-  for (std::size_t q = 0; q < last_.size(); ++q)
-    if (cells[last_[q].cell])
-      f += last_radial_[q];
+  for (std::size_t q = 0; q < last_.size(); ++q) {
+    const unsigned int c = last_[q].cell;
+    const Point<2> &xi = last_[q].xi;
+    const int f0 = xi[0] <= on_edge ? 0 : (xi[0] >= 1.0 - on_edge ? 1 : -1),
+              f1 = xi[1] <= on_edge ? 2 : (xi[1] >= 1.0 - on_edge ? 3 : -1);
+    unsigned int sharing[4] = {c, no_cell, no_cell, no_cell};
+    if (f0 >= 0)
+      sharing[1] = neighbour_[c][f0];
+    if (f1 >= 0)
+      sharing[2] = neighbour_[c][f1];
+    if (sharing[1] != no_cell && f1 >= 0)
+      sharing[3] = neighbour_[sharing[1]][f1];
+    unsigned int n = 0, marked = 0;
+    for (const unsigned int s : sharing)
+      if (s != no_cell)
+        ++n, marked += cells[s] ? 1 : 0;
+    f += last_radial_[q] * marked / n;
+  }
   return f;
 }
 

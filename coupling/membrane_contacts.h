@@ -8,9 +8,12 @@
 // the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
 // cells_near); each step the closest point is searched in the cell of the last step's contact
 // first, by one Gauss-Newton step from its reference point (SurfaceQueries::follow), and in
-// every candidate (started from the
-// sphere's chart) when that point lies on the cell's boundary (the minimum lies beyond it), or
-// near an edge across which a nearer point can lie, or there is no last contact.  Near an
+// every candidate when that point lies on the cell's boundary (the minimum lies beyond it), or
+// near an edge across which a nearer point can lie, or there is no last contact: each cell
+// from its own nearest point of the last step by one Gauss-Newton step where the row searched
+// it then, else from the sphere's chart (the physical specimen's shear sends ~110 rows a step
+// there, two cells each left after the box pruning (nearest()); from the chart each took several
+// evaluations, its search to convergence).  Near an
 // edge: the surface has kinks at the edges (u_h is only continuous there); for a sphere at
 // distance d from a cell, its foot at e from an edge whose kink is alpha, the cell across
 // holds a nearer point only where e < d tan(alpha / 2) (two flat facets: the concave side's
@@ -102,7 +105,8 @@ public:
   /// gauge reads (along the membrane's normal instead, the tiny test specimen's shear read 0.2%
   /// more).
   double radial_force() const { return radial_force_; }
-  /// The same over the contacts in the cells marked in `cells` (N).
+  /// The same over the contacts in the cells marked in `cells` (N); a contact on an edge or a
+  /// vertex counts in equal shares for the cells that share it.
   double radial_force(const std::vector<char> &cells) const;
   std::size_t n_contacts() const { return last_.size(); }
   /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
@@ -113,8 +117,8 @@ public:
 
 private:
   /// What a particle id's contact was at the last step: where on the mesh, through which turn.
+  /// (Its tangential force is kept apart, in histories_: see there.)
   struct Touch {
-    dem::Vec3 history = dem::Vec3::Zero(); ///< tangential force on the particle, mesh frame (N)
     unsigned int cell = 0;
     dealii::Point<2> xi;
     int turn = -1; ///< k of the row it was seen through (0: the owner); -1: no contact
@@ -135,8 +139,9 @@ private:
     dealii::Tensor<1, 3> radial;            ///< e_r at the point (the winner's only, merge())
   };
   void build_candidates(const dem::ParticleView &view);
-  /// The nearest point of candidate q's cells (the row of particle `id`, seen through `turn`).
-  RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn) const;
+  /// The nearest point of candidate q's cells (the row of particle `id`, seen through `turn`);
+  /// keeps where it found each cell's nearest point (slot_xi_: candidate q's entries only).
+  RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn);
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
   /// Of the rows by_id_[begin, end) of one particle, the touching one whose point is nearest
@@ -169,6 +174,14 @@ private:
   std::vector<std::uint32_t> rows_;
   std::vector<std::uint32_t> cells_begin_;
   std::vector<unsigned int> cells_;
+  // Per entry of cells_: the nearest point of that cell found for that row, and the step
+  // (steps_) it was found at.  Found at the last step, it starts the next step's search in the
+  // cell by one Gauss-Newton step (SurfaceQueries::follow); otherwise the search starts from
+  // the sphere's chart.
+  std::vector<dealii::Point<2>> slot_xi_;
+  std::vector<unsigned long> slot_step_;
+  unsigned long steps_ = 0; // find_contacts calls
+  static constexpr unsigned long no_step = ~0ul; // a slot not searched yet (no_step + 1 = 0 is no step)
 
   /// A candidate's last closest-point search that found no contact: its centre then, its gap
   /// to the surface (m) and travel_ at the start of that interval.  gap <= 0: search at the
@@ -187,6 +200,12 @@ private:
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
   std::vector<Touch> touch_;           // by particle id
+  // By particle id: the tangential force on the particle of its contact, mesh frame (N).  Apart
+  // from touch_, which the parallel merge writes every step: the serial contact law reads and
+  // writes these, and in one record with the merge's fields each read fetched a cache line the
+  // other thread had just written (the physical specimen: 65% of the history rotation's samples
+  // on that one load, 3% of the run's wall time).
+  std::vector<dem::Vec3> histories_;
   std::vector<std::int64_t> seen_ids_;     // ids in contact this step
   std::vector<std::int64_t> previous_ids_; // ids in contact the step before
   std::vector<char> touching_;             // per id: in contact this step (reset after the step)

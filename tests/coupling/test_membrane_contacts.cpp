@@ -352,3 +352,131 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
       uh_next[i] += N[b] * m.displacement()[m.dof(next.springs[0].cell, b, i)];
   EXPECT_LT((next.springs[0].anchor - uh_next).norm(), 1e-18);
 }
+
+namespace {
+/// One sphere at (rho, psi, z) in a 90 degree wedge's owner frame (0 < psi < theta) with its
+/// image turned by R^1: the rows of a particle that does not cross a plane (no rebuild needed).
+Scene sphere_in_wedge(const dem::PeriodicWedge &wedge, double rho, double psi, double z) {
+  Scene s;
+  s.owner_angle = psi;
+  s.particles.add(dem::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
+  s.particles.append_image(0, wedge.rotation(1));
+  s.owner = {0};
+  s.turn = {1};
+  return s;
+}
+
+/// The contact of `s` seen by mc (no rebuild), with 1 N along its normal on the particle (the
+/// membrane's reaction away from the axis) handed back; the overlap (0 without contact) and the
+/// spring's reference point (where the contact lies on its cell).
+struct Seen {
+  std::size_t contacts = 0;
+  double overlap = 0.0;
+  Point<2> xi;
+};
+Seen seen(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, const Scene &s) {
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+  std::vector<dem::ExternalContact> contacts;
+  mc.find_contacts(view, contacts);
+  Seen out;
+  out.contacts = contacts.size();
+  if (contacts.empty())
+    return out;
+  out.overlap = contacts.front().contact.overlap;
+  mc.receive_reactions(contacts, {dem::ExternalReaction{contacts.front().contact.normal, 1e5, 0.0}});
+  out.xi = mc.take_loads(1e-7).springs.front().xi;
+  return out;
+}
+
+/// xi within 1e-6 of the cell's boundary in coordinate a (MembraneContacts::radial_force's
+/// "on the edge"), or in either.
+bool on_boundary(const Point<2> &xi, unsigned int a) { return xi[a] <= 1e-6 || xi[a] >= 1.0 - 1e-6; }
+bool on_boundary(const Point<2> &xi) { return on_boundary(xi, 0) || on_boundary(xi, 1); }
+} // namespace
+
+// Between rebuilds each step's search starts from the last step's: in the contact's cell by one
+// Gauss-Newton step (SurfaceQueries::follow), and near an edge in every candidate cell from
+// that cell's own nearest point of the last step.  A sphere walked across the ridge at
+// phi = 45 deg (the bulge is smallest there: seen from inside, the facets meet in a ridge, on
+// whose edge the nearest point lies for ~15 um of the walk) in steps of 1 um without a rebuild
+// has, at every step, the contact that a fresh search finds (a new MembraneContacts: converged
+// descents from the sphere's chart in every candidate cell): its overlap within 1e-10 m.  A
+// Gauss-Newton step's first-order point lies off the surface by kappa |dx|^2 / 2 ~ 1e-11 m for
+// dx = 1 um (kappa ~ 1/R = 20 1/m; the DEM's steps move ~0.1 um); a start from another cell's
+// point, or a cell across the ridge left out, is off by the kink's share of the overlap
+// (~1e-7 m and more).
+TEST(MembraneContacts, SearchBetweenRebuildsFindsTheFreshSearchsContact) {
+  BulgedWedge scene;
+  auto &[m, q, mc, wedge] = scene;
+  const double z = 0.3 * H, step = 1e-6 / R, psi0 = 0.25 * M_PI - 500 * step; // rad
+  const auto rho = [&](double psi) { return R + bulge(psi, z) - r + overlap0; };
+  rebuilt(mc, wedge, sphere_in_wedge(wedge, rho(psi0), psi0, z));
+  double worst = 0.0;
+  int held = 0; // steps whose contact lies on an edge (the search holds xi on the cell's boundary)
+  for (int k = 0; k <= 1000; ++k) {
+    const double psi = psi0 + k * step;
+    const Scene s = sphere_in_wedge(wedge, rho(psi), psi, z);
+    const Seen warm = seen(mc, wedge, s);
+    coupling::MembraneContacts fresh_contacts(m, q, 1, 1e-3);
+    rebuilt(fresh_contacts, wedge, s);
+    const Seen fresh = seen(fresh_contacts, wedge, s);
+    ASSERT_EQ(warm.contacts, 1u) << "step " << k;
+    ASSERT_EQ(fresh.contacts, 1u) << "step " << k;
+    worst = std::max(worst, std::abs(warm.overlap - fresh.overlap));
+    held += on_boundary(warm.xi) ? 1 : 0;
+  }
+  std::printf("warm against fresh search: overlaps within %.2e m over 1,001 steps, %d of them on an edge\n", worst,
+              held);
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_GE(held, 5); // the walk crosses the ridge: the search held on the edge is tested
+}
+
+// A contact on an edge or a vertex lies on every cell that shares it, and the radial force of
+// some cells (the measured band's) counts it in equal shares for the marked ones among them:
+// which cell the search gave it is a tie that round-off decides.  A node pushed 1 mm towards
+// the axis makes a tent whose apex is the vertex (45 deg, 0.4 H); a sphere over it touches the
+// apex, shared by four cells.
+TEST(MembraneContacts, ContactOnAVertexCountsInSharesForTheCellsAroundIt) {
+  fem::Membrane m(wedge_parameters());
+  const double phi = 0.25 * M_PI, z = 0.4 * H, dent = 1e-3;
+  const Point<3> apex(R * std::cos(phi), R * std::sin(phi), z);
+  dealii::Vector<double> &u = m.displacement();
+  const auto &X = m.support_points();
+  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
+    if (X[k].distance(apex) < 1e-9)
+      u[k] = -dent * std::cos(phi), u[k + 1] = -dent * std::sin(phi);
+  m.constraints().distribute(u);
+  fem::SurfaceQueries q(m);
+  coupling::MembraneContacts mc(m, q, 1, 1e-3);
+  const dem::PeriodicWedge wedge(4);
+  const Scene s = sphere_in_wedge(wedge, R - dent - r + overlap0, phi, z);
+  rebuilt(mc, wedge, s);
+  const Seen contact = seen(mc, wedge, s);
+  ASSERT_EQ(contact.contacts, 1u);
+  EXPECT_NEAR(contact.overlap, overlap0, 1e-12);
+  ASSERT_TRUE(on_boundary(contact.xi, 0) && on_boundary(contact.xi, 1))
+      << "the contact lies on a corner of its cell: " << contact.xi;
+  const double whole = mc.radial_force();
+  ASSERT_GT(whole, 0.9); // N: the reaction -n on the membrane, nearly along e_r
+  // The four cells around the apex, and one away from it.
+  std::vector<unsigned int> around;
+  unsigned int away = 0;
+  for (const auto &cell : m.triangulation().active_cell_iterators()) {
+    bool shares = false;
+    for (unsigned int v = 0; v < 4; ++v)
+      shares = shares || m.geometry().evaluate(cell->active_cell_index(), Point<2>(v % 2, v / 2)).X.distance(apex) < 1e-9;
+    if (shares)
+      around.push_back(cell->active_cell_index());
+    else
+      away = cell->active_cell_index();
+  }
+  ASSERT_EQ(around.size(), 4u);
+  std::vector<char> marked(m.n_cells(), 0);
+  marked[away] = 1;
+  EXPECT_EQ(mc.radial_force(marked), 0.0);
+  for (unsigned int n = 1; n <= 4; ++n) {
+    marked[around[n - 1]] = 1;
+    // Exact: the shares are n / 4 of the same force.
+    EXPECT_NEAR(mc.radial_force(marked), 0.25 * n * whole, 1e-15 * whole) << n << " of the 4 cells marked";
+  }
+}
