@@ -184,35 +184,39 @@ ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const 
   // so the error stays at that level instead of adding up.  The normal is the one at xi (its
   // direction off by kappa |t delta| ~ 1e-6: it only orients the contact's spring).
   //
-  // A coordinate of xi on a bound whose gradient still points out of the cell is held there, as
-  // the bounded descent holds it: the minimum stays on that edge (or corner), and the step runs
-  // along the edge (the step -g_b / H_bb of the other coordinate; nothing at a corner, where the
-  // point is exact).  A full search visits the cells next to the contact's, whose nearest points
-  // mostly lie on the shared edge: so they too cost one evaluation a step.  A step that leaves
-  // the cell, or a long one (> 0.05 of the cell: a sphere that jumped), goes to the bounded
-  // descent from xi instead.
+  // A step that leaves the cell from a coordinate of xi on a bound whose gradient still points
+  // out of the cell holds that coordinate there, as the bounded descent holds it: the minimum
+  // stays on that edge (or corner), and the step runs along the edge (the step -g_b / H_bb of
+  // the other coordinate; nothing at a corner, where the point is exact).  A full search visits
+  // the cells next to the contact's, whose nearest points mostly lie on the shared edge: so
+  // they too cost one evaluation a step.  Any other step that leaves the cell, or a long one
+  // (> 0.05 of the cell: a sphere that jumped), goes to the bounded descent from xi instead.
   SurfacePoint s;
   interpolate<degree>(cell, xi, fraction_, s);
   const Tensor<1, 3> d = s.position - p;
   const double g[2] = {d * s.tangent[0], d * s.tangent[1]};
   const double H00 = s.tangent[0] * s.tangent[0], H01 = s.tangent[0] * s.tangent[1],
                H11 = s.tangent[1] * s.tangent[1];
-  bool held[2];
-  for (unsigned int a = 0; a < 2; ++a)
-    held[a] = (xi[a] <= 0.0 && g[a] > 0.0) || (xi[a] >= 1.0 && g[a] < 0.0);
-  double step[2] = {0.0, 0.0};
-  if (!held[0] && !held[1]) {
-    const double det = H00 * H11 - H01 * H01;
-    step[0] = -(H11 * g[0] - H01 * g[1]) / det;
-    step[1] = -(H00 * g[1] - H01 * g[0]) / det;
-  } else if (!held[0])
-    step[0] = -g[0] / H00;
-  else if (!held[1])
-    step[1] = -g[1] / H11;
-  const Point<2> next(xi[0] + step[0], xi[1] + step[1]);
-  for (unsigned int a = 0; a < 2; ++a)
-    if ((!held[a] && !(next[a] > 0.0 && next[a] < 1.0)) || std::abs(step[a]) > 0.05)
+  const auto inside = [](const Point<2> &x) { return x[0] > 0.0 && x[0] < 1.0 && x[1] > 0.0 && x[1] < 1.0; };
+  const auto small = [](const double *step) { return std::max(std::abs(step[0]), std::abs(step[1])) <= 0.05; };
+  const double det = H00 * H11 - H01 * H01;
+  double step[2] = {-(H11 * g[0] - H01 * g[1]) / det, -(H00 * g[1] - H01 * g[0]) / det};
+  bool held[2] = {false, false};
+  if (!inside(Point<2>(xi[0] + step[0], xi[1] + step[1])) || !small(step)) {
+    // The free step leaves the cell: along the edge (or at the corner) that holds the minimum.
+    for (unsigned int a = 0; a < 2; ++a)
+      held[a] = (xi[a] <= 0.0 && g[a] > 0.0) || (xi[a] >= 1.0 && g[a] < 0.0);
+    if (!held[0] && !held[1])
       return descend<degree>(cell, p, xi, s);
+    step[0] = held[0] ? 0.0 : -g[0] / H00;
+    step[1] = held[1] ? 0.0 : -g[1] / H11;
+    for (unsigned int a = 0; a < 2; ++a)
+      if (!held[a] && !(xi[a] + step[a] > 0.0 && xi[a] + step[a] < 1.0))
+        return descend<degree>(cell, p, xi, s);
+    if (!small(step))
+      return descend<degree>(cell, p, xi, s);
+  }
+  const Point<2> next(xi[0] + step[0], xi[1] + step[1]);
   ClosestPoint r;
   r.cell = cell;
   r.xi = next;
