@@ -88,9 +88,9 @@ public:
   /// The closest point of the cell to p by one Gauss-Newton step from `xi`, the closest point of
   /// the last query of a point that has since moved a little (the DEM step's case): one
   /// evaluation, the point to first order in the step (see the definition for its error).  A
-  /// coordinate of xi on the cell's boundary whose gradient points outward stays there (the
-  /// step runs along the edge; on_edge is then set).  Steps that leave the cell or exceed 0.05
-  /// of it fall back to closest_point_in_cell from xi.
+  /// step that leaves the cell from a coordinate of xi on its boundary whose gradient points
+  /// outward runs along that edge instead (on_edge is then set).  Other steps that leave the
+  /// cell, or exceed 0.05 of it, fall back to closest_point_in_cell from xi.
   ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
   /// The (phi, z) of p mapped into the cell's chart, clamped to [0, 1]^2: a start for the above.
   Point<2> reference_guess(unsigned int cell, const Point<3> &p) const { return guess_in_chart(cell, chart_of(p)); }
