@@ -12,10 +12,10 @@
 // near an edge across which a nearer point can lie, or there is no last contact: each cell
 // from its own nearest point of the last step by one Gauss-Newton step where the row searched
 // it then, else from the sphere's chart (the physical specimen's shear sends ~110 rows a step
-// there, two cells each left after the box pruning (nearest()); from the chart each took several
-// evaluations, its search to convergence).  Near an
-// edge: the surface has kinks at the edges (u_h is only continuous there); for a sphere at
-// distance d from a cell, its foot at e from an edge whose kink is alpha, the cell across
+// there, two cells each left after the box pruning, nearest(); from the chart each took
+// several evaluations, its search to convergence).  Near an edge: the surface has kinks at
+// the edges (u_h is only continuous there); for a sphere at distance d from a cell, its foot
+// at e from an edge whose kink is alpha, the cell across
 // holds a nearer point only where e < d tan(alpha / 2) (two flat facets: the concave side's
 // foot is at e sin(alpha) + d cos(alpha), nearer than d below that e; the convex side's
 // never).  Within twice that (alpha the larger kink of the edge's two vertices, measured at

@@ -358,8 +358,8 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
       // (geometric) + p N_b (d(n da/dA)/du_dj)_i (the follower pressure)], in plain arrays so
       // that each row is one vectorised pass over the columns: a strain variation as
       // w = (dE_00, dE_11, 2 dE_01) and CC dE as (c_00, c_11, c_01), whose contraction is then
-      // w . c (the entry-by-entry loop over deal.II tensors took 3.3% of the physical
-      // specimen's run).
+      // w . c (with the entry-by-entry loop over deal.II tensors the assembly's own code took
+      // 3.3% of the physical specimen's run).
       const double scale = d.JxW * t0;
       double CC[3][3]; // CC_(rs)(cd) for rs, cd = 00, 11, 01
       for (unsigned int a = 0; a < 3; ++a)
@@ -373,7 +373,8 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
       }
       for (unsigned int b = 0; b < nb; ++b)
         for (unsigned int j = 0; j < 3; ++j)
-          dn[b * 3 + j] = (d.JxW * p) * (dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]));
+          dn[b * 3 + j] =
+              (d.JxW * p) * (dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]));
       for (unsigned int b = 0; b < nb; ++b) {
         const Tensor<1, 2> SdNb = m.stress * dN[b];
         for (unsigned int dd = 0; dd < nb; ++dd)

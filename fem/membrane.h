@@ -16,7 +16,7 @@
 //   K = int t0 [dN_I . S . dN_J delta_ij + dE_Ii : CC : dE_Jj] dA
 //     + int p N_I [dN_J/dA_0 (e_j x f_1) + dN_J/dA_1 (f_0 x e_j)]_i dA,
 //   dE_Ii,ab = (f_a,i dN_I/dA_b + f_b,i dN_I/dA_a) / 2.
-// The pressure part is not symmetric: the linear solver is a general sparse LU (UMFPACK).
+// The pressure part is not symmetric: the linear solver is a general LU (SparseLU).
 #include "lagrange_basis.h"
 #include "membrane_loads.h"
 #include "membrane_material.h"

@@ -1,9 +1,10 @@
 #pragma once
 // Quasi-static equilibrium r(u) = 0 of the membrane: full Newton-Raphson with the consistent
 // tangent, a backtracking (Armijo) line search on |r|, and load stepping from the loads
-// currently set on the Membrane to the target loads.  Linear systems: UMFPACK (general sparse
-// LU, the follower-pressure tangent is not symmetric), its analysis kept (SparseLU).  Hitting the iteration limit or a failed
-// line search throws ConvergenceError; nothing is ever reported as converged that is not.
+// currently set on the Membrane to the target loads.  Linear systems: SparseLU (a general LU,
+// the follower-pressure tangent is not symmetric: a band LU or UMFPACK, its analysis kept).
+// Hitting the iteration limit or a failed line search throws ConvergenceError; nothing is ever
+// reported as converged that is not.
 #include "membrane.h"
 #include "sparse_lu.h"
 
@@ -19,7 +20,7 @@ struct NewtonReport {
   unsigned int iterations = 0;          ///< total over all load steps
   std::vector<double> residual_norms;   ///< |r| (N) per iteration of the last load step, from r_0
   double assembly_seconds = 0.0;        ///< wall time in residual + tangent assembly
-  double linear_solve_seconds = 0.0;    ///< wall time in UMFPACK factorisation + solve
+  double linear_solve_seconds = 0.0;    ///< wall time in the LU's factorisation + solve
 };
 
 class QuasiStaticSolver {

@@ -464,7 +464,8 @@ TEST(MembraneContacts, ContactOnAVertexCountsInSharesForTheCellsAroundIt) {
   for (const auto &cell : m.triangulation().active_cell_iterators()) {
     bool shares = false;
     for (unsigned int v = 0; v < 4; ++v)
-      shares = shares || m.geometry().evaluate(cell->active_cell_index(), Point<2>(v % 2, v / 2)).X.distance(apex) < 1e-9;
+      shares = shares ||
+               m.geometry().evaluate(cell->active_cell_index(), Point<2>(v % 2, v / 2)).X.distance(apex) < 1e-9;
     if (shares)
       around.push_back(cell->active_cell_index());
     else
