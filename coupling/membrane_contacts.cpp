@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 namespace coupling {
 
@@ -94,7 +95,16 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   rows_.clear();
   cells_.clear();
   cells_begin_.assign(1, 0);
-  for (std::uint32_t row = 0; row < p.n_rows(); ++row) {
+  // The candidates in (particle id, row) order: a particle's rows side by side, its owner's (the
+  // lowest row) first, so that each particle's rows are one range (a group, merge()) and the
+  // threads of search() take ranges of the per-candidate arrays.  (Taken in row order, a group's
+  // candidates lay apart, and the two threads wrote into the same cache lines all the time.)
+  std::vector<std::uint32_t> order(p.n_rows());
+  std::iota(order.begin(), order.end(), 0u);
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return p.id[a] != p.id[b] ? p.id[a] < p.id[b] : a < b; });
+  groups_.clear();
+  for (const std::uint32_t row : order) {
     const double reach = p.r[row] + skin_;
     const dem::Vec3 &x = p.x[row];
     if (std::hypot(x[0], x[1]) + reach < inner)
@@ -102,26 +112,16 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     const std::vector<unsigned int> near = surface_.cells_near(point(x), reach);
     if (near.empty())
       continue;
+    if (rows_.empty() || p.id[rows_.back()] != p.id[row])
+      groups_.push_back(static_cast<std::uint32_t>(rows_.size()));
     rows_.push_back(row);
     cells_.insert(cells_.end(), near.begin(), near.end());
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
   }
+  groups_.push_back(static_cast<std::uint32_t>(rows_.size()));
   clearance_.assign(rows_.size(), Clearance{});
   slot_xi_.resize(cells_.size());
   slot_step_.assign(cells_.size(), no_step);
-  // The merge visits a particle's rows together, the owner's (the lowest row) first.
-  by_id_.resize(rows_.size());
-  for (std::uint32_t q = 0; q < rows_.size(); ++q)
-    by_id_[q] = q;
-  std::sort(by_id_.begin(), by_id_.end(), [&](std::uint32_t a, std::uint32_t b) {
-    return p.id[rows_[a]] != p.id[rows_[b]] ? p.id[rows_[a]] < p.id[rows_[b]] : rows_[a] < rows_[b];
-  });
-  // A particle's rows, one group each (merge()).
-  groups_.clear();
-  for (std::uint32_t k = 0; k < by_id_.size(); ++k)
-    if (k == 0 || p.id[rows_[by_id_[k]]] != p.id[rows_[by_id_[k - 1]]])
-      groups_.push_back(k);
-  groups_.push_back(static_cast<std::uint32_t>(by_id_.size()));
   // Every id gets its record now: the contacts point at the histories, which must not move.
   for (std::uint32_t row = 0; row < p.n_rows(); ++row)
     touch(p.id[row]);
@@ -205,31 +205,31 @@ dem::Vec3 MembraneContacts::inward_normal(const RowHit &hit, const dem::Vec3 &x)
   return (x - vec(hit.point.point)) / hit.point.distance;
 }
 
-void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
+void MembraneContacts::begin_evaluation(const dem::ParticleView &view) {
   if (stale_)
     build_candidates(view);
-  const dem::ParticleStore &p = view.particles;
-  const std::size_t owned = p.size();
   dt_ = view.dt;
   ++steps_;
-  seen_ids_.clear();
-
-  // The nearest point of each candidate row and, where it touches, the contact's normal,
-  // overlap and surface velocity (in parallel over the DEM's threads: each row's search reads
-  // the surface and the last step's contacts only and writes its own entries); then, also in
-  // parallel, of each particle's rows the nearest wins and its history record is updated (each
-  // particle's rows form one group of by_id_: the groups write disjoint records); last, in id
-  // order, the winners become the step's contacts (the same contacts at any thread count).
-  const std::int64_t n_rows = static_cast<std::int64_t>(rows_.size());
-  const std::int64_t n_groups = static_cast<std::int64_t>(groups_.size()) - 1;
   hits_.resize(rows_.size());
   touches_.resize(rows_.size());
-  winner_.resize(static_cast<std::size_t>(n_groups));
-#pragma omp parallel num_threads(view.threads) if (view.threads > 1 && n_rows > 64)
-  {
-#pragma omp for schedule(static)
-    for (std::int64_t k = 0; k < n_rows; ++k) {
-      const std::uint32_t q = static_cast<std::uint32_t>(k), row = rows_[q];
+  winner_.resize(groups_.size() - 1);
+}
+
+void MembraneContacts::search(const dem::ParticleView &view) {
+  // Particle by particle (a group: its owner row and its image rows), the nearest
+  // point of each candidate row and, where it touches, the contact's normal, overlap and
+  // surface velocity; then of the particle's rows the nearest wins and its record is updated.
+  // The groups are shared out among the pair phase's threads as each finishes its pairs
+  // (dynamic: the searches even out the pairs' imbalance); a group writes its own rows'
+  // entries, its particle's records and its winner only, and reads the surface and the last
+  // step's contacts: the same contacts at any thread count and any sharing.
+  const dem::ParticleStore &p = view.particles;
+  const std::size_t owned = p.size();
+  const std::int64_t n_groups = static_cast<std::int64_t>(groups_.size()) - 1;
+#pragma omp for schedule(dynamic, 64) nowait
+  for (std::int64_t g = 0; g < n_groups; ++g) {
+    for (std::uint32_t q = groups_[g]; q < groups_[g + 1]; ++q) {
+      const std::uint32_t row = rows_[q];
       Clearance &clear = clearance_[q];
       touches_[q] = 0;
       const double slack = clear.gap - (travel_ - clear.travel);
@@ -248,10 +248,14 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
       hit.normal = inward_normal(hit, p.x[row]);
       hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
     }
-#pragma omp for schedule(static) nowait // the region's end is the barrier
-    for (std::int64_t g = 0; g < n_groups; ++g)
-      winner_[static_cast<std::size_t>(g)] = merge(view, groups_[g], groups_[g + 1]);
+    winner_[static_cast<std::size_t>(g)] = merge(view, groups_[g], groups_[g + 1]);
   }
+}
+
+void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
+  // In id order, the winners of search() become the step's contacts.
+  const dem::ParticleStore &p = view.particles;
+  seen_ids_.clear();
   contacts.clear();
   last_.clear();
   for (const std::uint32_t q : winner_) {
@@ -285,8 +289,7 @@ std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::uint32
   // contact every time.
   const dem::ParticleStore &p = view.particles;
   std::uint32_t best = no_row;
-  for (std::uint32_t k = begin; k < end; ++k) {
-    const std::uint32_t q = by_id_[k];
+  for (std::uint32_t q = begin; q < end; ++q) {
     if (touches_[q] && (best == no_row || hits_[q].point.distance < hits_[best].point.distance))
       best = q;
   }

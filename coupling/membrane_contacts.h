@@ -87,6 +87,8 @@ public:
   int material() const override { return material_; }
   double displacement_since_build() const override { return moved_since_build_; }
   void on_rebuild(const dem::RebuildMap &map) override;
+  void begin_evaluation(const dem::ParticleView &view) override;
+  void search(const dem::ParticleView &view) override;
   void find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) override;
   void receive_reactions(const std::vector<dem::ExternalContact> &contacts,
                          const std::vector<dem::ExternalReaction> &reactions) override;
@@ -144,7 +146,7 @@ private:
   RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn);
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
-  /// Of the rows by_id_[begin, end) of one particle, the touching one whose point is nearest
+  /// Of the candidates [begin, end) of one particle, the touching one whose point is nearest
   /// (or no_row); updates that particle's Touch record with it.
   std::uint32_t merge(const dem::ParticleView &view, std::uint32_t begin, std::uint32_t end);
   static double overlap(const RowHit &hit, double radius);
@@ -170,7 +172,7 @@ private:
   std::vector<std::array<unsigned int, 4>> vertex_;      // per cell: its vertices' indices
   std::vector<std::vector<std::pair<unsigned int, unsigned int>>> corners_; // per vertex: (cell, corner)
 
-  // Candidates: rows, each with its cells (CSR).
+  // Candidates: rows in (particle id, row) order, each with its cells (CSR).
   std::vector<std::uint32_t> rows_;
   std::vector<std::uint32_t> cells_begin_;
   std::vector<unsigned int> cells_;
@@ -180,7 +182,7 @@ private:
   // the sphere's chart.
   std::vector<dealii::Point<2>> slot_xi_;
   std::vector<unsigned long> slot_step_;
-  unsigned long steps_ = 0; // find_contacts calls
+  unsigned long steps_ = 0; // evaluations (begin_evaluation calls)
   static constexpr unsigned long no_step = ~0ul; // a slot not searched yet (no_step + 1 = 0 is no step)
 
   /// A candidate's last closest-point search that found no contact: its centre then, its gap
@@ -191,8 +193,7 @@ private:
     double gap = 0.0, travel = 0.0;
   };
   std::vector<Clearance> clearance_; // per candidate
-  std::vector<std::uint32_t> by_id_; // the candidates ordered by (particle id, row)
-  std::vector<std::uint32_t> groups_; // where each particle's rows begin in by_id_, and the end
+  std::vector<std::uint32_t> groups_; // where each particle's candidates begin, and the end
   static constexpr std::uint32_t no_row = ~0u;
   std::vector<std::uint32_t> winner_; // per group: its contact's candidate, or no_row
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step

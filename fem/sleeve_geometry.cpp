@@ -57,6 +57,30 @@ SleeveGeometry::SleeveGeometry(const Triangulation<2, 3> &tria)
     }
 }
 
+void SleeveGeometry::reference_box(unsigned int cell, std::array<double, 3> &lo, std::array<double, 3> &hi) const {
+  constexpr double two_pi = 6.28318530717958647692;
+  double range[3][2]; // r, phi, z: min, max over the vertices
+  for (unsigned int k = 0; k < 3; ++k) {
+    range[k][0] = range[k][1] = chart_[cell][0][k];
+    for (const Point<3> &v : chart_[cell])
+      range[k][0] = std::min(range[k][0], v[k]), range[k][1] = std::max(range[k][1], v[k]);
+  }
+  const auto holds = [](double a, double b, double at) { // a multiple of 2 pi plus `at` in [a, b]
+    return std::floor((b - at) / two_pi) * two_pi + at >= a;
+  };
+  for (unsigned int d = 0; d < 3; ++d) {
+    const double c0 = frame_[0][d], c1 = frame_[1][d], A = std::hypot(c0, c1), beta = std::atan2(c1, c0);
+    const double a = range[1][0] - beta, b = range[1][1] - beta;
+    const double c_max = holds(a, b, 0.0) ? 1.0 : std::max(std::cos(a), std::cos(b));
+    const double c_min = holds(a, b, 0.5 * two_pi) ? -1.0 : std::min(std::cos(a), std::cos(b));
+    // r > 0: r c is smallest at the largest r where c < 0, at the smallest where c >= 0.
+    const double r_lo = range[0][0], r_hi = range[0][1];
+    const double ez = frame_[2][d], z0 = range[2][0] * ez, z1 = range[2][1] * ez;
+    lo[d] = A * (c_min < 0.0 ? r_hi * c_min : r_lo * c_min) + std::min(z0, z1);
+    hi[d] = A * (c_max < 0.0 ? r_lo * c_max : r_hi * c_max) + std::max(z0, z1);
+  }
+}
+
 ReferencePoint SleeveGeometry::evaluate(unsigned int cell, const Point<2> &xi) const {
   Point<3> chart;
   Tensor<1, 3> dchart[2];

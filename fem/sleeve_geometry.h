@@ -72,6 +72,13 @@ public:
       p.dX[a] = dchart[a][0] * e_r + dchart[a][1] * r_e_phi + dchart[a][2] * frame_[2];
     return p;
   }
+  /// A box (m, per axis of space) that holds the cell's reference surface: of
+  ///   d . X = r (cos phi d.e_0 + sin phi d.e_1) + z d.e_z = r A_d cos(phi - beta_d) + z d.e_z
+  /// over the ranges of r, phi and z (bilinear in xi: their extremes at the vertices), the
+  /// cosine's over its argument's interval (1 or -1 where it holds a multiple of 2 pi or an
+  /// odd one of pi), times the range of r, plus that of z.  Tight for the sleeve's cells
+  /// (r constant, phi along one side, z along the other): the box of the arc times the height.
+  void reference_box(unsigned int cell, std::array<double, 3> &lo, std::array<double, 3> &hi) const;
   /// The chart (r, phi, z) of a cell's vertices (m, rad, m), deal.II vertex order, phi
   /// unwrapped relative to vertex 0.
   const std::array<dealii::Point<3>, 4> &chart(unsigned int cell) const { return chart_[cell]; }

@@ -30,6 +30,9 @@ SurfaceQueries::SurfaceQueries(const Membrane &membrane)
       quadrature_(degree_ + 2) {
   nodal_.resize(membrane_.n_cells() * membrane_.nodes_per_cell());
   boxes_.resize(membrane_.n_cells());
+  reference_boxes_.resize(membrane_.n_cells());
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
+    geometry_.reference_box(c, reference_boxes_[c].lo, reference_boxes_[c].hi);
   update();
   tree_.build(boxes_);
 }
@@ -57,6 +60,39 @@ void SurfaceQueries::update(const dealii::Vector<double> &u_start, const dealii:
   duration_ = duration;
   inverse_duration_ = moving ? 1.0 / duration : 0.0;
   set_time(0.0);
+  if (degree_ == 1)
+    bilinear_boxes();
+  else
+    sampled_boxes(start, u_end, moving);
+  tree_.refit(boxes_);
+}
+
+void SurfaceQueries::bilinear_boxes() {
+  // Q1: u(xi, t) is a convex combination of the nodal displacements (the bilinear shape
+  // functions are >= 0 and sum to 1), each start + f delta with f in [0, 1]: it lies in the box
+  // of the nodes' start and end values.  With the reference surface's box, the cell's box over
+  // the whole motion holds x = X + u exactly, with no sampling (the sampled box took 32
+  // evaluations a cell at every exchange).  The margin covers round-off (~1e-17 m).
+  constexpr double margin = 1e-12; // m
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c) {
+    Box &box = boxes_[c];
+    box = reference_boxes_[c];
+    for (unsigned int d = 0; d < 3; ++d) {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+      for (unsigned int l = 0; l < 4; ++l) {
+        const NodalMotion &m = nodal_[c * 4 + l];
+        const double a = m.start[d], b = m.start[d] + m.delta[d];
+        lo = std::min(lo, std::min(a, b));
+        hi = std::max(hi, std::max(a, b));
+      }
+      box.lo[d] += lo - margin;
+      box.hi[d] += hi + margin;
+    }
+  }
+}
+
+void SurfaceQueries::sampled_boxes(const dealii::Vector<double> &start, const dealii::Vector<double> &u_end,
+                                   bool moving) {
   // The coupling's motions follow on each other (this start is the last end): the start's boxes
   // are then the last end's (sampled at start + 1 (end - start), within round-off of the end;
   // the boxes are widened by far more), half of the sampling (~16 evaluations a cell) saved.
@@ -71,7 +107,6 @@ void SurfaceQueries::update(const dealii::Vector<double> &u_start, const dealii:
     end_boxes_[c] = b;
   }
   end_state_ = u_end;
-  tree_.refit(boxes_);
 }
 
 void SurfaceQueries::set_time(double t) {

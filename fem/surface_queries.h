@@ -11,7 +11,10 @@
 // FE interpolant of the nodal displacements.  set_time(t) selects the t every query uses; the
 // velocity dx/dt = (u_end - u_start)(xi) / T is the same at every t.  T = 0 is a static surface
 // at u_end.  The boxes enclose the whole motion: x(xi, t) is a convex combination of x(xi, 0)
-// and x(xi, T), so the union of the boxes of the two end states contains it at every t.
+// and x(xi, T), so the union of the boxes of the two end states contains it at every t.  For
+// Q1 a box is the reference surface's plus that of the nodal displacements (exact: the
+// bilinear interpolant is a convex combination of its nodes); for Q2, whose shape functions
+// change sign, the box of a grid of samples widened by the chord's deviation.
 //
 // Speed.  The coupling asks for ~600 closest points every DEM step, so evaluate() is plain
 // arithmetic: the cylinder in closed form (SleeveGeometry::evaluate_inline) and the
@@ -140,6 +143,9 @@ private:
   template <unsigned int degree> ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
   ClosestPoint descend(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s) const;
   Box cell_box(unsigned int cell, double f) const;
+  /// The cells' boxes over the motion: exact for Q1, sampled (cell_box) for Q2.
+  void bilinear_boxes();
+  void sampled_boxes(const dealii::Vector<double> &start, const dealii::Vector<double> &u_end, bool moving);
 
   const Membrane &membrane_;
   const SleeveGeometry &geometry_;
@@ -151,8 +157,9 @@ private:
   double inverse_duration_ = 0.0;         ///< 1 / duration_ (0 when static)
   double max_node_motion_ = 0.0;
   std::vector<Box> boxes_;
+  std::vector<Box> reference_boxes_; ///< of the cells' reference surface (SleeveGeometry::reference_box)
   dealii::Vector<double> end_state_; ///< the last update's u_end
-  std::vector<Box> end_boxes_;       ///< its cells' boxes at u_end
+  std::vector<Box> end_boxes_;       ///< its cells' boxes at u_end (Q2's sampled boxes)
   CellBoxTree tree_;
   dealii::QGauss<2> quadrature_; ///< degree + 2 points per direction, for areas and the volume
 };

@@ -10,8 +10,20 @@
 //    re-ordered and their images made: on_rebuild(map), with the old -> new row of every
 //    owned particle and the turn each particle id was given (WedgeHistoryCarry's turns), so
 //    that the body's tangential histories (it owns them) follow their particles;
-//  * inside every force evaluation, after the particle pairs and the built-in surfaces, before
-//    the images are folded back: find_contacts(view, out), then receive_reactions(out, reactions).
+//  * inside every force evaluation, three calls, the view the same in all:
+//     1. begin_evaluation(view), serial, before the particle pairs (the image rows are where
+//        their owners are): what the search needs set up once (candidate lists);
+//     2. search(view), by every thread of the pair phase, after its own share of the pairs and
+//        before the phase's closing barrier (one thread: once, serially), so that the body's
+//        search shares the team and its fork and join with the pairs instead of a region of
+//        its own (the physical specimen's membrane: a region of its own cost 4% of the run's
+//        wall time in waking and joining the second thread).  An orphaned OpenMP worksharing
+//        loop with `nowait` divides the work; each thread must write disjoint data; nothing
+//        else of the evaluation runs concurrently except the other threads' pairs, which write
+//        their own force buffers and read the particles' state;
+//     3. after the built-in surfaces, before the images are folded back: find_contacts(view,
+//        out), serial, then receive_reactions(out, reactions).
+//    A body without a shared search keeps the defaults of 1 and 2 (nothing) and does all in 3.
 //    The view shows the owned rows [0, size()) and the image rows [size(), n_rows()) with the
 //    owner row and the turn k of each image (an image row is the owner turned by R^k); the body
 //    appends one ExternalContact per *physical* contact with overlap > 0 (a particle near a
@@ -23,7 +35,7 @@
 //    records the contact (stress moments) and books its work in the energy tally; reactions[q]
 //    is the force on the particle of contacts[q] (N, the row's frame): the body takes minus it,
 //    with the contact's stiffnesses (a coupling scheme linearises the contacts with them).
-// Virtual calls: three per body per step (none per contact).
+// Virtual calls: four per body per step and one per thread (none per contact).
 #include "dem/particles/particle_store.h"
 #include "dem/periodic/periodic_wedge.h"
 #include "dem/boundaries/surface.h"
@@ -76,6 +88,11 @@ public:
   virtual int material() const = 0;
   virtual double displacement_since_build() const = 0;
   virtual void on_rebuild(const RebuildMap &map) = 0;
+  /// Step 1 of an evaluation (serial); nothing by default.
+  virtual void begin_evaluation(const ParticleView &) {}
+  /// Step 2: called by every thread of the pair phase; nothing by default.
+  virtual void search(const ParticleView &) {}
+  /// Step 3 (serial): the contacts of this evaluation.
   virtual void find_contacts(const ParticleView &view, std::vector<ExternalContact> &contacts) = 0;
   virtual void receive_reactions(const std::vector<ExternalContact> &contacts,
                                  const std::vector<ExternalReaction> &reactions) = 0;

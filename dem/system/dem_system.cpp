@@ -308,26 +308,33 @@ template <class Law> void DemSystem::compute_forces_with() {
   }
 }
 
-// The force evaluation, phase by phase: reset, pair forces (threaded), mirror pairs, built-in
-// surfaces, external boundaries, fold images, local damping, overlap check.  Images take part
+// The force evaluation, phase by phase: reset, pair forces with the external boundaries'
+// searches (threaded), mirror pairs, built-in surfaces, external boundaries' contacts, fold
+// images, local damping, overlap check.  Images take part
 // in every contact phase before they are folded, so that a force on an image row, whoever
 // computed it, reaches its owner turned back.
 template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tally) {
   OverlapWatch watch;
   ContactRecord *record = reset_forces();
-  pair_phase<Law>(tally, watch, record);
+  // Timed only when there is an external boundary: no clock read per step without one.
+  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, settings_.threads};
+  if (!externals_.empty()) {
+    const auto begin_start = std::chrono::steady_clock::now();
+    for (const auto &b : externals_)
+      b->begin_evaluation(view);
+    times_.external += PhaseClock::since(begin_start);
+  }
+  pair_phase<Law>(tally, watch, record, view);
   const bool periodic = p_.n_rows() > p_.size();
   if (periodic)
     mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch, record);
   for_each_surface([&](auto &surface, std::size_t index) {
     surface_forces<Law>(p_, pair_constants_, surface, index, dt_, tally, watch, record);
   });
-  // Timed only when there is an external boundary: no clock read per step without one.
   const auto external_start = externals_.empty() ? std::chrono::steady_clock::time_point()
                                                  : std::chrono::steady_clock::now();
   for (std::size_t k = 0; k < externals_.size(); ++k) {
     ExternalBoundary &b = *externals_[k];
-    const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, settings_.threads};
     external_contacts_.clear();
     b.find_contacts(view, external_contacts_);
     external_forces<Law>(p_, pair_constants_, external_contacts_, b.material(), n_builtin_surfaces() + k, dt_,
@@ -383,12 +390,27 @@ void DemSystem::partition_threads() {
         list_.offsets.begin());
 }
 
+void DemSystem::external_searches(const ParticleView &view, double &seconds) {
+  if (externals_.empty())
+    return;
+  const auto start = std::chrono::steady_clock::now();
+  for (const auto &b : externals_)
+    b->search(view);
+  seconds = PhaseClock::since(start);
+}
+
 template <class Law, class Tally>
-void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record, const ParticleView &view) {
   const std::size_t n = p_.size(), rows = p_.n_rows();
   const int threads = settings_.threads;
+  // The external boundaries' searches run in this phase, after each thread's pairs (see
+  // external_boundary.h); their time counts as `external`: the mean over the threads of each
+  // one's time in them, the wall time they would take shared evenly.
+  thread_search_seconds_.assign(threads, 0.0);
   if (threads == 1) {
     pair_forces<Law>(p_, pair_constants_, list_, 0, n, dt_, p_.f.data(), p_.t.data(), tally, watch, record);
+    external_searches(view, thread_search_seconds_[0]);
+    times_.external += thread_search_seconds_[0];
     return;
   }
   // Each thread adds into its own buffers (thread 0 into the particle arrays); the buffers are
@@ -426,6 +448,7 @@ void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *rec
     }();
     pair_forces<Law>(p_, pair_constants_, list_, thread_bounds_[k], thread_bounds_[k + 1], dt_, F, T, own_tally,
                      watches_[k], own_record);
+    external_searches(view, thread_search_seconds_[k]);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(rows); ++i)
@@ -435,6 +458,7 @@ void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *rec
       }
   }
   for (int k = 0; k < threads; ++k) {
+    times_.external += thread_search_seconds_[k] / threads;
     if constexpr (energy)
       tally += thread_energy_[k];
     if (watches_[k].worst > watch.worst)

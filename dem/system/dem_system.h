@@ -168,7 +168,10 @@ private:
   template <class Law, class Tally> void compute_forces_impl(Tally &tally);
   // The phases of a force evaluation (compute_forces_impl).
   ContactRecord *reset_forces();
-  template <class Law, class Tally> void pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record);
+  template <class Law, class Tally>
+  void pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record, const ParticleView &view);
+  /// The external boundaries' shared searches, by the calling thread; its time in them (s).
+  void external_searches(const ParticleView &view, double &seconds);
   void apply_local_damping();
   void check_overlaps(const OverlapWatch &watch) const;
 
@@ -203,6 +206,7 @@ private:
   std::vector<std::uint32_t> new_index_; // old index -> index after the last re-ordering
   std::vector<std::vector<Vec3>> thread_f_, thread_t_; // per-thread force buffers (threads > 1)
   std::vector<OverlapWatch> watches_;
+  std::vector<double> thread_search_seconds_; // per thread: its time in the external searches (s)
   std::vector<EnergyTally> thread_energy_;
   std::vector<std::size_t> thread_bounds_; // particle blocks of the threads, cut at rebuilds
   std::vector<std::shared_ptr<ExternalBoundary>> externals_;

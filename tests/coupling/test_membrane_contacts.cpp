@@ -99,12 +99,19 @@ void rebuilt(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, co
   mc.on_rebuild(dem::RebuildMap{same, no_turns, s.particles, wedge});
 }
 
+/// As a force evaluation of the DEM asks (external_boundary.h), on one thread.
+void evaluate(coupling::MembraneContacts &mc, const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
+  mc.begin_evaluation(view);
+  mc.search(view);
+  mc.find_contacts(view, contacts);
+}
+
 Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, double psi, double z) {
   Scene s = sphere_at(wedge, psi, z);
   rebuilt(mc, wedge, s);
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
   std::vector<dem::ExternalContact> contacts;
-  mc.find_contacts(view, contacts);
+  evaluate(mc, view, contacts);
   Sample out{contacts.size(), 0.0, dem::Vec3::Zero()};
   if (contacts.empty())
     return out;
@@ -190,7 +197,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     rebuilt(mc, wedge, s);
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
     std::vector<dem::ExternalContact> contacts;
-    mc.find_contacts(view, contacts);
+    evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
     const dem::Vec3 F = 2.0 * contacts[0].contact.normal + dem::Vec3(0.3, -0.2, 0.5 + 0.1 * k); // on the particle
     mc.receive_reactions(contacts, {dem::ExternalReaction{F, 1e5, 0.0}});
@@ -229,7 +236,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
   for (const double f : {1.0, 2.0, 6.0}) {
     std::vector<dem::ExternalContact> contacts;
-    mc.find_contacts(view, contacts);
+    evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
     mc.receive_reactions(contacts, {dem::ExternalReaction{f * contacts[0].contact.normal, 1e5, 0.0}});
   }
@@ -272,7 +279,7 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
   const auto touch_at = [&](const Scene &s, std::uint32_t row) {
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
     std::vector<dem::ExternalContact> contacts;
-    mc.find_contacts(view, contacts);
+    evaluate(mc, view, contacts);
     EXPECT_EQ(contacts.size(), 1u);
     EXPECT_EQ(contacts.front().row, row);
     mc.receive_reactions(contacts, {dem::ExternalReaction{-1.0 * contacts.front().contact.normal, 1e5, 1e5}});
@@ -306,7 +313,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
     s.particles.v[0] = v;
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
     std::vector<dem::ExternalContact> contacts;
-    mc.find_contacts(view, contacts);
+    evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
     ASSERT_EQ(contacts[0].row, 0u);
     inward = contacts[0].contact.normal;
@@ -341,7 +348,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   s.particles.v[0].setZero();
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
   std::vector<dem::ExternalContact> contacts;
-  mc.find_contacts(view, contacts);
+  evaluate(mc, view, contacts);
   mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
   const coupling::ContactLoads next = mc.take_loads(T);
   ASSERT_EQ(next.springs.size(), 1u);
@@ -377,7 +384,7 @@ struct Seen {
 Seen seen(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, const Scene &s) {
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
   std::vector<dem::ExternalContact> contacts;
-  mc.find_contacts(view, contacts);
+  evaluate(mc, view, contacts);
   Seen out;
   out.contacts = contacts.size();
   if (contacts.empty())

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -75,6 +76,45 @@ TEST(SurfaceQueries, InlineEvaluateEqualsDealII) {
           EXPECT_LE((a.normal - b.normal).norm(), 1e-14);
         }
     }
+}
+
+// The reference box of a cell holds its surface and is the arc's, not the chord's: the full tube
+// of 6 cells around (60 degrees each, vertices at the azimuths 0, 60, ..., 300 degrees) has the
+// extremes of x at vertices and those of y inside two cells.  201 x 3 samples of each cell reach every face of its box within R dphi^2 / 8 = 1.7e-7 m
+// (dphi = (pi / 3) / 200; tolerance 5e-7 m) and lie inside it to round-off (1e-15 m); the
+// chord's box would miss the arc by up to R (1 - cos 30 deg) = 6.7 mm.
+TEST(SurfaceQueries, ReferenceBoxIsTheArcs) {
+  Membrane m(scenes::tube(1, 6, 1, 1, EdgeCondition::free));
+  const SleeveGeometry &g = m.geometry();
+  unsigned int interior_extremes = 0;
+  for (unsigned int c = 0; c < m.n_cells(); ++c) {
+    std::array<double, 3> lo, hi, seen_lo, seen_hi;
+    g.reference_box(c, lo, hi);
+    seen_lo.fill(1e300);
+    seen_hi.fill(-1e300);
+    for (int i = 0; i <= 200; ++i)
+      for (int j = 0; j <= 2; ++j) {
+        const Point<3> X = g.evaluate_inline(c, Point<2>(i / 200.0, j / 2.0)).X;
+        for (unsigned int d = 0; d < 3; ++d) {
+          EXPECT_GE(X[d], lo[d] - 1e-15);
+          EXPECT_LE(X[d], hi[d] + 1e-15);
+          seen_lo[d] = std::min(seen_lo[d], X[d]), seen_hi[d] = std::max(seen_hi[d], X[d]);
+        }
+      }
+    for (unsigned int d = 0; d < 3; ++d) {
+      EXPECT_LE(seen_lo[d] - lo[d], 5e-7) << "cell " << c << " axis " << d;
+      EXPECT_LE(hi[d] - seen_hi[d], 5e-7) << "cell " << c << " axis " << d;
+    }
+    for (unsigned int d = 0; d < 2; ++d) { // an extreme of x or y strictly inside the cell's arc
+      double vertex_lo = 1e300, vertex_hi = -1e300;
+      for (unsigned int v = 0; v < 4; ++v) {
+        const double x = g.evaluate_inline(c, Point<2>(v % 2, v / 2)).X[d];
+        vertex_lo = std::min(vertex_lo, x), vertex_hi = std::max(vertex_hi, x);
+      }
+      interior_extremes += (hi[d] > vertex_hi + 1e-3) + (lo[d] < vertex_lo - 1e-3);
+    }
+  }
+  EXPECT_EQ(interior_extremes, 2u);
 }
 
 // The warm-started Gauss-Newton finds what the robust (3 x 3 sampled) one finds, from the
