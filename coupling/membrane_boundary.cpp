@@ -41,6 +41,7 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
   membrane.mesh.height = (z_top0_ - z_bottom0_) / lambda0;
   membrane.mesh.n_wedges = static_cast<unsigned int>(sys_.wedge().sectors());
   membrane_ = std::make_unique<fem::Membrane>(membrane);
+  membrane_->set_threads(static_cast<unsigned int>(sys_.settings().threads));
   if (lambda0 > 1.0) {
     fem::MembraneLoads mounted;
     mounted.top_displacement = (z_top0_ - z_bottom0_) - membrane.mesh.height;
@@ -70,9 +71,8 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
       middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0, 0.5 * h) ? 1 : 0;
     }
   }
-  v0_ = v1_ = surface_->enclosed_volume();
-  radial_areas(a0_, m0_);
-  a1_ = a0_, m1_ = m0_;
+  measure(v0_, a0_, m0_);
+  v1_ = v0_, a1_ = a0_, m1_ = m0_;
   interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
   const dem::ParticleStore &p = sys_.particles();
   r_min_ = *std::min_element(p.r.begin(), p.r.begin() + p.size());
@@ -151,10 +151,12 @@ double MembraneBoundary::volume() const {
   return v0_ + s * (v1_ - v0_);
 }
 
-void MembraneBoundary::radial_areas(double &whole, double &middle) const {
-  whole = middle = 0.0;
+void MembraneBoundary::measure(double &volume, double &whole, double &middle) const {
+  volume = whole = middle = 0.0;
   for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
-    const double a = surface_->cell_radial_area(c);
+    double v, a;
+    surface_->cell_measures(c, v, a);
+    volume += v;
     whole += a;
     middle += middle_[c] ? a : 0.0;
   }
@@ -316,8 +318,7 @@ void MembraneBoundary::exchange() {
   watch_oscillation(std::sqrt(total));
   v0_ = v1_, a0_ = a1_, m0_ = m1_;
   surface_->set_time(interval_ * dt);
-  v1_ = surface_->enclosed_volume();
-  radial_areas(a1_, m1_);
+  measure(v1_, a1_, m1_);
   surface_->set_time(0.0);
   coupling_seconds_ += seconds_since(start) - membrane_time;
 }

@@ -111,9 +111,9 @@ public:
 
 private:
   void exchange();
-  /// The radial area (SurfaceQueries::cell_radial_area) of the whole membrane now, and of the
-  /// cells measured (middle_) (m^2), in one pass.
-  void radial_areas(double &whole, double &middle) const;
+  /// The enclosed volume (m^3) and the radial area (SurfaceQueries::cell_measures) of the
+  /// whole membrane now and of the cells measured (middle_) (m^2), in one pass.
+  void measure(double &volume, double &whole, double &middle) const;
   /// The interval for the contacts now (automatic) or the one set.
   unsigned int choose_interval() const;
   /// Throws dem::NumericalInstability with the step, time and `what`.

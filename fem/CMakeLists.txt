@@ -33,3 +33,5 @@ target_link_libraries(wedge_fem PUBLIC $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEB
 # UMFPACK directly (SparseLU keeps its symbolic analysis, which deal.II's wrapper cannot).
 find_library(UMFPACK_LIBRARY umfpack REQUIRED)
 target_link_libraries(wedge_fem PRIVATE ${UMFPACK_LIBRARY})
+# The tangent's cell loop on the DEM's threads (Membrane::set_threads).
+target_link_libraries(wedge_fem PRIVATE OpenMP::OpenMP_CXX)

@@ -9,8 +9,10 @@
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <sstream>
 
 namespace fem {
@@ -303,97 +305,60 @@ void Membrane::assemble_system(const Vector<double> &u, SparseMatrix<double> &ta
   assemble(u, &tangent, residual);
 }
 
+Membrane::AssemblyScratch::AssemblyScratch(unsigned int nb)
+    : u_nodes(nb), dE(3 * nb), w(3 * nb), CdE(3 * nb), geometric(nb), dn(3 * nb) {}
+
+void Membrane::set_threads(unsigned int threads) { threads_ = std::max(1u, threads); }
+
 void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector<double> &r) {
-  const unsigned int nb = nodes_per_cell_, nd = 3 * nb;
-  const double t0 = parameters_.material.thickness;
-  const double p = loads_.pressure;
+  const unsigned int nd = 3 * nodes_per_cell_;
   r.reinit(n_dofs());
   if (K != nullptr)
     *K = 0.0;
-
-  std::vector<Tensor<1, 3>> u_nodes(nb);
-  std::vector<SymmetricTensor<2, 2>> dE(nd);
-  std::vector<std::array<double, 3>> w(nd), CdE(nd); // the tangent's strain variations, CC of them
-  std::vector<double> geometric(nb);
-  std::vector<Tensor<1, 3>> dn(nd); // d(f_0 x f_1)/du_Jj, times JxW p
   std::vector<global_dof_index> local_dofs(nd);
-  FullMatrix<double> cell_K(nd, nd);
-  Vector<double> cell_r(nd);
-  const Tensor<1, 3> e[3] = {unit(0), unit(1), unit(2)};
-
-  for (unsigned int c = 0; c < n_cells(); ++c) {
-    for (unsigned int k = 0; k < nd; ++k)
-      local_dofs[k] = cell_dofs_[c * nd + k];
-    for (unsigned int b = 0; b < nb; ++b)
-      for (unsigned int i = 0; i < 3; ++i)
-        u_nodes[b][i] = u[local_dofs[b * 3 + i]];
-    cell_r = 0.0;
-    if (K != nullptr)
-      cell_K = 0.0;
-
-    for (unsigned int q = 0; q < n_q_; ++q) {
-      QuadraturePointData &d = qp_data_[c * n_q_ + q];
-      const double *N = &shape_value_[(c * n_q_ + q) * nb];
-      const Tensor<1, 2> *dN = &shape_grad_[(c * n_q_ + q) * nb];
-      Tensor<1, 3> f[2];
-      deformed_tangents(c, q, u_nodes.data(), f);
-      const SymmetricTensor<2, 2> C = surface_metric(f);
-      const MaterialResponse m = material_->evaluate(C);
-      d.C = C;
-      d.S = m.stress;
-      const Tensor<1, 3> n_area = cross_product_3d(f[0], f[1]); // n da / dA
-
-      for (unsigned int b = 0; b < nb; ++b)
-        for (unsigned int i = 0; i < 3; ++i) {
-          SymmetricTensor<2, 2> &v = dE[b * 3 + i];
-          v[0][0] = f[0][i] * dN[b][0];
-          v[1][1] = f[1][i] * dN[b][1];
-          v[0][1] = 0.5 * (f[0][i] * dN[b][1] + f[1][i] * dN[b][0]);
-          cell_r(b * 3 + i) += d.JxW * (t0 * (m.stress * v) + p * n_area[i] * N[b]);
-        }
-      if (K == nullptr)
-        continue;
-
-      // K_(bi)(dj) = JxW [t0 dE_(bi) : CC : dE_(dj) (material) + t0 (dN_b . S dN_d) delta_ij
-      // (geometric) + p N_b (d(n da/dA)/du_dj)_i (the follower pressure)], in plain arrays so
-      // that each row is one vectorised pass over the columns: a strain variation as
-      // w = (dE_00, dE_11, 2 dE_01) and CC dE as (c_00, c_11, c_01), whose contraction is then
-      // w . c (with the entry-by-entry loop over deal.II tensors the assembly's own code took
-      // 3.3% of the physical specimen's run).
-      const double scale = d.JxW * t0;
-      double CC[3][3]; // CC_(rs)(cd) for rs, cd = 00, 11, 01
-      for (unsigned int a = 0; a < 3; ++a)
-        for (unsigned int b = 0; b < 3; ++b)
-          CC[a][b] = scale * m.tangent[a == 2 ? 0 : a][a == 2 ? 1 : a][b == 2 ? 0 : b][b == 2 ? 1 : b];
-      for (unsigned int k = 0; k < nd; ++k) {
-        const SymmetricTensor<2, 2> &v = dE[k];
-        w[k] = {v[0][0], v[1][1], 2.0 * v[0][1]};
-        for (unsigned int a = 0; a < 3; ++a)
-          CdE[k][a] = CC[a][0] * w[k][0] + CC[a][1] * w[k][1] + CC[a][2] * w[k][2];
-      }
-      for (unsigned int b = 0; b < nb; ++b)
-        for (unsigned int j = 0; j < 3; ++j)
-          dn[b * 3 + j] =
-              (d.JxW * p) * (dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]));
-      for (unsigned int b = 0; b < nb; ++b) {
-        const Tensor<1, 2> SdNb = m.stress * dN[b];
-        for (unsigned int dd = 0; dd < nb; ++dd)
-          geometric[dd] = scale * (SdNb * dN[dd]);
-        for (unsigned int i = 0; i < 3; ++i) {
-          double *row = &cell_K(b * 3 + i, 0);
-          const std::array<double, 3> &wr = w[b * 3 + i];
-          for (unsigned int col = 0; col < nd; ++col)
-            row[col] += wr[0] * CdE[col][0] + wr[1] * CdE[col][1] + wr[2] * CdE[col][2] + N[b] * dn[col][i];
-          for (unsigned int dd = 0; dd < nb; ++dd)
-            row[dd * 3 + i] += geometric[dd];
-        }
-      }
-    }
-    add_point_loads(c, u_nodes.data(), K != nullptr ? &cell_K : nullptr, cell_r);
+  const auto distribute = [&](unsigned int c, const FullMatrix<double> &cell_K, const Vector<double> &cell_r) {
+    std::copy(&cell_dofs_[c * nd], &cell_dofs_[c * nd] + nd, local_dofs.begin());
     if (K != nullptr)
       homogeneous_constraints_.distribute_local_to_global(cell_K, cell_r, local_dofs, *K, r);
     else
       homogeneous_constraints_.distribute_local_to_global(cell_r, local_dofs, r);
+  };
+  // With the tangent and threads > 1 the threads compute the cells' matrices into per-cell
+  // storage, which is then distributed in cell order: the same matrix and residual bit for bit
+  // as on one thread.  (The residual alone, ~6x cheaper, is not worth waking a thread for.)
+  // Of several cells that fail, the lowest one's error is thrown, as on one thread.
+  if (threads_ > 1 && K != nullptr) {
+    const int n = static_cast<int>(n_cells());
+    cell_K_.resize(n_cells(), FullMatrix<double>(nd, nd));
+    cell_r_.resize(n_cells(), Vector<double>(nd));
+    std::exception_ptr failure;
+    int failed = n;
+#pragma omp parallel num_threads(threads_)
+    {
+      AssemblyScratch scratch(nodes_per_cell_);
+#pragma omp for schedule(static)
+      for (int c = 0; c < n; ++c) {
+        try {
+          assemble_cell(static_cast<unsigned int>(c), u, true, scratch, cell_K_[c], cell_r_[c]);
+        } catch (...) {
+#pragma omp critical(membrane_assembly_failure)
+          if (c < failed)
+            failed = c, failure = std::current_exception();
+        }
+      }
+    }
+    if (failure)
+      std::rethrow_exception(failure);
+    for (unsigned int c = 0; c < n_cells(); ++c)
+      distribute(c, cell_K_[c], cell_r_[c]);
+  } else {
+    AssemblyScratch scratch(nodes_per_cell_);
+    FullMatrix<double> cell_K(nd, nd);
+    Vector<double> cell_r(nd);
+    for (unsigned int c = 0; c < n_cells(); ++c) {
+      assemble_cell(c, u, K != nullptr, scratch, cell_K, cell_r);
+      distribute(c, cell_K, cell_r);
+    }
   }
 
   if (loads_.nodal_forces.size() > 0) {
@@ -406,6 +371,85 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
         f[k] = 0.0;
     r -= f;
   }
+}
+
+void Membrane::assemble_cell(unsigned int c, const Vector<double> &u, bool tangent, AssemblyScratch &scratch,
+                             FullMatrix<double> &cell_K, Vector<double> &cell_r) {
+  const unsigned int nb = nodes_per_cell_, nd = 3 * nb;
+  const double t0 = parameters_.material.thickness;
+  const double p = loads_.pressure;
+  const Tensor<1, 3> e[3] = {unit(0), unit(1), unit(2)};
+  std::vector<Tensor<1, 3>> &u_nodes = scratch.u_nodes, &dn = scratch.dn;
+  std::vector<SymmetricTensor<2, 2>> &dE = scratch.dE;
+  std::vector<std::array<double, 3>> &w = scratch.w, &CdE = scratch.CdE;
+  std::vector<double> &geometric = scratch.geometric;
+  const global_dof_index *local_dofs = &cell_dofs_[c * nd];
+  for (unsigned int b = 0; b < nb; ++b)
+    for (unsigned int i = 0; i < 3; ++i)
+      u_nodes[b][i] = u[local_dofs[b * 3 + i]];
+  cell_r = 0.0;
+  if (tangent)
+    cell_K = 0.0;
+
+  for (unsigned int q = 0; q < n_q_; ++q) {
+    QuadraturePointData &d = qp_data_[c * n_q_ + q];
+    const double *N = &shape_value_[(c * n_q_ + q) * nb];
+    const Tensor<1, 2> *dN = &shape_grad_[(c * n_q_ + q) * nb];
+    Tensor<1, 3> f[2];
+    deformed_tangents(c, q, u_nodes.data(), f);
+    const SymmetricTensor<2, 2> C = surface_metric(f);
+    const MaterialResponse m = material_->evaluate(C);
+    d.C = C;
+    d.S = m.stress;
+    const Tensor<1, 3> n_area = cross_product_3d(f[0], f[1]); // n da / dA
+
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int i = 0; i < 3; ++i) {
+        SymmetricTensor<2, 2> &v = dE[b * 3 + i];
+        v[0][0] = f[0][i] * dN[b][0];
+        v[1][1] = f[1][i] * dN[b][1];
+        v[0][1] = 0.5 * (f[0][i] * dN[b][1] + f[1][i] * dN[b][0]);
+        cell_r(b * 3 + i) += d.JxW * (t0 * (m.stress * v) + p * n_area[i] * N[b]);
+      }
+    if (!tangent)
+      continue;
+
+    // K_(bi)(dj) = JxW [t0 dE_(bi) : CC : dE_(dj) (material) + t0 (dN_b . S dN_d) delta_ij
+    // (geometric) + p N_b (d(n da/dA)/du_dj)_i (the follower pressure)], in plain arrays so
+    // that each row is one vectorised pass over the columns: a strain variation as
+    // w = (dE_00, dE_11, 2 dE_01) and CC dE as (c_00, c_11, c_01), whose contraction is then
+    // w . c (with the entry-by-entry loop over deal.II tensors the assembly's own code took
+    // 3.3% of the physical specimen's run).
+    const double scale = d.JxW * t0;
+    double CC[3][3]; // CC_(rs)(cd) for rs, cd = 00, 11, 01
+    for (unsigned int a = 0; a < 3; ++a)
+      for (unsigned int b = 0; b < 3; ++b)
+        CC[a][b] = scale * m.tangent[a == 2 ? 0 : a][a == 2 ? 1 : a][b == 2 ? 0 : b][b == 2 ? 1 : b];
+    for (unsigned int k = 0; k < nd; ++k) {
+      const SymmetricTensor<2, 2> &v = dE[k];
+      w[k] = {v[0][0], v[1][1], 2.0 * v[0][1]};
+      for (unsigned int a = 0; a < 3; ++a)
+        CdE[k][a] = CC[a][0] * w[k][0] + CC[a][1] * w[k][1] + CC[a][2] * w[k][2];
+    }
+    for (unsigned int b = 0; b < nb; ++b)
+      for (unsigned int j = 0; j < 3; ++j)
+        dn[b * 3 + j] =
+            (d.JxW * p) * (dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]));
+    for (unsigned int b = 0; b < nb; ++b) {
+      const Tensor<1, 2> SdNb = m.stress * dN[b];
+      for (unsigned int dd = 0; dd < nb; ++dd)
+        geometric[dd] = scale * (SdNb * dN[dd]);
+      for (unsigned int i = 0; i < 3; ++i) {
+        double *row = &cell_K(b * 3 + i, 0);
+        const std::array<double, 3> &wr = w[b * 3 + i];
+        for (unsigned int col = 0; col < nd; ++col)
+          row[col] += wr[0] * CdE[col][0] + wr[1] * CdE[col][1] + wr[2] * CdE[col][2] + N[b] * dn[col][i];
+        for (unsigned int dd = 0; dd < nb; ++dd)
+          row[dd * 3 + i] += geometric[dd];
+      }
+    }
+  }
+  add_point_loads(c, u_nodes.data(), tangent ? &cell_K : nullptr, cell_r);
 }
 
 void Membrane::add_point_loads(unsigned int c, const Tensor<1, 3> *u_nodes, FullMatrix<double> *cell_K,

@@ -34,6 +34,7 @@
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -72,6 +73,9 @@ public:
   /// r(u) and its consistent tangent K = dr/du (N/m), condensed the same way.
   void assemble_system(const dealii::Vector<double> &u, dealii::SparseMatrix<double> &tangent,
                        dealii::Vector<double> &residual);
+  /// The threads assemble_system's cell loop may use (default 1): the coupling gives the DEM's,
+  /// which wait while the membrane is solved.  The results do not depend on it.
+  void set_threads(unsigned int threads);
   /// The raw (uncondensed) nodal vector of one point force, f_I = N_I(xi) F, added to `f`.
   void add_point_force(const PointForce &force, dealii::Vector<double> &f) const;
   /// Row-sum lumped mass per dof (kg): m_I = rho t0 int N_I dA, condensed onto the
@@ -126,6 +130,20 @@ private:
   void setup_lumped_mass();
   void assemble(const dealii::Vector<double> &u, dealii::SparseMatrix<double> *tangent,
                 dealii::Vector<double> &residual);
+  /// One cell's work arrays (per thread).
+  struct AssemblyScratch {
+    explicit AssemblyScratch(unsigned int nodes_per_cell);
+    std::vector<Tensor<1, 3>> u_nodes;
+    std::vector<dealii::SymmetricTensor<2, 2>> dE;
+    std::vector<std::array<double, 3>> w, CdE; // the tangent's strain variations, CC of them
+    std::vector<double> geometric;
+    std::vector<Tensor<1, 3>> dn; // d(f_0 x f_1)/du_Jj, times JxW p
+  };
+  /// Cell c's residual and (with `tangent`) its tangent, its point loads included, at u; keeps
+  /// its quadrature points' C and S.  Writes cell c's data only: the cells may be computed
+  /// concurrently.
+  void assemble_cell(unsigned int c, const dealii::Vector<double> &u, bool tangent, AssemblyScratch &scratch,
+                     dealii::FullMatrix<double> &cell_K, dealii::Vector<double> &cell_r);
   /// The point forces and springs on cell c added to its residual and (if given) tangent.
   void add_point_loads(unsigned int c, const Tensor<1, 3> *u_nodes, dealii::FullMatrix<double> *cell_K,
                        dealii::Vector<double> &cell_r) const;
@@ -158,6 +176,9 @@ private:
   // The loads' point forces and springs by cell (set_loads): each cell's are added to its own
   // matrix before it is distributed, one distribute_local_to_global per cell in all.
   std::vector<unsigned int> point_force_order_, point_forces_begin_, spring_order_, springs_begin_;
+  unsigned int threads_ = 1;
+  std::vector<dealii::FullMatrix<double>> cell_K_; // per cell, the threaded assembly's matrices
+  std::vector<dealii::Vector<double>> cell_r_;     // and residuals
 };
 
 } // namespace fem

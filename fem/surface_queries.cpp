@@ -417,31 +417,33 @@ double SurfaceQueries::cell_area(unsigned int cell) const {
   return a;
 }
 
-double SurfaceQueries::cell_radial_area(unsigned int cell) const {
-  // int_unit (x, y, 0)/rho . (dx/dxi_0 x dx/dxi_1) dxi.
-  double a = 0.0;
+void SurfaceQueries::cell_measures(unsigned int cell, double &volume, double &radial_area) const {
+  // With n_a = dx/dxi_0 x dx/dxi_1 (outward): volume 1/2 int_unit (x, y, 0) . n_a dxi (see the
+  // header), radial area int_unit (x, y, 0)/rho . n_a dxi; one interpolation per point for both.
+  volume = radial_area = 0.0;
   SurfacePoint s;
   for (unsigned int q = 0; q < quadrature_.size(); ++q) {
     interpolate(cell, quadrature_.point(q), fraction_, s);
     const Tensor<1, 3> n_area = cross_product_3d(s.tangent[0], s.tangent[1]);
-    a += quadrature_.weight(q) * (s.position[0] * n_area[0] + s.position[1] * n_area[1]) /
-         std::hypot(s.position[0], s.position[1]);
+    const double w = quadrature_.weight(q) * (s.position[0] * n_area[0] + s.position[1] * n_area[1]);
+    volume += 0.5 * w;
+    radial_area += w / std::hypot(s.position[0], s.position[1]);
   }
-  return a;
+}
+
+double SurfaceQueries::cell_radial_area(unsigned int cell) const {
+  double volume, radial_area;
+  cell_measures(cell, volume, radial_area);
+  return radial_area;
 }
 
 double SurfaceQueries::enclosed_volume() const {
-  // V = 1/2 sum_cells int_unit (x, y, 0) . (dx/dxi_0 x dx/dxi_1) dxi (oriented outward).
-  const Quadrature<2> &quadrature = quadrature_;
-  double volume = 0.0;
-  SurfacePoint s;
-  for (unsigned int c = 0; c < membrane_.n_cells(); ++c)
-    for (unsigned int q = 0; q < quadrature.size(); ++q) {
-      interpolate(c, quadrature.point(q), fraction_, s);
-      const Tensor<1, 3> n_area = cross_product_3d(s.tangent[0], s.tangent[1]);
-      volume += 0.5 * quadrature.weight(q) * (s.position[0] * n_area[0] + s.position[1] * n_area[1]);
-    }
-  return volume;
+  double total = 0.0, volume, radial_area;
+  for (unsigned int c = 0; c < membrane_.n_cells(); ++c) {
+    cell_measures(c, volume, radial_area);
+    total += volume;
+  }
+  return total;
 }
 
 } // namespace fem

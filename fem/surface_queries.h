@@ -129,6 +129,8 @@ public:
   double cell_radial_area(unsigned int cell) const;
   /// Volume enclosed by the membrane, the radial planes and the platens (m^3).
   double enclosed_volume() const;
+  /// One cell's share of enclosed_volume() (m^3) and its cell_radial_area() (m^2), in one pass.
+  void cell_measures(unsigned int cell, double &volume, double &radial_area) const;
 
 private:
   /// Nodal displacement at t = 0 and its change over the motion (m).

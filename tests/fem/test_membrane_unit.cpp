@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <random>
 
 using namespace fem;
@@ -548,6 +549,57 @@ TEST(MembraneTangent, MatchesFiniteDifferences) {
     }
     std::printf("tangent vs finite differences (%s): max |K v - FD| / max |K v| = %.2e\n", name, err / ref);
     EXPECT_LT(err, 1e-6 * ref);
+  }
+}
+
+// The tangent's cell loop on 2 threads (Membrane::set_threads) gives the matrix and residual of
+// 1 thread bit for bit (each cell's matrix is computed alone; they are distributed in cell
+// order), here on a deformed neo-Hookean Q2 wedge under pressure with springs and point forces
+// in several cells.  The springs are seen (the tangent differs without them), so a threaded loop that
+// dropped a cell's point loads would fail.  A material breakdown in the threaded loop reaches
+// the caller as on one thread (an exception leaving an OpenMP region would terminate).
+TEST(MembraneTangent, ThreadedAssemblyIsTheSerialOne) {
+  MembraneParameters p = scenes::tube(4, 3, 3, 2, EdgeCondition::sliding_radially);
+  p.material.model = MaterialModel::neo_hookean; // (the tension field takes a collapsed cell as slack)
+  Membrane m(p);
+  scenes::deform(m, 0.1);
+  MembraneLoads loads;
+  loads.pressure = 80e3;
+  for (unsigned int c = 0; c < m.n_cells(); c += 2) {
+    PointSpring s{c, Point<2>(0.25, 0.7), Tensor<2, 3>(), Tensor<1, 3>({1e-4, 0.0, -2e-4})};
+    for (unsigned int i = 0; i < 3; ++i)
+      s.stiffness[i][i] = 1e4 * (1 + i + c);
+    loads.springs.push_back(s);
+    loads.point_forces.push_back({c, Point<2>(0.6, 0.1), Tensor<1, 3>({0.2, -0.1, 0.3 * c})});
+  }
+  const auto assembled = [&](unsigned int threads, const MembraneLoads &l, dealii::SparseMatrix<double> &K,
+                             Vector<double> &r) {
+    m.set_threads(threads);
+    m.set_loads(l);
+    K.reinit(m.sparsity_pattern());
+    m.assemble_system(m.displacement(), K, r);
+  };
+  dealii::SparseMatrix<double> K1, K2, K0;
+  Vector<double> r1, r2, r0;
+  assembled(1, loads, K1, r1);
+  assembled(2, loads, K2, r2);
+  MembraneLoads pressure_only;
+  pressure_only.pressure = loads.pressure;
+  assembled(2, pressure_only, K0, r0);
+  std::size_t entries = 0, spring_entries = 0;
+  for (auto a = K1.begin(), b = K2.begin(), c = K0.begin(); a != K1.end(); ++a, ++b, ++c, ++entries) {
+    EXPECT_EQ(a->value(), b->value()) << "row " << a->row() << " column " << a->column();
+    spring_entries += a->value() != c->value();
+  }
+  EXPECT_GT(entries, 1000u);
+  EXPECT_GT(spring_entries, 100u);
+  for (unsigned int i = 0; i < m.n_dofs(); ++i)
+    EXPECT_EQ(r1[i], r2[i]) << "dof " << i;
+  // A state no longer finite in cell 5 (det C = NaN there).
+  m.displacement()[m.dof(5, 4, 1)] = std::numeric_limits<double>::quiet_NaN();
+  for (const unsigned int threads : {1u, 2u}) {
+    m.set_threads(threads);
+    EXPECT_THROW(m.assemble_system(m.displacement(), K1, r1), MaterialBreakdown) << threads << " threads";
   }
 }
 
