@@ -25,6 +25,7 @@ wedge_add_test(test_dem_determinism dem/test_determinism.cpp regression dem)
 wedge_add_test(test_dem_packing dem/test_packing.cpp unit dem)
 wedge_add_test(test_dem_wedge dem/test_wedge.cpp validation dem)
 wedge_add_test(test_dem_external_boundary dem/test_external_boundary.cpp validation dem)
+target_link_libraries(test_dem_external_boundary PRIVATE OpenMP::OpenMP_CXX) # a body's search in the pair phase
 wedge_add_test(test_dem_wedge_packing dem/test_wedge_packing.cpp unit dem)
 wedge_add_test(test_dem_stress_average dem/test_stress_average.cpp validation dem)
 wedge_add_test(test_dem_thornton_fcc dem/test_thornton_fcc.cpp validation dem)

@@ -16,8 +16,9 @@
 //     2. search(view), by every thread of the pair phase, after its own share of the pairs and
 //        before the phase's closing barrier (one thread: once, serially), so that the body's
 //        search shares the team and its fork and join with the pairs instead of a region of
-//        its own (the physical specimen's membrane: a region of its own cost 4% of the run's
-//        wall time in waking and joining the second thread).  An orphaned OpenMP worksharing
+//        its own (the physical specimen's membrane search in a region of its own: 4% of the
+//        shear's wall time in libgomp, waking and joining the second thread; shared, the
+//        shear to 3% ran 3% faster, the same history.csv).  An orphaned OpenMP worksharing
 //        loop with `nowait` divides the work; each thread must write disjoint data; nothing
 //        else of the evaluation runs concurrently except the other threads' pairs, which write
 //        their own force buffers and read the particles' state;

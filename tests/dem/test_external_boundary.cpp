@@ -7,16 +7,26 @@
 //     and by their images (the particles near phi = theta touch it as image rows), against the
 //     full cylinder with the indenter's n turned copies: the same indenter force and particle
 //     positions, at the round-off floor of a control (the full cylinder turned by 0.3 rad).
+//  3. A body whose search runs in the pair phase (begin_evaluation, search by every thread,
+//     find_contacts) against the same body searching in find_contacts alone, on 2 threads in
+//     the wedge with its images (an indenter across the plane phi = 0, pressed on by the
+//     packing under a moving platen): the same trajectories and indenter forces bit for bit
+//     over 2,000 steps, every row searched at every step, both threads taking part.
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
 #include "dem/packing/wedge_region.h"
 #include "scenes.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
 
 using namespace dem;
 
@@ -97,17 +107,22 @@ public:
     centre_at_build_ = centre_;
   }
   void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+    for (std::uint32_t i = 0; i < view.particles.n_rows(); ++i)
+      report(view, i, overlap(view.particles, i), out);
+  }
+
+protected:
+  double overlap(const ParticleStore &p, std::uint32_t i) const { return radius_ + p.r[i] - (p.x[i] - centre_).norm(); }
+  /// Row i's contact, if its overlap is > 0 (else its history ends).
+  void report(const ParticleView &view, std::uint32_t i, double overlap, std::vector<ExternalContact> &out) {
     const ParticleStore &p = view.particles;
-    for (std::uint32_t i = 0; i < p.n_rows(); ++i) {
-      const Vec3 d = p.x[i] - centre_;
-      const double dist = d.norm(), overlap = radius_ + p.r[i] - dist;
-      const int k = i < p.size() ? 0 : view.image_turn[i - p.size()];
-      const auto key = std::make_pair(p.id[i], k);
-      if (overlap > 0.0)
-        out.push_back({i, {d / dist, overlap, velocity_, 0}, &history_[key]});
-      else
-        history_.erase(key);
-    }
+    const Vec3 d = p.x[i] - centre_;
+    const int k = i < p.size() ? 0 : view.image_turn[i - p.size()];
+    const auto key = std::make_pair(p.id[i], k);
+    if (overlap > 0.0) // a new contact's history starts at zero (Eigen leaves a Vec3 unset)
+      out.push_back({i, {d / d.norm(), overlap, velocity_, 0}, &history_.try_emplace(key, Vec3::Zero()).first->second});
+    else
+      history_.erase(key);
   }
 
 private:
@@ -115,6 +130,52 @@ private:
   double radius_;
   int material_;
   std::map<std::pair<std::int64_t, int>, Vec3> history_;
+};
+
+/// The indenter with its overlaps found by a worksharing loop over the rows (each row's into
+/// its own entry, the thread that took it noted), either in the pair phase (search()) or in
+/// find_contacts() (outside any parallel region: serially), its contacts then made of them in
+/// row order.  One compiled loop for both, so that the two agree bit for bit (with
+/// -march=native, the same arithmetic inlined in two places may be contracted into FMAs
+/// differently).
+class LoopIndenter : public HookIndenter {
+public:
+  LoopIndenter(const Vec3 &centre, double radius, bool in_pair_phase)
+      : HookIndenter(centre, radius, Vec3::Zero(), 0), in_pair_phase_(in_pair_phase) {}
+  void begin_evaluation(const ParticleView &view) override {
+    overlaps_.assign(view.particles.n_rows(), 0.0);
+    searched_by_.assign(view.particles.n_rows(), -1);
+  }
+  void search(const ParticleView &view) override {
+    if (in_pair_phase_)
+      overlaps_of_rows(view);
+  }
+  void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+    if (!in_pair_phase_)
+      overlaps_of_rows(view);
+    for (std::uint32_t i = 0; i < view.particles.n_rows(); ++i) {
+      if (searched_by_[i] < 0)
+        throw std::logic_error("row " + std::to_string(i) + " not searched");
+      by_thread_[std::min(searched_by_[i], 1)] += 1;
+      report(view, i, overlaps_[i], out);
+    }
+  }
+  /// Rows searched by thread 0 and by the others, over the run.
+  const std::array<long, 2> &rows_by_thread() const { return by_thread_; }
+
+private:
+  void overlaps_of_rows(const ParticleView &view) {
+    const std::int64_t rows = static_cast<std::int64_t>(view.particles.n_rows());
+#pragma omp for schedule(static) nowait
+    for (std::int64_t i = 0; i < rows; ++i) {
+      overlaps_[i] = overlap(view.particles, static_cast<std::uint32_t>(i));
+      searched_by_[i] = omp_get_thread_num();
+    }
+  }
+  bool in_pair_phase_;
+  std::vector<double> overlaps_;
+  std::vector<int> searched_by_;
+  std::array<long, 2> by_thread_{0, 0};
 };
 
 /// A packing in the 90 degree wedge of radius 6 mm, height 6 mm.
@@ -176,6 +237,53 @@ TEST(ExternalBoundary, HookPlatenEqualsTheBuiltInPlaten) {
   EXPECT_GT(contacts, 1000u);
   EXPECT_GT(built_in.neighbour_rebuilds(), 3u);
   EXPECT_GT(built_in.n_images(), 0u);
+}
+
+// Test 3 (see the file's head).
+TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
+  const double R = 12 * r, H = 12 * r;
+  const Packing pack = wedge_packing(4, 5);
+  DemSettings s;
+  s.wedge_sectors = 4;
+  s.threads = 2;
+  const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
+  DemSystem serial(mats, s), shared(mats, s);
+  const Vec3 c0(0.5 * R, 0.0, 0.3 * H);
+  auto a = std::make_shared<LoopIndenter>(c0, r, false);
+  auto b = std::make_shared<LoopIndenter>(c0, r, true);
+  serial.add_external_boundary(a);
+  shared.add_external_boundary(b);
+  for (DemSystem *sys : {&serial, &shared}) {
+    for (std::size_t i = 0; i < pack.radii.size(); ++i) {
+      bool clear = true; // of the indenter in every copy
+      for (int k = 0; k < 4; ++k)
+        clear = clear && (PeriodicWedge(4).rotation(k) * pack.centres[i] - c0).norm() > r + pack.radii[i];
+      if (clear)
+        sys->add_particle(pack.centres[i], pack.radii[i], 0);
+    }
+    const std::size_t bottom = sys->add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+    const std::size_t top = sys->add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
+    sys->set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
+    sys->initialize();
+  }
+  int touching = 0;
+  for (int step = 0; step < 2000; ++step) {
+    serial.step();
+    shared.step();
+    ASSERT_EQ(a->force(), b->force()) << "step " << step;
+    touching += a->force().norm() > 0.0;
+  }
+  const ParticleStore &pa = serial.particles(), &pb = shared.particles();
+  ASSERT_EQ(pa.size(), pb.size());
+  for (std::size_t i = 0; i < pa.size(); ++i) {
+    EXPECT_EQ(pa.x[i], pb.x[i]) << "particle " << pa.id[i];
+    EXPECT_EQ(pa.v[i], pb.v[i]) << "particle " << pa.id[i];
+  }
+  EXPECT_GT(touching, 500);                // the indenter was pressed on
+  EXPECT_GT(serial.n_images(), 0u);        // image rows were searched too
+  EXPECT_GT(b->rows_by_thread()[0], 0);    // both threads searched in the pair phase
+  EXPECT_GT(b->rows_by_thread()[1], 0);
+  EXPECT_EQ(a->rows_by_thread()[1], 0);    // and one outside it
 }
 
 TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
