@@ -69,7 +69,6 @@ struct ParticleView {
   const int *image_turn;              ///< its turn k: image = R^k owner
   const PeriodicWedge &wedge;
   double dt;                          ///< s
-  int threads = 1;                    ///< the DEM's threads, for a boundary's own search
 };
 
 /// What a neighbour rebuild changed.

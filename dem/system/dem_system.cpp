@@ -317,7 +317,7 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
   OverlapWatch watch;
   ContactRecord *record = reset_forces();
   // Timed only when there is an external boundary: no clock read per step without one.
-  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, settings_.threads};
+  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_};
   if (!externals_.empty()) {
     const auto begin_start = std::chrono::steady_clock::now();
     for (const auto &b : externals_)
