@@ -213,6 +213,8 @@ void MembraneContacts::begin_evaluation(const dem::ParticleView &view) {
   hits_.resize(rows_.size());
   touches_.resize(rows_.size());
   winner_.resize(groups_.size() - 1);
+  contact_.resize(winner_.size());
+  evaluation_.resize(winner_.size());
 }
 
 void MembraneContacts::search(const dem::ParticleView &view) {
@@ -248,28 +250,42 @@ void MembraneContacts::search(const dem::ParticleView &view) {
       hit.normal = inward_normal(hit, p.x[row]);
       hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
     }
-    winner_[static_cast<std::size_t>(g)] = merge(view, groups_[g], groups_[g + 1]);
+    const std::uint32_t q = merge(view, groups_[g], groups_[g + 1]);
+    winner_[static_cast<std::size_t>(g)] = q;
+    if (q == no_row)
+      continue;
+    // The winner's contact, and its force with the run's law where the DEM lends it (on this
+    // thread: the group's history is its particle's alone).
+    const RowHit &b = hits_[q];
+    dem::ExternalContact &c = contact_[static_cast<std::size_t>(g)];
+    c.row = b.row;
+    c.contact.normal = b.normal;
+    c.contact.overlap = b.overlap;
+    c.contact.velocity = b.velocity;
+    c.contact.feature = static_cast<int>(b.point.cell);
+    c.history = &histories_[static_cast<std::size_t>(p.id[b.row])];
+    c.evaluated = nullptr;
+    if (view.law) {
+      view.law->evaluate(c, material_, evaluation_[static_cast<std::size_t>(g)]);
+      c.evaluated = &evaluation_[static_cast<std::size_t>(g)];
+    }
   }
 }
 
 void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
-  // In id order, the winners of search() become the step's contacts.
+  // In id order, the winners' contacts of search() become the step's contacts.
   const dem::ParticleStore &p = view.particles;
   seen_ids_.clear();
   contacts.clear();
   last_.clear();
-  for (const std::uint32_t q : winner_) {
+  for (std::size_t g = 0; g < winner_.size(); ++g) {
+    const std::uint32_t q = winner_[g];
     if (q == no_row)
       continue;
     const RowHit &b = hits_[q];
     const std::int64_t id = p.id[b.row];
     seen_ids_.push_back(id);
-    dem::SurfaceContact sc;
-    sc.normal = b.normal;
-    sc.overlap = b.overlap;
-    sc.velocity = b.velocity;
-    sc.feature = static_cast<int>(b.point.cell);
-    contacts.push_back({b.row, sc, &histories_[static_cast<std::size_t>(id)]});
+    contacts.push_back(contact_[g]);
     last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, b.radial});
   }
   // A contact of the last step that ended forgets its tangential force and its place (only those

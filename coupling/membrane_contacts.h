@@ -53,6 +53,10 @@
 // The relative velocity uses the surface's velocity at the contact point (the membrane moves
 // linearly between exchanges, SurfaceQueries::set_time).
 //
+// The forces: each particle's contact is evaluated where it is found, in the search on the
+// thread that took the particle, with the run's contact law (ParticleView::law; the same code
+// as DemSystem's, so the same bits); DemSystem then adds them in id order.
+//
 // Reactions: every step each contact's reaction -F (N, on the membrane) is spread with the
 // shape functions, f_I += N_I(xi) (-F) dt, into a nodal impulse (N s) per dof of the raw
 // (unconstrained) vector; take_loads() divides by the time accumulated: the averaged nodal
@@ -196,16 +200,18 @@ private:
   std::vector<std::uint32_t> groups_; // where each particle's candidates begin, and the end
   static constexpr std::uint32_t no_row = ~0u;
   std::vector<std::uint32_t> winner_; // per group: its contact's candidate, or no_row
+  std::vector<dem::ExternalContact> contact_;       // per group: its winner's contact (search())
+  std::vector<dem::ExternalEvaluation> evaluation_; // and that contact's force (with ParticleView::law)
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
   std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
   std::vector<Touch> touch_;           // by particle id
-  // By particle id: the tangential force on the particle of its contact, mesh frame (N).  Apart
-  // from touch_, which the parallel merge writes every step: the serial contact law reads and
-  // writes these, and in one record with the merge's fields each read fetched a cache line the
-  // other thread had just written (the physical specimen: 65% of the history rotation's samples
-  // on that one load, 3% of the run's wall time).
+  // By particle id: the tangential force on the particle of its contact, mesh frame (N).  The
+  // contacts point at these (ExternalContact::history), so they must not move between the
+  // search and the contact law.  (Apart from touch_ since the contact law ran serially: in one
+  // record with the merge's fields each of its reads fetched a cache line the other thread had
+  // just written, 3% of the physical specimen's wall time.)
   std::vector<dem::Vec3> histories_;
   std::vector<std::int64_t> seen_ids_;     // ids in contact this step
   std::vector<std::int64_t> previous_ids_; // ids in contact the step before

@@ -25,18 +25,28 @@
 //     3. after the built-in surfaces, before the images are folded back: find_contacts(view,
 //        out), serial, then receive_reactions(out, reactions).
 //    A body without a shared search keeps the defaults of 1 and 2 (nothing) and does all in 3.
+//    A body that finds its contacts in 2 may also evaluate their forces there, with the run's
+//    contact law (view.law, null outside DemSystem): it points each contact of 3 at its
+//    evaluation (ExternalContact::evaluated), which DemSystem then adds and books instead of
+//    evaluating the contact itself.  The law is the same code either way, so the forces are the
+//    same bits; the energy of each contact is tallied apart and added in the contacts' order,
+//    so the books too do not depend on where the contact was evaluated.  (The physical
+//    specimen's ~450 membrane contacts evaluated serially after the pairs: ~5% of its shear's
+//    wall time on one thread while the other waited.)
 //    The view shows the owned rows [0, size()) and the image rows [size(), n_rows()) with the
 //    owner row and the turn k of each image (an image row is the owner turned by R^k); the body
 //    appends one ExternalContact per *physical* contact with overlap > 0 (a particle near a
 //    periodic plane touches the body's turned copy as its image row: report that contact on one
 //    row only), each pointing at its tangential force history (on the particle, in the row's
 //    frame), which the body keeps and zeroes when a contact ends.  DemSystem computes each force
-//    with the run's contact law (ContactLaw::force, as for the walls: R* = r, m* = m), adds it to
+//    with the run's contact law (ContactLaw::force, as for the walls: R* = r, m* = m; unless the
+//    body evaluated it in 2), adds it to
 //    the row (an image's force is folded to its owner with the others), watches the overlap,
 //    records the contact (stress moments) and books its work in the energy tally; reactions[q]
 //    is the force on the particle of contacts[q] (N, the row's frame): the body takes minus it,
 //    with the contact's stiffnesses (a coupling scheme linearises the contacts with them).
-// Virtual calls: four per body per step and one per thread (none per contact).
+// Virtual calls: four per body per step, one per thread, and one per contact evaluated.
+#include "dem/contact/energy_tally.h"
 #include "dem/particles/particle_store.h"
 #include "dem/periodic/periodic_wedge.h"
 #include "dem/boundaries/surface.h"
@@ -45,13 +55,6 @@
 #include <vector>
 
 namespace dem {
-
-/// One contact of a particle row with an external body.
-struct ExternalContact {
-  std::uint32_t row;      ///< owned [0, size()) or image [size(), n_rows()) particle row
-  SurfaceContact contact; ///< normal into the particle, overlap > 0, body velocity there
-  Vec3 *history;          ///< the body's tangential force history of this contact
-};
 
 /// The force of one external contact and its linearisation.
 struct ExternalReaction {
@@ -62,6 +65,36 @@ struct ExternalReaction {
   bool sliding = false;              ///< the tangential force at the Coulomb cap
 };
 
+/// One external contact's force as the run's contact law gives it: what DemSystem adds to the
+/// particle's row and books.
+struct ExternalEvaluation {
+  ExternalReaction reaction;
+  Vec3 torque = Vec3::Zero(); ///< on the particle (N m): -r n x F
+  Vec3 couple = Vec3::Zero(); ///< the rolling resistance on it (N m; zero without a rolling part)
+  EnergyTally energy;         ///< the contact's terms of the energy books (zero unless they are kept)
+};
+
+/// One contact of a particle row with an external body.
+struct ExternalContact {
+  std::uint32_t row;      ///< owned [0, size()) or image [size(), n_rows()) particle row
+  SurfaceContact contact; ///< normal into the particle, overlap > 0, body velocity there
+  Vec3 *history;          ///< the body's tangential force history of this contact
+  /// Its force, if the body evaluated it in its search (ParticleView::law); null: DemSystem
+  /// evaluates it.  The body keeps the evaluation until receive_reactions.
+  const ExternalEvaluation *evaluated = nullptr;
+};
+
+/// The run's contact law for external contacts, as DemSystem lends it to the bodies' searches.
+/// Safe on any thread: it reads the particles' state and the pair constants and writes only
+/// *contact.history and `out`.
+class ExternalForceLaw {
+public:
+  virtual void evaluate(const ExternalContact &contact, int material, ExternalEvaluation &out) const = 0;
+
+protected:
+  ~ExternalForceLaw() = default;
+};
+
 /// The particles as an external body sees them in a force evaluation.
 struct ParticleView {
   const ParticleStore &particles;     ///< owned rows, then image rows
@@ -69,6 +102,7 @@ struct ParticleView {
   const int *image_turn;              ///< its turn k: image = R^k owner
   const PeriodicWedge &wedge;
   double dt;                          ///< s
+  const ExternalForceLaw *law = nullptr; ///< the run's contact law (DemSystem's evaluations), or null
 };
 
 /// What a neighbour rebuild changed.

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace dem {
 
@@ -137,15 +138,13 @@ void mirror_pair_forces(ParticleStore &p, const PairConstantsTable &pc, Neighbou
   tally += own;
 }
 
-/// The force on particle row i from a rigid surface touching it (SurfaceContact: normal from
+/// The law's answer for particle row i touching a rigid surface (SurfaceContact: normal from
 /// the surface to i, overlap > 0, surface velocity at the contact point); the surface is flat at
-/// the contact (R* = r_i) and infinitely heavy (m* = m_i).  Adds force and torque to row i and
-/// the contact's reaction to `reaction` (the force on the surface, its compressive normal part,
-/// and the elastic part with its stiffness, which a stress servo acts on: the viscous part
-/// follows the wall's own speed and would turn its feedback into chatter).
+/// the contact (R* = r_i) and infinitely heavy (m* = m_i).  Updates the tangential history.
 template <class Law, class Tally>
-Vec3 surface_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t i, const SurfaceContact &sc,
-                     int surface_material, double dt, Vec3 &history, Tally &tally, SurfaceReaction &reaction) {
+DEM_CONTACT_INLINE ContactResult surface_contact_result(const ParticleStore &p, const PairConstants &c,
+                                                        std::uint32_t i, const SurfaceContact &sc, double dt,
+                                                        Vec3 &history, Tally &tally) {
   const double ri = p.r[i];
   const Vec3 &n = sc.normal;
   ContactKinematics kin;
@@ -161,12 +160,23 @@ Vec3 surface_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32
     kin.I_eff = 1.0 / p.inv_inertia[i];
   }
   rotate_tangential_history(history, n, 0.5 * dt * p.w[i].dot(n));
+  return Law::force(c, kin, dt, history, tally);
+}
+
+/// The force on particle row i from a rigid surface touching it (surface_contact_result).
+/// Adds force and torque to row i and the contact's reaction to `reaction` (the force on the
+/// surface, its compressive normal part, and the elastic part with its stiffness, which a
+/// stress servo acts on: the viscous part follows the wall's own speed and would turn its
+/// feedback into chatter).
+template <class Law, class Tally>
+Vec3 surface_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32_t i, const SurfaceContact &sc,
+                     int surface_material, double dt, Vec3 &history, Tally &tally, SurfaceReaction &reaction) {
   const PairConstants &c = pc(p.material[i], surface_material);
-  const ContactResult res = Law::force(c, kin, dt, history, tally);
+  const ContactResult res = surface_contact_result<Law>(p, c, i, sc, dt, history, tally);
   const Vec3 &force = res.force;
-  const NormalResponse elastic = Law::elastic_normal(c, sc.overlap, ri);
+  const NormalResponse elastic = Law::elastic_normal(c, sc.overlap, p.r[i]);
   reaction.force -= force;
-  reaction.normal_force += force.dot(n);
+  reaction.normal_force += force.dot(sc.normal);
   reaction.elastic_force += elastic.force;
   reaction.stiffness += elastic.stiffness;
   p.f[i] += force;
@@ -176,15 +186,22 @@ Vec3 surface_contact(ParticleStore &p, const PairConstantsTable &pc, std::uint32
   return force;
 }
 
+/// The overlap watch and the record (surface `index`: see RecordedContact) of one surface
+/// contact.
+inline void note_surface_contact(std::uint32_t i, double ri, const SurfaceContact &sc, const Vec3 &force,
+                                 std::size_t index, OverlapWatch &watch, ContactRecord *record) {
+  watch.see(sc.overlap, ri, i, index, true);
+  if (record)
+    record->push_back({i, static_cast<std::uint32_t>(index), true, force, sc.normal, ri - 0.5 * sc.overlap, 0.0});
+}
+
 /// The bookkeeping of one surface contact: the moving surface's work, the overlap watch, the
-/// record (surface `index`: see RecordedContact).
+/// record.
 template <class Tally>
 void see_surface_contact(std::uint32_t i, double ri, const SurfaceContact &sc, const Vec3 &force, std::size_t index,
                          double dt, Tally &tally, OverlapWatch &watch, ContactRecord *record) {
   tally.wall(force.dot(sc.velocity) * dt);
-  watch.see(sc.overlap, ri, i, index, true);
-  if (record)
-    record->push_back({i, static_cast<std::uint32_t>(index), true, force, sc.normal, ri - 0.5 * sc.overlap, 0.0});
+  note_surface_contact(i, ri, sc, force, index, watch, record);
 }
 
 /// Forces between the particles and one built-in surface (a PlaneWall, the CylinderWall: any
@@ -209,27 +226,69 @@ void surface_forces(ParticleStore &p, const PairConstantsTable &pc, Surface &sur
   surface.set_reaction(reaction);
 }
 
-/// Forces of the contacts an external boundary found (ExternalBoundary::find_contacts), on
-/// owned or image rows; the force on the particle of each contact and its stiffnesses go to
-/// `reactions`.  A contact slides when its tangential force sits at the Coulomb cap mu F_n
-/// (to 1e-9 relative: the cap is applied by scaling).
+/// The force of one external contact (ExternalBoundary::find_contacts, on an owned or an
+/// image row) and its linearisation, its energy tallied apart (the moving body's work
+/// included).  A contact slides when its tangential force sits at the Coulomb cap mu F_n (to
+/// 1e-9 relative: the cap is applied by scaling).
 template <class Law, class Tally>
-void external_forces(ParticleStore &p, const PairConstantsTable &pc, const std::vector<ExternalContact> &contacts,
-                     int material, std::size_t index, double dt, std::vector<ExternalReaction> &reactions,
-                     Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+void evaluate_external_contact(const ParticleStore &p, const PairConstantsTable &pc, const ExternalContact &c,
+                               int material, double dt, ExternalEvaluation &out) {
+  const PairConstants &k = pc(p.material[c.row], material);
+  const double r = p.r[c.row];
+  Tally tally;
+  const ContactResult res = surface_contact_result<Law>(p, k, c.row, c.contact, dt, *c.history, tally);
+  ExternalReaction &x = out.reaction;
+  x.force = res.force;
+  x.normal_stiffness = Law::elastic_normal(k, c.contact.overlap, r).stiffness;
+  x.tangential_stiffness = Law::tangential_stiffness(k, c.contact.overlap, r);
+  x.normal_damping = Law::normal_damping(k, x.normal_stiffness, p.m[c.row]); // the stiffness of this evaluation
+  x.sliding = !(c.history->norm() < (1.0 - 1e-9) * k.friction * res.force.dot(c.contact.normal));
+  out.torque = res.torque_i;
+  if constexpr (Law::has_rolling)
+    out.couple = res.couple;
+  tally.wall(res.force.dot(c.contact.velocity) * dt);
+  if constexpr (std::is_same_v<Tally, EnergyTally>)
+    out.energy = tally;
+}
+
+/// The run's law lent to the external bodies (ParticleView::law).
+template <class Law, class Tally> class RunExternalLaw final : public ExternalForceLaw {
+public:
+  RunExternalLaw(const ParticleStore &p, const PairConstantsTable &pc, double dt) : p_(p), pc_(pc), dt_(dt) {}
+  void evaluate(const ExternalContact &contact, int material, ExternalEvaluation &out) const override {
+    evaluate_external_contact<Law, Tally>(p_, pc_, contact, material, dt_, out);
+  }
+
+private:
+  const ParticleStore &p_;
+  const PairConstantsTable &pc_;
+  double dt_;
+};
+
+/// The forces of the contacts an external boundary found, added to their rows and booked in
+/// the contacts' order: each contact's evaluation by the body (ExternalContact::evaluated), or
+/// else by `law` here; the force on the particle of each contact and its stiffnesses go to
+/// `reactions`.
+template <class Tally>
+void external_forces(ParticleStore &p, const std::vector<ExternalContact> &contacts, const ExternalForceLaw &law,
+                     int material, std::size_t index, std::vector<ExternalReaction> &reactions, Tally &tally,
+                     OverlapWatch &watch, ContactRecord *record) {
   reactions.resize(contacts.size());
+  ExternalEvaluation here;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const ExternalContact &c = contacts[q];
-    SurfaceReaction one;
-    ExternalReaction &r = reactions[q];
-    r.force = surface_contact<Law>(p, pc, c.row, c.contact, material, dt, *c.history, tally, one);
-    r.normal_stiffness = one.stiffness;
-    const PairConstants &k = pc(p.material[c.row], material);
-    const double cap = k.friction * r.force.dot(c.contact.normal);
-    r.tangential_stiffness = Law::tangential_stiffness(k, c.contact.overlap, p.r[c.row]);
-    r.normal_damping = Law::normal_damping(k, one.stiffness, p.m[c.row]); // the stiffness of this evaluation
-    r.sliding = !(c.history->norm() < (1.0 - 1e-9) * cap);
-    see_surface_contact(c.row, p.r[c.row], c.contact, r.force, index, dt, tally, watch, record);
+    const ExternalEvaluation *e = c.evaluated;
+    if (!e) {
+      law.evaluate(c, material, here);
+      e = &here;
+    }
+    p.f[c.row] += e->reaction.force;
+    p.t[c.row] += e->torque;
+    p.t[c.row] += e->couple;
+    if constexpr (std::is_same_v<Tally, EnergyTally>)
+      tally += e->energy;
+    reactions[q] = e->reaction;
+    note_surface_contact(c.row, p.r[c.row], c.contact, e->reaction.force, index, watch, record);
   }
 }
 

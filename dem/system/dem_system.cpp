@@ -317,7 +317,8 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
   OverlapWatch watch;
   ContactRecord *record = reset_forces();
   // Timed only when there is an external boundary: no clock read per step without one.
-  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_};
+  const RunExternalLaw<Law, Tally> law(p_, pair_constants_, dt_);
+  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, &law};
   if (!externals_.empty()) {
     const auto begin_start = std::chrono::steady_clock::now();
     for (const auto &b : externals_)
@@ -337,8 +338,8 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
     ExternalBoundary &b = *externals_[k];
     external_contacts_.clear();
     b.find_contacts(view, external_contacts_);
-    external_forces<Law>(p_, pair_constants_, external_contacts_, b.material(), n_builtin_surfaces() + k, dt_,
-                         external_reactions_, tally, watch, record);
+    external_forces(p_, external_contacts_, law, b.material(), n_builtin_surfaces() + k, external_reactions_, tally,
+                    watch, record);
     b.receive_reactions(external_contacts_, external_reactions_);
   }
   if (!externals_.empty())

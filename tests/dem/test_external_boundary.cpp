@@ -1,17 +1,20 @@
 // The external-boundary hook (external_boundary.h): bodies written outside the engine take
 // part in the force evaluation like the built-in surfaces.
 //  1. A top platen written in the test through the hook against the same platen as a built-in
-//     PlaneWall, in a 90 degree wedge: identical trajectories, platen forces, recorded contacts
-//     and energy books, bit for bit, through neighbour rebuilds and boundary crossings.
+//     PlaneWall, in a 90 degree wedge: identical trajectories, platen forces and recorded
+//     contacts, bit for bit, through neighbour rebuilds and boundary crossings; the energy
+//     books to round-off (their terms are summed in another order).
 //  2. A spherical indenter straddling the periodic plane phi = 0, seen by the owned particles
 //     and by their images (the particles near phi = theta touch it as image rows), against the
 //     full cylinder with the indenter's n turned copies: the same indenter force and particle
 //     positions, at the round-off floor of a control (the full cylinder turned by 0.3 rad).
 //  3. A body whose search runs in the pair phase (begin_evaluation, search by every thread,
-//     find_contacts) against the same body searching in find_contacts alone, on 2 threads in
-//     the wedge with its images (an indenter across the plane phi = 0, pressed on by the
-//     packing under a moving platen): the same trajectories and indenter forces bit for bit
-//     over 2,000 steps, every row searched at every step, both threads taking part.
+//     find_contacts), with or without its contacts' forces evaluated there through the run's
+//     law (ParticleView::law), against the same body searching in find_contacts alone, on 2
+//     threads in the wedge with its images (an indenter across the plane phi = 0, pressed on
+//     by the packing under a moving platen): the same trajectories, indenter forces and energy
+//     books bit for bit over 2,000 steps, every row searched at every step, both threads
+//     taking part.
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
 #include "dem/packing/wedge_region.h"
@@ -23,6 +26,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -113,19 +117,28 @@ public:
 
 protected:
   double overlap(const ParticleStore &p, std::uint32_t i) const { return radius_ + p.r[i] - (p.x[i] - centre_).norm(); }
+  /// Row i's contact at `overlap` > 0.
+  SurfaceContact contact(const ParticleView &view, std::uint32_t i, double overlap) const {
+    const Vec3 d = view.particles.x[i] - centre_;
+    return {d / d.norm(), overlap, velocity_, 0};
+  }
+  /// Row i's tangential history (a new contact's starts at zero: Eigen leaves a Vec3 unset).
+  Vec3 &history(const ParticleView &view, std::uint32_t i) {
+    return history_.try_emplace(key(view, i), Vec3::Zero()).first->second;
+  }
   /// Row i's contact, if its overlap is > 0 (else its history ends).
   void report(const ParticleView &view, std::uint32_t i, double overlap, std::vector<ExternalContact> &out) {
-    const ParticleStore &p = view.particles;
-    const Vec3 d = p.x[i] - centre_;
-    const int k = i < p.size() ? 0 : view.image_turn[i - p.size()];
-    const auto key = std::make_pair(p.id[i], k);
-    if (overlap > 0.0) // a new contact's history starts at zero (Eigen leaves a Vec3 unset)
-      out.push_back({i, {d / d.norm(), overlap, velocity_, 0}, &history_.try_emplace(key, Vec3::Zero()).first->second});
+    if (overlap > 0.0)
+      out.push_back({i, contact(view, i, overlap), &history(view, i)});
     else
-      history_.erase(key);
+      history_.erase(key(view, i));
   }
 
 private:
+  std::pair<std::int64_t, int> key(const ParticleView &view, std::uint32_t i) const {
+    const ParticleStore &p = view.particles;
+    return {p.id[i], i < p.size() ? 0 : view.image_turn[i - p.size()]};
+  }
   Vec3 centre_, velocity_, centre_at_build_ = Vec3::Zero();
   double radius_;
   int material_;
@@ -133,35 +146,49 @@ private:
 };
 
 /// The indenter with its overlaps found by a worksharing loop over the rows (each row's into
-/// its own entry, the thread that took it noted), either in the pair phase (search()) or in
-/// find_contacts() (outside any parallel region: serially), its contacts then made of them in
-/// row order.  One compiled loop for both, so that the two agree bit for bit (with
-/// -march=native, the same arithmetic inlined in two places may be contracted into FMAs
-/// differently).
+/// its own entry, the thread that took it noted), either in find_contacts() (outside any
+/// parallel region: serially) or in the pair phase (search()), there with the contacts' forces
+/// too if asked (ParticleView::law; each row's history made beforehand, serially, in
+/// begin_evaluation), its contacts then made of them in row order.  One compiled loop for all,
+/// so that they agree bit for bit (with -march=native, the same arithmetic inlined in two
+/// places may be contracted into FMAs differently).
 class LoopIndenter : public HookIndenter {
 public:
-  LoopIndenter(const Vec3 &centre, double radius, bool in_pair_phase)
-      : HookIndenter(centre, radius, Vec3::Zero(), 0), in_pair_phase_(in_pair_phase) {}
+  enum class Mode { serial, pair_phase, pair_phase_forces };
+  LoopIndenter(const Vec3 &centre, double radius, Mode mode)
+      : HookIndenter(centre, radius, Vec3::Zero(), 0), mode_(mode) {}
   void begin_evaluation(const ParticleView &view) override {
-    overlaps_.assign(view.particles.n_rows(), 0.0);
-    searched_by_.assign(view.particles.n_rows(), -1);
+    const std::uint32_t rows = view.particles.n_rows();
+    overlaps_.assign(rows, 0.0);
+    searched_by_.assign(rows, -1);
+    contacts_.resize(rows);
+    evaluations_.resize(rows);
+    if (mode_ == Mode::pair_phase_forces)
+      for (std::uint32_t i = 0; i < rows; ++i)
+        contacts_[i].history = &history(view, i);
   }
   void search(const ParticleView &view) override {
-    if (in_pair_phase_)
+    if (mode_ != Mode::serial)
       overlaps_of_rows(view);
   }
   void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
-    if (!in_pair_phase_)
+    if (mode_ == Mode::serial)
       overlaps_of_rows(view);
     for (std::uint32_t i = 0; i < view.particles.n_rows(); ++i) {
       if (searched_by_[i] < 0)
         throw std::logic_error("row " + std::to_string(i) + " not searched");
       by_thread_[std::min(searched_by_[i], 1)] += 1;
       report(view, i, overlaps_[i], out);
+      if (mode_ == Mode::pair_phase_forces && overlaps_[i] > 0.0) {
+        out.back().evaluated = &evaluations_[i];
+        forces_by_thread_[std::min(searched_by_[i], 1)] += 1;
+      }
     }
   }
   /// Rows searched by thread 0 and by the others, over the run.
   const std::array<long, 2> &rows_by_thread() const { return by_thread_; }
+  /// Contacts whose forces thread 0 and the others evaluated, over the run.
+  const std::array<long, 2> &forces_by_thread() const { return forces_by_thread_; }
 
 private:
   void overlaps_of_rows(const ParticleView &view) {
@@ -170,12 +197,20 @@ private:
     for (std::int64_t i = 0; i < rows; ++i) {
       overlaps_[i] = overlap(view.particles, static_cast<std::uint32_t>(i));
       searched_by_[i] = omp_get_thread_num();
+      if (mode_ == Mode::pair_phase_forces && overlaps_[i] > 0.0) {
+        ExternalContact &c = contacts_[i];
+        c.row = static_cast<std::uint32_t>(i);
+        c.contact = contact(view, c.row, overlaps_[i]);
+        view.law->evaluate(c, material(), evaluations_[i]);
+      }
     }
   }
-  bool in_pair_phase_;
+  Mode mode_;
   std::vector<double> overlaps_;
   std::vector<int> searched_by_;
-  std::array<long, 2> by_thread_{0, 0};
+  std::vector<ExternalContact> contacts_;
+  std::vector<ExternalEvaluation> evaluations_;
+  std::array<long, 2> by_thread_{0, 0}, forces_by_thread_{0, 0};
 };
 
 /// A packing in the 90 degree wedge of radius 6 mm, height 6 mm.
@@ -223,15 +258,23 @@ TEST(ExternalBoundary, HookPlatenEqualsTheBuiltInPlaten) {
     EXPECT_EQ(a.v[i], b.v[i]) << "particle " << a.id[i];
     EXPECT_EQ(a.w[i], b.w[i]) << "particle " << a.id[i];
   }
-  // The same contacts recorded (stress moments), the same energy books.
+  // The same contacts recorded (stress moments), the same energy books to round-off: an
+  // external contact's terms are summed apart and then added (ExternalEvaluation::energy),
+  // a built-in wall's straight into the books, so the sums' order differs.  The books add
+  // ~1e5 terms over the run; each addition rounds by 2^-53 relative, so their difference is
+  // far below 1e-12 of a book (the wall work of one step is ~1e-6 of it).
   ASSERT_EQ(built_in.recorded_contacts().size(), hooked.recorded_contacts().size());
   const auto ma = built_in.particle_stress_moments(), mb = hooked.particle_stress_moments();
   for (std::size_t i = 0; i < ma.size(); ++i)
     EXPECT_EQ(ma[i], mb[i]) << "row " << i;
   const EnergyBook ea = built_in.energy(), eb = hooked.energy();
-  EXPECT_EQ(ea.wall_work, eb.wall_work);
-  EXPECT_EQ(ea.friction_dissipated, eb.friction_dissipated);
-  EXPECT_EQ(ea.damping_dissipated, eb.damping_dissipated);
+  EXPECT_NEAR(ea.wall_work, eb.wall_work, 1e-12 * std::abs(ea.wall_work));
+  EXPECT_NEAR(ea.friction_dissipated, eb.friction_dissipated, 1e-12 * std::abs(ea.friction_dissipated));
+  EXPECT_NEAR(ea.damping_dissipated, eb.damping_dissipated, 1e-12 * std::abs(ea.damping_dissipated));
+  std::printf("energy books, relative difference: wall work %.2g, friction %.2g, damping %.2g\n",
+              std::abs(ea.wall_work - eb.wall_work) / std::abs(ea.wall_work),
+              std::abs(ea.friction_dissipated - eb.friction_dissipated) / std::abs(ea.friction_dissipated),
+              std::abs(ea.damping_dissipated - eb.damping_dissipated) / std::abs(ea.damping_dissipated));
   EXPECT_NE(ea.wall_work, 0.0);
   // The scene exercised what it is meant to: platen contacts, rebuilds, crossings.
   EXPECT_GT(contacts, 1000u);
@@ -246,44 +289,61 @@ TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
   DemSettings s;
   s.wedge_sectors = 4;
   s.threads = 2;
+  s.track_energy = true;
   const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
-  DemSystem serial(mats, s), shared(mats, s);
+  using Mode = LoopIndenter::Mode;
   const Vec3 c0(0.5 * R, 0.0, 0.3 * H);
-  auto a = std::make_shared<LoopIndenter>(c0, r, false);
-  auto b = std::make_shared<LoopIndenter>(c0, r, true);
-  serial.add_external_boundary(a);
-  shared.add_external_boundary(b);
-  for (DemSystem *sys : {&serial, &shared}) {
+  std::vector<std::unique_ptr<DemSystem>> systems;
+  std::vector<std::shared_ptr<LoopIndenter>> bodies;
+  for (const Mode mode : {Mode::serial, Mode::pair_phase, Mode::pair_phase_forces}) {
+    systems.push_back(std::make_unique<DemSystem>(mats, s));
+    bodies.push_back(std::make_shared<LoopIndenter>(c0, r, mode));
+    DemSystem &sys = *systems.back();
+    sys.add_external_boundary(bodies.back());
     for (std::size_t i = 0; i < pack.radii.size(); ++i) {
       bool clear = true; // of the indenter in every copy
       for (int k = 0; k < 4; ++k)
         clear = clear && (PeriodicWedge(4).rotation(k) * pack.centres[i] - c0).norm() > r + pack.radii[i];
       if (clear)
-        sys->add_particle(pack.centres[i], pack.radii[i], 0);
+        sys.add_particle(pack.centres[i], pack.radii[i], 0);
     }
-    const std::size_t bottom = sys->add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
-    const std::size_t top = sys->add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
-    sys->set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
-    sys->initialize();
+    const std::size_t bottom = sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+    const std::size_t top = sys.add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
+    sys.set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
+    sys.initialize();
   }
   int touching = 0;
   for (int step = 0; step < 2000; ++step) {
-    serial.step();
-    shared.step();
-    ASSERT_EQ(a->force(), b->force()) << "step " << step;
-    touching += a->force().norm() > 0.0;
+    for (auto &sys : systems)
+      sys->step();
+    for (std::size_t m = 1; m < bodies.size(); ++m)
+      ASSERT_EQ(bodies[0]->force(), bodies[m]->force()) << "step " << step << ", mode " << m;
+    touching += bodies[0]->force().norm() > 0.0;
   }
-  const ParticleStore &pa = serial.particles(), &pb = shared.particles();
-  ASSERT_EQ(pa.size(), pb.size());
-  for (std::size_t i = 0; i < pa.size(); ++i) {
-    EXPECT_EQ(pa.x[i], pb.x[i]) << "particle " << pa.id[i];
-    EXPECT_EQ(pa.v[i], pb.v[i]) << "particle " << pa.id[i];
+  const ParticleStore &pa = systems[0]->particles();
+  for (std::size_t m = 1; m < systems.size(); ++m) {
+    const ParticleStore &pb = systems[m]->particles();
+    ASSERT_EQ(pa.size(), pb.size());
+    for (std::size_t i = 0; i < pa.size(); ++i) {
+      EXPECT_EQ(pa.x[i], pb.x[i]) << "particle " << pa.id[i] << ", mode " << m;
+      EXPECT_EQ(pa.v[i], pb.v[i]) << "particle " << pa.id[i] << ", mode " << m;
+      EXPECT_EQ(pa.w[i], pb.w[i]) << "particle " << pa.id[i] << ", mode " << m;
+    }
+    const EnergyBook ea = systems[0]->energy(), eb = systems[m]->energy();
+    EXPECT_EQ(ea.wall_work, eb.wall_work) << "mode " << m;
+    EXPECT_EQ(ea.friction_dissipated, eb.friction_dissipated) << "mode " << m;
+    EXPECT_EQ(ea.damping_dissipated, eb.damping_dissipated) << "mode " << m;
+    EXPECT_EQ(ea.elastic_normal, eb.elastic_normal) << "mode " << m;
   }
-  EXPECT_GT(touching, 500);                // the indenter was pressed on
-  EXPECT_GT(serial.n_images(), 0u);        // image rows were searched too
-  EXPECT_GT(b->rows_by_thread()[0], 0);    // both threads searched in the pair phase
-  EXPECT_GT(b->rows_by_thread()[1], 0);
-  EXPECT_EQ(a->rows_by_thread()[1], 0);    // and one outside it
+  EXPECT_GT(touching, 500);                         // the indenter was pressed on
+  EXPECT_GT(systems[0]->n_images(), 0u);            // image rows were searched too
+  for (std::size_t m = 1; m < bodies.size(); ++m) { // both threads searched in the pair phase
+    EXPECT_GT(bodies[m]->rows_by_thread()[0], 0);
+    EXPECT_GT(bodies[m]->rows_by_thread()[1], 0);
+  }
+  EXPECT_EQ(bodies[0]->rows_by_thread()[1], 0);     // and one outside it
+  EXPECT_GT(bodies[2]->forces_by_thread()[0], 100); // forces evaluated in the search by both threads
+  EXPECT_GT(bodies[2]->forces_by_thread()[1], 100);
 }
 
 TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
