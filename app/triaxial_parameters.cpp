@@ -2,6 +2,7 @@
 
 #include "entry_checks.h"
 #include "entry_error.h"
+#include "packing_file.h"
 #include "parameter_file.h"
 #include "specimen_capacity.h"
 
@@ -217,7 +218,9 @@ void MembraneSectionParameters::declare_parameters(ParameterHandler &prm) {
   fem::MaterialParameters::declare_parameters(prm);
   prm.enter_subsection("Mesh");
   prm.declare_entry("Element size", "0", Patterns::Double(0, max_double),
-                    "Target edge length of the membrane's cells (m); 0 = twice the largest particle diameter.  "
+                    "Target edge length of the membrane's cells (m); 0 = twice the largest particle diameter, "
+                    "else at least 1.5 times it (of the generated sizes or of the packing file's spheres: finer "
+                    "cells have shapes between the contacts that no particle holds).  "
                     "The sleeve is the wedge's lateral surface R x H (Geometry), its edges sealed to the platens.");
   prm.declare_entry("Polynomial degree", "1", Patterns::Integer(1, 2), "Degree of the FE_Q elements (1 or 2).");
   prm.leave_subsection();
@@ -536,15 +539,26 @@ void TriaxialParameters::validate() const {
                   "below Particles/Porosity = " + std::to_string(particles.porosity) +
                       " (compaction densifies the generated packing)");
   // A membrane finer than the contact spacing has shapes (between the contacts' points) that no
-  // particle holds: its quasi-static equilibrium is then singular (measured: 5 mm cells on 5 mm
-  // balls fail, 10 mm cells work).  Known before the packing only for generated sizes.
-  if (lateral.membrane() && membrane.element_size > 0.0 && particles.source != PackingSource::file) {
-    const double d = particles.size_kind == SizeKind::uniform
-                         ? particles.max_diameter
-                         : *std::max_element(particles.diameters.begin(), particles.diameters.end());
+  // particle holds: its quasi-static equilibrium is then singular (measured on the physical
+  // specimen's 5 mm balls: 5 mm cells fail in the consolidation, 5.5 mm stop in the shear at
+  // the speed limit, 6 and 7 mm re-solve 46% and 32% of their exchanges held at it; 10 mm
+  // cells work).  The largest size is that of the generated sizes, or of the packing file's
+  // spheres (the file read here for it, so that the run does not start; it is read again for
+  // the specimen).
+  if (lateral.membrane() && membrane.element_size > 0.0) {
+    double d = 0.0;
+    if (particles.source == PackingSource::file) {
+      const dem::PackingData packing = read_packing_file(particles.file);
+      for (const double r : packing.radii)
+        d = std::max(d, 2.0 * r);
+    } else
+      d = particles.size_kind == SizeKind::uniform
+              ? particles.max_diameter
+              : *std::max_element(particles.diameters.begin(), particles.diameters.end());
     require_entry(membrane.element_size >= 1.5 * d, "Membrane/Mesh/Element size", membrane.element_size,
-                  ">= 1.5 x the largest particle diameter (" + std::to_string(1.5 * d) +
-                      " m), or 0 (twice it): a membrane finer than its contacts has shapes no particle holds");
+                  ">= 1.5 x the largest particle diameter (" + std::to_string(1.5 * d) + " m" +
+                      (particles.source == PackingSource::file ? " in " + particles.file : std::string()) +
+                      "), or 0 (twice it): a membrane finer than its contacts has shapes no particle holds");
   }
   check_specimen_capacity(*this);
 }

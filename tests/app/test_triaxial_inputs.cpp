@@ -275,6 +275,31 @@ TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
   EXPECT_NO_THROW(app::check_packing_overlaps(h5, p, 0.02));
 }
 
+// A membrane of cells finer than 1.5 x the largest sphere is refused before any work, for
+// generated sizes and for a packing file's (which the membrane runs of that size failed from:
+// 5 mm cells on the physical specimen's 5 mm balls exit 3 in the consolidation).
+TEST(TriaxialInputs, MembraneFinerThanItsParticlesIsRefusedNamingTheEntry) {
+  const std::string membrane = "subsection Lateral boundary\n  set Type = membrane\nend\n"
+                               "subsection Membrane\n  subsection Mesh\n    set Element size = 0.004\n  end\nend\n";
+  const std::string generated = write_file("fine_generated.prm", membrane);
+  EXPECT_EQ(input_error(generated),
+            generated + ":6: Membrane/Mesh/Element size = 0.004 is out of range: must be >= 1.5 x the largest "
+                        "particle diameter (0.007500 m), or 0 (twice it): a membrane finer than its contacts has "
+                        "shapes no particle holds");
+  // The packing file's largest sphere (d = 3.2 mm) sets the bound, not Particles/Diameters.
+  const std::string csv = write_file("two.csv", "x,y,z,r\n0.01,0.005,0.003,0.0015\n0.012,0.009,0.01,0.0016\n");
+  const std::string from_file =
+      write_file("fine_file.prm", membrane + "subsection Particles\n  set Source = file\n  set File = " + csv +
+                                      "\nend\n");
+  const std::string log = refused_before_any_work(from_file);
+  EXPECT_TRUE(contains(log, from_file + ":6: Membrane/Mesh/Element size = 0.004 is out of range: must be >= 1.5 x "
+                                        "the largest particle diameter (0.004800 m in " +
+                                        csv + ")"))
+      << log;
+  EXPECT_NO_THROW(app::read_parameters(from_file, {"Membrane/Mesh/Element size=0.00481"}));
+  EXPECT_NO_THROW(app::read_parameters(from_file, {"Membrane/Mesh/Element size=0"}));
+}
+
 TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
   const std::string path =
       write_file("names.prm", "subsection Output\n  set Final packing = packing.csv\nend\n");
