@@ -334,7 +334,7 @@ std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::uint32
   t.xi = b.point.xi;
   t.turn = turn;
   const Point<3> &at = b.point.point;
-  const double rho = std::hypot(at[0], at[1]);
+  const double rho = std::sqrt(at[0] * at[0] + at[1] * at[1]); // no overflow to guard against (std::hypot's cost)
   b.radial = Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0});
   return best;
 }

@@ -43,7 +43,8 @@ SleeveGeometry::SleeveGeometry(const Triangulation<2, 3> &tria)
     f.phi = 0.25 * (chart_[c][0][1] + chart_[c][1][1] + chart_[c][2][1] + chart_[c][3][1]);
     f.e_r = std::cos(f.phi) * frame_[0] + std::sin(f.phi) * frame_[1];
     f.e_phi = std::cos(f.phi) * frame_[1] - std::sin(f.phi) * frame_[0];
-    f.series = std::max(hi - f.phi, f.phi - lo) <= 0.8;
+    const double span = std::max(hi - f.phi, f.phi - lo);
+    f.series = span <= 0.2 ? Series::short_range : (span <= 0.8 ? Series::long_range : Series::none);
   }
   // The closed form must reproduce the manifold (see the header).
   for (unsigned int c = 0; c < chart_.size(); ++c)

@@ -46,9 +46,13 @@ public:
   /// phi = phi_c + delta (phi_c the cell's centre, cos and sin of it kept per cell),
   ///   e_r(phi) = cos delta e_r(phi_c) + sin delta e_phi(phi_c),
   /// cos delta and sin delta by their Taylor series (Horner in delta^2) where the cell spans
-  /// |delta| <= 0.8 rad (truncation < 2e-19, below round-off), std::sin / std::cos on coarser
-  /// cells.  (perf put the sincos at ~40% of a closest point; without it the physical
-  /// specimen's contact search fell by ~7%, the search's other work being most of it.)
+  /// |delta| <= 0.8 rad (to delta^18 and delta^17: truncation < 2e-19, below round-off), to
+  /// delta^10 and delta^11 where it spans |delta| <= 0.2 rad (the next terms delta^12 / 12! and
+  /// delta^13 / 13! < 9e-18, a tenth of half an ulp of cos ~ 1; the default physical mesh's
+  /// cells span 0.098 rad: a Horner chain 4 terms shorter, the contact search's ~750
+  /// evaluations a step ~5 ns each faster), std::sin / std::cos on coarser cells.  (perf put
+  /// the sincos at ~40% of a closest point; without it the physical specimen's contact search
+  /// fell by ~7%, the search's other work being most of it.)
   ReferencePoint evaluate_inline(unsigned int cell, const dealii::Point<2> &xi) const {
     dealii::Point<3> chart;
     dealii::Tensor<1, 3> dchart[2];
@@ -56,7 +60,11 @@ public:
     const CellFrame &f = cell_frame_[cell];
     const double delta = chart[1] - f.phi;
     double c, s;
-    if (f.series) {
+    if (f.series == Series::short_range) {
+      const double d2 = delta * delta;
+      c = 1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800)))));
+      s = delta * (1.0 + d2 * (-1.0 / 6 + d2 * (1.0 / 120 + d2 * (-1.0 / 5040 + d2 * (1.0 / 362880 + d2 * (-1.0 / 39916800))))));
+    } else if (f.series == Series::long_range) {
       const double d2 = delta * delta;
       c = 1.0 + d2 * (-1.0 / 2 + d2 * (1.0 / 24 + d2 * (-1.0 / 720 + d2 * (1.0 / 40320 + d2 * (-1.0 / 3628800 +
           d2 * (1.0 / 479001600 + d2 * (-1.0 / 87178291200 + d2 * (1.0 / 20922789888000.0 + d2 * (-1.0 / 6402373705728000.0)))))))));
@@ -105,13 +113,15 @@ private:
     }
   }
 
-  /// Per cell: the chart's phi at its centre, e_r and e_phi there, and whether the series for
-  /// cos and sin of phi - phi_c holds over the whole cell (its vertices within 0.8 rad; phi is
-  /// bilinear in xi, so its extremes are at the vertices).
+  /// Which series for cos and sin of phi - phi_c holds over the whole cell: its vertices within
+  /// 0.2 rad (short_range) or 0.8 rad (long_range) of phi_c, else none (phi is bilinear in xi,
+  /// so its extremes are at the vertices).
+  enum class Series { none, short_range, long_range };
+  /// Per cell: the chart's phi at its centre, e_r and e_phi there, and its series.
   struct CellFrame {
     double phi = 0.0;
     dealii::Tensor<1, 3> e_r, e_phi;
-    bool series = false;
+    Series series = Series::none;
   };
 
   const dealii::ChartManifold<2, 3, 3> &manifold_;

@@ -57,11 +57,14 @@ void expand_radially(Membrane &m, double a) {
 
 // The inline evaluator (closed-form cylinder, lexicographic Lagrange basis) equals the deal.II
 // path to 1e-14 relative: both are a few dozen floating-point operations on values of order
-// |x| ~ R, so round-off is ~1e-16 |x|; a wrong node ordering or chart frame is O(1).
+// |x| ~ R, so round-off is ~1e-16 |x|; a wrong node ordering or chart frame is O(1).  Cells
+// of 30 and 60 degrees take the long series for cos and sin, those of 11.25 degrees (the
+// physical specimen's 8 around a 90 degree wedge) the short one (SleeveGeometry::Series).
 TEST(SurfaceQueries, InlineEvaluateEqualsDealII) {
-  for (unsigned int n : {4u, 1u})
+  const std::array<std::array<unsigned int, 2>, 3> meshes{{{4, 3}, {1, 6}, {4, 8}}}; // wedges, cells around
+  for (const auto &[n, around] : meshes)
     for (unsigned int degree : {1u, 2u}) {
-      Membrane m(scenes::tube(n, n == 1 ? 6 : 3, 3, degree, EdgeCondition::free));
+      Membrane m(scenes::tube(n, around, 3, degree, EdgeCondition::free));
       scenes::deform(m, 0.1);
       SurfaceQueries q(m);
       std::mt19937 rng(5);
