@@ -124,7 +124,21 @@ void Membrane::setup_system() {
         support_points_[dof(c, b, i)] = geometry_->evaluate(c, unit_nodes[b]).X;
 
   make_constraints(0.0, 0.0, homogeneous_constraints_);
-  make_constraints(loads_.bottom_displacement, loads_.top_displacement, constraints_);
+  {
+    // Each line's inhomogeneity as a function of the platens' displacements, from the
+    // constraints at (1, 0) and (0, 1): rebuilding them at every exchange (the edge nodes
+    // searched, the periodic pairs matched, close()) took 0.5% of the physical specimen's shear.
+    AffineConstraints<double> bottom, top;
+    make_constraints(1.0, 0.0, bottom);
+    make_constraints(0.0, 1.0, top);
+    for (const auto &line : bottom.get_lines()) {
+      const double b = line.inhomogeneity, t = top.get_inhomogeneity(line.index);
+      if (b != 0.0 || t != 0.0)
+        platen_lines_.push_back({line.index, b, t});
+    }
+    constraints_.copy_from(bottom);
+  }
+  move_platens(loads_.bottom_displacement, loads_.top_displacement);
 
   // The sparsity of the condensed system: constrained columns are eliminated.
   DynamicSparsityPattern dsp(n_dofs(), n_dofs());
@@ -284,7 +298,12 @@ void Membrane::set_loads(const MembraneLoads &loads) {
   bucket_by_cell(loads_.point_forces, n_cells(), point_force_order_, point_forces_begin_);
   bucket_by_cell(loads_.springs, n_cells(), spring_order_, springs_begin_);
   if (platens_moved)
-    make_constraints(loads_.bottom_displacement, loads_.top_displacement, constraints_);
+    move_platens(loads_.bottom_displacement, loads_.top_displacement);
+}
+
+void Membrane::move_platens(double bottom_w, double top_w) {
+  for (const PlatenLine &l : platen_lines_)
+    constraints_.set_inhomogeneity(l.dof, l.bottom * bottom_w + l.top * top_w);
 }
 
 void Membrane::deformed_tangents(unsigned int cell, unsigned int q, const Tensor<1, 3> *u_nodes,

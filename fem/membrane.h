@@ -125,6 +125,9 @@ private:
   void setup_system();
   void setup_quadrature_data();
   void make_constraints(double bottom_w, double top_w, dealii::AffineConstraints<double> &c) const;
+  /// constraints_ for new platen displacements: only its inhomogeneities change (make_constraints
+  /// is linear in them), so they are set from coefficients found once (platen_lines_).
+  void move_platens(double bottom_w, double top_w);
   void add_edge_constraints(dealii::types::boundary_id edge, EdgeCondition condition, double w,
                             dealii::AffineConstraints<double> &c) const;
   void setup_lumped_mass();
@@ -160,6 +163,12 @@ private:
   std::unique_ptr<SleeveGeometry> geometry_;
   dealii::AffineConstraints<double> constraints_;
   dealii::AffineConstraints<double> homogeneous_constraints_;
+  /// A line of constraints_ whose inhomogeneity is bottom w_b + top w_t (the platens').
+  struct PlatenLine {
+    dealii::types::global_dof_index dof;
+    double bottom, top;
+  };
+  std::vector<PlatenLine> platen_lines_;
   dealii::SparsityPattern sparsity_pattern_;
   dealii::Vector<double> displacement_;
   dealii::Vector<double> lumped_mass_;
