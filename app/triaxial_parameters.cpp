@@ -428,6 +428,12 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
                     "Steps over which the stresses are averaged for each consolidation check.");
   prm.declare_entry("Consolidation maximum steps", "400000", Patterns::Integer(1),
                     "Reaching it unconsolidated stops the run with an error.");
+  prm.declare_entry("Consolidation platens", "both", Patterns::Selection("both|top"),
+                    "both: in the consolidation under sigma_3 the bottom platen is a stress servo too, moving "
+                    "up as the top moves down, and each platen's stress must reach sigma_3 (the specimen is "
+                    "compacted from both ends alike); top: the bottom stays fixed (a pedestal).  The bottom is "
+                    "fixed for the shear either way.  (Under the membrane, the consolidation in the mould "
+                    "that comes first keeps the bottom at z = 0, where the membrane is mounted.)");
   prm.declare_entry("Strain rate", "1", Patterns::Double(0, max_double),
                     "Axial strain rate of the shearing (1/s), > 0: the top platen moves at -rate H_0.  "
                     "Quasi-static needs the inertial number rate d sqrt(rho / sigma_3) below ~1e-3.");
@@ -453,6 +459,7 @@ void LoadingParameters::parse_parameters(ParameterHandler &prm) {
   consolidation_tolerance = prm.get_double("Consolidation tolerance");
   consolidation_window = static_cast<unsigned int>(prm.get_integer("Consolidation window"));
   consolidation_max_steps = static_cast<unsigned int>(prm.get_integer("Consolidation maximum steps"));
+  both_platens = prm.get("Consolidation platens") == "both";
   strain_rate = prm.get_double("Strain rate");
   final_axial_strain = prm.get_double("Final axial strain");
   prm.leave_subsection();

@@ -156,6 +156,7 @@ struct LoadingParameters {
   double consolidation_creep = 0.01;     ///< strain rates to reach, as a fraction of strain_rate
   unsigned int consolidation_window = 2000;       ///< steps averaged per check
   unsigned int consolidation_max_steps = 400000;  ///< an unreached target is an error
+  bool both_platens = true;              ///< consolidation: both platens servos (else the top only)
   double strain_rate = 1.0;              ///< axial strain rate (1/s)
   double ramp_strain = 0.002;            ///< axial strain at which the platen reaches full speed
   double final_axial_strain = 0.05;      ///< shearing ends here

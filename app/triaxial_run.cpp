@@ -120,7 +120,7 @@ void TriaxialRun::make_specimen() {
   }
   cylinder_ = std::make_unique<coupling::RigidCylinder>(*sys_, servo(sigma3));
   lateral_ = cylinder_.get();
-  make_stages();
+  make_stages(!prm_.lateral.membrane()); // the membrane's mould: the bottom stays at z = 0
   interval_steps_ = prm_.output.unit == IntervalUnit::steps
                         ? static_cast<std::uint64_t>(prm_.output.interval)
                         : std::max<std::uint64_t>(1, std::llround(prm_.output.interval / sys_->time_step()));
@@ -132,14 +132,15 @@ void TriaxialRun::make_specimen() {
               sys_->time_step());
 }
 
-void TriaxialRun::make_stages() {
+void TriaxialRun::make_stages(bool bottom_servo) {
   coupling::StageSettings stage;
+  stage.both_platens = bottom_servo && prm_.loading.both_platens;
   stage.window = prm_.loading.consolidation_window;
   stage.tolerance = prm_.loading.consolidation_tolerance;
   stage.unbalanced = prm_.loading.consolidation_unbalanced;
   stage.creep_fraction = prm_.loading.consolidation_creep;
   stage.servo = servo(prm_.loading.confining_stress);
-  stages_ = std::make_unique<coupling::TriaxialStages>(*sys_, top_, *lateral_, solid_volume_, stage, *this);
+  stages_ = std::make_unique<coupling::TriaxialStages>(*sys_, bottom_, top_, *lateral_, solid_volume_, stage, *this);
 }
 
 void TriaxialRun::attach_membrane() {
@@ -153,7 +154,7 @@ void TriaxialRun::attach_membrane() {
   membrane_ = std::make_unique<coupling::MembraneBoundary>(
       *sys_, bottom_, top_, prm_.membrane.fem_parameters(R, H, n, element), membrane_material_, prm_.coupling.values);
   lateral_ = membrane_.get();
-  make_stages();
+  make_stages(true);
   const fem::Membrane &m = membrane_->membrane();
   std::printf("membrane: %u cells (%u x %u, degree %u), %u dofs, E = %g Pa, t = %g mm; the mould taken off; "
               "coupling: %s scheme, interval %s\n",
@@ -331,6 +332,7 @@ coupling::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
 
 void TriaxialRun::consolidate() {
   const auto start = Clock::now();
+  const double z_bottom = sys_->wall(bottom_).point().z(), z_top = sys_->wall(top_).point().z();
   h_ref_ = height();
   v_ref_ = volume();
   // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
@@ -359,10 +361,14 @@ void TriaxialRun::consolidate() {
   consolidation_steps_ = sys_->steps_done() - preparation_steps_;
   consolidated_porosity_ = stages_->porosity();
   shear_start_ratio_ = w.axial / w.radial;
-  std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa, sigma_radial = %.2f kPa, "
-              "H = %.3f mm, porosity %.4f, coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
-              static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3, w.radial / 1e3,
-              1e3 * height(), consolidated_porosity_, sys_->coordination_number(), w.unbalanced, w.creep_rate);
+  bottom_travel_ = sys_->wall(bottom_).point().z() - z_bottom;
+  top_travel_ = sys_->wall(top_).point().z() - z_top;
+  std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa (bottom platen %.2f kPa), "
+              "sigma_radial = %.2f kPa, H = %.3f mm (the platens moved %+.1f / %+.1f um), porosity %.4f, "
+              "coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
+              static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3, w.bottom / 1e3,
+              w.radial / 1e3, 1e3 * height(), 1e6 * bottom_travel_, 1e6 * top_travel_, consolidated_porosity_,
+              sys_->coordination_number(), w.unbalanced, w.creep_rate);
   write_membrane_snapshot(sys_->time());
 }
 
@@ -454,6 +460,7 @@ void TriaxialRun::write_summary() const {
                 "  \"prepared_height\": %s,\n"
                 "  \"consolidated_porosity\": %.17g,\n"
                 "  \"shear_start_stress_ratio\": %.17g,\n"
+                "  \"consolidation_platen_travel\": {\"bottom\": %.17g, \"top\": %.17g},\n"
                 "  \"ramp_strain\": %.17g,\n"
                 "  \"ramp_peak_stress_ratio\": %.17g,\n"
                 "  \"final_porosity\": %.17g,\n"
@@ -470,7 +477,8 @@ void TriaxialRun::write_summary() const {
                 180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(), static_cast<unsigned long long>(sys_->steps_done()),
                 static_cast<unsigned long long>(preparation_steps_), static_cast<unsigned long long>(consolidation_steps_),
                 static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_ - preparation_steps_),
-                prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, prm_.loading.ramp_strain,
+                prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, bottom_travel_, top_travel_,
+                prm_.loading.ramp_strain,
                 ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,
                 n * steps / t.total(), t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search,
                 t.forces - t.external, t.integration, t.images, membrane_s, coupling_s);

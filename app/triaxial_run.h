@@ -79,8 +79,9 @@ private:
   void prepare();
   /// Takes the mould off and puts the membrane on (Lateral boundary/Type = membrane).
   void attach_membrane();
-  /// The stages with the lateral boundary now in use.
-  void make_stages();
+  /// The stages with the current lateral boundary; bottom_servo: the bottom platen may be a
+  /// servo in consolidation (Loading/Consolidation platens).
+  void make_stages(bool bottom_servo);
   void consolidate();
   /// One consolidation with the lateral boundary now in use; throws if it fails.
   coupling::Window consolidate_stage(bool lateral_servo);
@@ -130,6 +131,7 @@ private:
   double peak_ratio_ = 0.0, strain_at_peak_ = 0.0; // past the ramp
   double ramp_peak_ratio_ = 0.0;                   // the largest ratio within the ramp
   double shear_start_ratio_ = 0.0;                 // sigma_a / sigma_r of the last consolidation window
+  double bottom_travel_ = 0.0, top_travel_ = 0.0;  // the platens' z motion over the consolidation (m)
   double prepared_porosity_ = std::nan(""), prepared_height_ = std::nan(""), consolidated_porosity_ = 0.0;
   bool interrupted_ = false; // by SIGINT / SIGTERM
   // wall-clock seconds per stage

@@ -112,8 +112,9 @@ Compacted settle(const std::vector<Vec3> &centres, const std::vector<double> &ra
   stage.unbalanced = std::numeric_limits<double>::infinity();
   stage.creep_fraction = std::numeric_limits<double>::infinity();
   stage.servo = servo;
+  stage.both_platens = false; // the figures quoted in the README were measured so
   coupling::StageObserver quiet;
-  coupling::TriaxialStages stages(sys, top, cylinder, solid_volume(radii), stage, quiet);
+  coupling::TriaxialStages stages(sys, floor, top, cylinder, solid_volume(radii), stage, quiet);
   double z_last = 0.0;
   const auto at_rest = [&](const coupling::Window &) {
     const double z = sys.coordination_number();

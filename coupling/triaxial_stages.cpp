@@ -22,14 +22,16 @@ const char *stage_name(Stage stage) {
   return "shear";
 }
 
-TriaxialStages::TriaxialStages(dem::DemSystem &sys, std::size_t top_platen, LateralBoundary &lateral,
-                               double solid_volume, const StageSettings &settings, StageObserver &observer)
-    : sys_(sys), top_(top_platen), lateral_(lateral), solid_volume_(solid_volume), settings_(settings),
-      observer_(observer) {}
+TriaxialStages::TriaxialStages(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen,
+                               LateralBoundary &lateral, double solid_volume, const StageSettings &settings,
+                               StageObserver &observer)
+    : sys_(sys), bottom_(bottom_platen), top_(top_platen), lateral_(lateral), solid_volume_(solid_volume),
+      settings_(settings), observer_(observer) {}
 
 void TriaxialStages::step(Stage stage, bool record, bool last) {
   lateral_.update();
   sys_.wall(top_).set_area(lateral_.platen_area());
+  sys_.wall(bottom_).set_area(lateral_.platen_area());
   sys_.set_record_contacts(record || observer_.record_contacts(stage, last));
   sys_.step();
   observer_.after_step(stage);
@@ -41,15 +43,16 @@ bool TriaxialStages::run_windows(Stage stage, std::uint64_t max_steps, Done done
   const std::uint64_t start = sys_.steps_done();
   double h0 = height(), v0 = lateral_.volume();
   while (sys_.steps_done() - start + window <= max_steps) {
-    double axial = 0.0, radial = 0.0;
+    double axial = 0.0, radial = 0.0, bottom = 0.0;
     for (unsigned int k = 0; k < window; ++k) {
       step(stage, k + 1 == window);
       axial += axial_stress();
+      bottom += sys_.wall(bottom_).normal_stress();
       radial += lateral_.radial_stress();
     }
     // The step is known once the system is initialised (its first step).
     const double h = height(), v = lateral_.volume(), window_time = window * sys_.time_step();
-    last = Window{axial / window, radial / window, unbalanced_force_ratio(sys_), porosity(),
+    last = Window{axial / window, radial / window, bottom / window, unbalanced_force_ratio(sys_), porosity(),
                   std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time};
     h0 = h, v0 = v;
     observer_.after_window(stage, last);
@@ -90,15 +93,21 @@ bool TriaxialStages::consolidate(double sigma3, bool lateral_servo, double shear
   dem::StressServo servo = settings_.servo;
   servo.target_stress = sigma3;
   sys_.wall(top_).set_servo(lateral_.platen_area(), servo);
+  const bool both = settings_.both_platens;
+  if (both)
+    sys_.wall(bottom_).set_servo(lateral_.platen_area(), servo);
   if (lateral_servo)
     lateral_.hold(sigma3);
   const double tol = settings_.tolerance, max_rate = settings_.creep_fraction * shear_rate;
-  return run_windows(Stage::consolidation, max_steps, [&](const Window &w) {
+  const bool done = run_windows(Stage::consolidation, max_steps, [&](const Window &w) {
     const bool extra = !also || also(w); // every window: `also` may keep a state
     const bool radial_held = !lateral_servo || !lateral_.holds_measured_stress() || std::abs(w.radial / sigma3 - 1.0) < tol;
-    return std::abs(w.axial / sigma3 - 1.0) < tol && radial_held &&
+    const bool bottom_held = !both || std::abs(w.bottom / sigma3 - 1.0) < tol;
+    return std::abs(w.axial / sigma3 - 1.0) < tol && bottom_held && radial_held &&
            w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate && extra;
   }, last);
+  sys_.wall(bottom_).set_velocity(dem::Vec3::Zero()); // the shear's pedestal
+  return done;
 }
 
 std::uint64_t TriaxialStages::shear_steps(double rate, double ramp_strain, double final_strain) const {

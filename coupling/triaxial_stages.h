@@ -5,9 +5,9 @@
 // LateralBoundary; a StageObserver does what its caller needs around each step (history rows,
 // progress, interruption).
 //
-// Call protocol: construct with the system, its top platen and the lateral boundary; then
-// compact() (optional), consolidate(), shear(), in this order.  Every step of a stage goes
-// through step(): the lateral boundary updates, the top platen's area follows it, the observer is asked
+// Call protocol: construct with the system, its bottom and top platens and the lateral boundary;
+// then compact() (optional), consolidate(), shear(), in this order.  Every step of a stage goes
+// through step(): the lateral boundary updates, the platens' areas follow it, the observer is asked
 // whether the step's contacts are wanted, the DEM steps, the observer is told.  Windows of
 // StageSettings::window steps end with recorded contacts (the unbalanced force ratio).
 #include "lateral_boundary.h"
@@ -25,7 +25,8 @@ const char *stage_name(Stage stage);
 
 /// The stresses of a window averaged over its steps, and the state at its end.
 struct Window {
-  double axial = 0.0, radial = 0.0; ///< Pa
+  double axial = 0.0, radial = 0.0; ///< Pa (axial: on the top platen)
+  double bottom = 0.0;              ///< Pa, on the bottom platen
   double unbalanced = 0.0;          ///< mean |F_i| / mean |f_c| of the last step
   double porosity = 0.0;
   double creep_rate = 0.0; ///< max(|dH/H|, |dV/V|) per second over the window (1/s)
@@ -47,12 +48,17 @@ struct StageSettings {
   double unbalanced = 0.01;    ///< unbalanced force ratio at the end of a window
   double creep_fraction = 0.01; ///< consolidated: creep rate below this fraction of the shearing rate
   dem::StressServo servo;      ///< gain, speed limit and averaging of the platen servo
+  /// consolidate(): the bottom platen a servo at sigma_3 too, moving up as the top moves down, so
+  /// that the specimen is compacted from both ends alike (the bottom fixed, all of the axial
+  /// compaction came from the top); fixed again for the shear.  false: the bottom stays fixed
+  /// (a pedestal).
+  bool both_platens = true;
 };
 
 class TriaxialStages {
 public:
-  TriaxialStages(dem::DemSystem &sys, std::size_t top_platen, LateralBoundary &lateral, double solid_volume,
-                 const StageSettings &settings, StageObserver &observer);
+  TriaxialStages(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen, LateralBoundary &lateral,
+                 double solid_volume, const StageSettings &settings, StageObserver &observer);
 
   double axial_stress() const { return sys_.wall(top_).normal_stress(); } ///< Pa, last evaluation
   double porosity() const { return 1.0 - solid_volume_ / lateral_.volume(); }
@@ -66,8 +72,9 @@ public:
   /// less than porosity_tolerance), or max_steps.  `last` is the last window.
   Outcome compact(double stress, double target_porosity, double porosity_tolerance, std::uint64_t max_steps,
                   Window &last);
-  /// The top platen a servo at sigma_3 and, if lateral_servo, the lateral boundary held at it:
-  /// windows until both stresses are within the tolerance (the radial one where the boundary
+  /// The top platen (and with StageSettings::both_platens the bottom one) a servo at sigma_3 and,
+  /// if lateral_servo, the lateral boundary held at it: windows until the stresses are within
+  /// the tolerance (each servo platen's; the radial one where the boundary
   /// holds its measured stress, LateralBoundary::holds_measured_stress), the unbalanced force ratio below
   /// its limit and the creep rate below creep_fraction * shear_rate (a loose specimen creeping
   /// with balanced forces would start the shear from a moving state), or max_steps.
@@ -89,7 +96,7 @@ private:
   template <class Done> bool run_windows(Stage stage, std::uint64_t max_steps, Done done, Window &last);
 
   dem::DemSystem &sys_;
-  std::size_t top_;
+  std::size_t bottom_, top_;
   LateralBoundary &lateral_;
   double solid_volume_;
   StageSettings settings_;

@@ -174,7 +174,7 @@ int main(int argc, char **argv) {
     servo.averaging_steps = 4.0 / servo.gain;
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitX(), side));
     sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitY(), side));
-    sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), platen));
+    const std::size_t bottom = sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), platen));
     const std::size_t x_wall = sys.add_wall(PlaneWall::fixed(Vec3(L, 0, 0), -Vec3::UnitX(), side));
     const std::size_t y_wall = sys.add_wall(PlaneWall::fixed(Vec3(0, L, 0), -Vec3::UnitY(), side));
     const std::size_t top = sys.add_wall(PlaneWall::servo(Vec3(0, 0, H), -Vec3::UnitZ(), platen, L * L, servo));
@@ -188,8 +188,9 @@ int main(int argc, char **argv) {
     ShearTable table(sys, box, top, final_strain / rows, out);
     coupling::StageSettings stage; // windows of 2,000 steps, 1% of sigma_3, no creep (1% of the rate)
     stage.servo = servo;
+    stage.both_platens = false; // each direction one servo wall: the top platen, as the sides
     sys.initialize();
-    coupling::TriaxialStages stages(sys, top, box, solid, stage, table);
+    coupling::TriaxialStages stages(sys, bottom, top, box, solid, stage, table);
 
     // Consolidation: until the stresses averaged over a window are within 1% of sigma_3, the
     // unbalanced force ratio is below 1% and the specimen no longer creeps (strain rates below

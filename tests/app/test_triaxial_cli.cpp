@@ -172,6 +172,11 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
   const std::string summary = read_text(out / "summary.json");
   EXPECT_LT(summary_number(summary, "max_overlap_over_radius"), 0.01) << summary;
   EXPECT_GT(summary_number(summary, "exchanges"), 10.0) << summary;
+  // Both platens servos under the vacuum (Loading/Consolidation platens = both): the bottom one
+  // rose (measured +27 um; the top -62 um, most of it in the mould, where the bottom stays at
+  // z = 0 for the membrane to be mounted on).
+  EXPECT_GT(summary_number(summary, "bottom"), 5e-6) << summary;
+  EXPECT_LT(summary_number(summary, "top"), -5e-6) << summary;
   EXPECT_TRUE(fs::exists(out / "membrane.pvd"));
   EXPECT_TRUE(fs::exists(out / "membrane_00000.vtu"));
   const std::string pvd = read_text(out / "membrane.pvd");

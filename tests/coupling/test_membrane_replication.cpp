@@ -118,8 +118,9 @@ Specimen compacted_specimen() {
   settings.window = 1000;
   settings.tolerance = 0.02;
   settings.servo = servo(sigma3);
+  settings.both_platens = false; // as the app's mould: the membrane is mounted on a bottom at z = 0
   coupling::StageObserver quiet;
-  coupling::TriaxialStages stages(sys, top, mould, solid, settings, quiet);
+  coupling::TriaxialStages stages(sys, bottom, top, mould, solid, settings, quiet);
   coupling::Window last;
   const bool at_rest = stages.consolidate(sigma3, true, strain_rate, 200000, last);
   EXPECT_TRUE(at_rest) << "the mould consolidation: sigma_axial " << last.axial << " Pa, sigma_radial "
@@ -184,6 +185,10 @@ struct RunRecord {
   std::vector<Snapshot> snapshots;
   std::vector<double> platen_force; // top platen's axial force after each step (N)
   std::uint64_t image_contacts = 0; // membrane contacts seen through an image row, all steps
+  // The bottom platen, a servo in the consolidation (StageSettings::both_platens): its rise (m),
+  // the largest |u_z - rise| of the membrane's bottom edge then, how far the platen can move
+  // between two exchanges (the edge follows it at each), and its travel in the shear.
+  double bottom_rise = 0.0, bottom_edge_error = 0.0, bottom_lag_bound = 0.0, bottom_shear_travel = 0.0;
   double seconds = 0.0;
 };
 
@@ -280,12 +285,19 @@ RunRecord run_specimen(const Specimen &specimen, int wedge_sectors, const Mat3 &
   coupling::StageSettings settings;
   settings.window = static_cast<unsigned int>(consolidation_steps);
   settings.servo = servo(sigma3);
-  coupling::TriaxialStages stages(sys, top, membrane, solid, settings, recorder);
+  coupling::TriaxialStages stages(sys, bottom, top, membrane, solid, settings, recorder);
   // A fixed number of steps (no rest criterion): the runs compared step by step.
   coupling::Window w;
   stages.consolidate(sigma3, true, strain_rate, consolidation_steps, w,
                      [](const coupling::Window &) { return false; });
+  out.bottom_rise = sys.wall(bottom).point().z();
+  const dealii::Vector<double> &u = membrane.membrane().displacement();
+  for (std::size_t k = 0; k < out.nodes.size(); ++k)
+    if (out.nodes[k].z() == 0.0)
+      out.bottom_edge_error = std::max(out.bottom_edge_error, std::abs(u[3 * k + 2] - out.bottom_rise));
+  out.bottom_lag_bound = servo(sigma3).max_speed * membrane.interval() * sys.time_step();
   stages.shear(strain_rate, ramp_strain, final_strain);
+  out.bottom_shear_travel = sys.wall(bottom).point().z() - out.bottom_rise;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(
       "%d sector(s): %zu particles, membrane %u cells, %lu exchanges (%lu solves), interval %u, %llu steps, "
@@ -416,10 +428,12 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
     // defect coupling/membrane_contacts.cpp had; 'seam' the membrane's periodic constraint
     // dropped):
     //                 control   wedge    turn     seam
-    //   position/R    2.0e-11   6.1e-12  1.5e-6   8.9e-4     tolerance 1e-9
-    //   contact force 7.2e-11   2.7e-11  2.4e-4   2.4e-1     tolerance 5e-9
-    //   membrane u    7.4e-11   5.5e-11  1.7e-4   4.2e-1     tolerance 5e-9
-    //   platen force  9.7e-10   1.1e-10  3.4e-5   2.2e-2     tolerance 2e-8
+    //   position/R    2.4e-12   2.8e-12  1.5e-6   8.9e-4     tolerance 1e-9
+    //   contact force 1.8e-11   1.9e-11  2.4e-4   2.4e-1     tolerance 5e-9
+    //   membrane u    8.6e-12   7.4e-12  1.7e-4   4.2e-1     tolerance 5e-9
+    //   platen force  2.2e-11   5.6e-12  3.4e-5   2.2e-2     tolerance 2e-8
+    // (control and wedge with both platens servos in the consolidation; with the bottom fixed
+    // they were 2.0e-11 / 6.1e-12, 7.2e-11 / 2.7e-11, 7.4e-11 / 5.5e-11, 9.7e-10 / 1.1e-10)
     // (control and wedge with the springs that answer the contacts' damping and follow the
     // particles (MembraneContacts::take_loads; following their normal motion only, the floor was
     // 1.8e-12, 2.5e-11, 2.1e-11 and 4.7e-11); before them the floor was 1.8e-9, 2.8e-6,
@@ -453,6 +467,20 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
   // where it does not cross, so no tolerance there tells the 'turn' defect from the floor.  The
   // seam's contact and the turned history are the unit tests' (OneContactContinuousAcross-
   // ThePeriodicSeam, and the history turned with its row in test_membrane_contacts.cpp).
+  // Both platens are servos in the consolidation: the bottom one rises (the specimen is
+  // compacted from both ends) and the membrane's sealed bottom edge with it, set to the
+  // platen's place at every exchange (so at most the platen's travel in one interval behind it,
+  // at its speed limit; left behind, the edge would lag by the whole rise); in the shear it
+  // stays put.
+  for (const RunRecord *run : {&in_wedge, &full, &turned}) {
+    std::printf("bottom platen: risen %.3g um in the consolidation, the membrane's edge off it by %.2g um "
+                "(one interval at the speed limit: %.2g um); moved %.1e m in the shear\n",
+                1e6 * run->bottom_rise, 1e6 * run->bottom_edge_error, 1e6 * run->bottom_lag_bound,
+                run->bottom_shear_travel);
+    EXPECT_GT(run->bottom_rise, 100.0 * run->bottom_lag_bound);
+    EXPECT_LE(run->bottom_edge_error, (1.0 + 1e-9) * run->bottom_lag_bound);
+    EXPECT_EQ(run->bottom_shear_travel, 0.0);
+  }
   std::printf(
       "worst wedge / control: position %.1e / %.1e, contact force %.1e / %.1e, membrane %.1e / %.1e, platen "
       "force %.1e / %.1e; runs %.1f s, %.1f s, %.1f s\n",

@@ -169,7 +169,7 @@ thornton::Peak shear_under_membrane(double mu, Consolidated &consolidated) {
   PeakObserver observer(sys, specimen.top, boundary);
   coupling::StageSettings stage;
   stage.servo = thornton::servo();
-  coupling::TriaxialStages stages(sys, specimen.top, *specimen.boundary, specimen.solid_volume(), stage, observer);
+  coupling::TriaxialStages stages(sys, specimen.bottom, specimen.top, *specimen.boundary, specimen.solid_volume(), stage, observer);
   coupling::Window last;
   // At rest is not reached (the membrane creeps into the pockets, above): 25 windows of 2,000.
   stages.consolidate(sigma3, true, rate, 50000, last);
