@@ -42,7 +42,8 @@ TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &outp
   if (!history_)
     throw std::runtime_error("cannot create '" + path + "'");
   std::fprintf(history_, "time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
-                         "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral\n");
+                         "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral,"
+                         "lw_axial_band,lw_lateral_band\n");
   t_setup_ = seconds_since(start);
 }
 
@@ -177,12 +178,23 @@ void TriaxialRun::set_frictions(double particles, double platens, double cylinde
   sys_->set_pair_friction(ball_, cylinder_material_, cylinder);
 }
 
-std::pair<double, double> TriaxialRun::love_weber() const {
-  dem::Mat3 sum = dem::Mat3::Zero();
-  for (const dem::Mat3 &m : sys_->particle_stress_moments())
-    sum += m;
-  const dem::Mat3 s = sys_->wedge().cylinder_average(sum) / volume();
-  return {s(2, 2), 0.5 * (s(0, 0) + s(1, 1))};
+std::array<double, 4> TriaxialRun::love_weber() const {
+  // The particles' moments summed over the specimen and over those whose centres lie in the
+  // band sigma_radial is measured on: a particle's whole moment counts where its centre is, so
+  // a band's sum is unbiased for a uniform stress (the spheres it cuts are in or out in
+  // proportion to their volume inside, on average).
+  const coupling::MeasuredBand band = lateral_->measured_band();
+  const std::vector<dem::Mat3> moments = sys_->particle_stress_moments();
+  const dem::ParticleStore &p = sys_->particles();
+  dem::Mat3 all = dem::Mat3::Zero(), in_band = dem::Mat3::Zero();
+  for (std::size_t i = 0; i < moments.size(); ++i) {
+    all += moments[i];
+    if (p.x[i].z() >= band.z_low && p.x[i].z() < band.z_high)
+      in_band += moments[i];
+  }
+  const dem::Mat3 s = sys_->wedge().cylinder_average(all) / volume(),
+                  b = sys_->wedge().cylinder_average(in_band) / band.volume;
+  return {s(2, 2), 0.5 * (s(0, 0) + s(1, 1)), b(2, 2), 0.5 * (b(0, 0) + b(1, 1))};
 }
 
 void TriaxialRun::write_membrane_snapshot(double time) {
@@ -241,11 +253,11 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   const double sa = s.mean_axial(), sr = s.mean_radial(), p = (sa + 2.0 * sr) / 3.0, v = volume();
   const double z = sys_->coordination_number();
   const double ratio = sa / sr, eps_a = 1.0 - height() / h_ref_;
-  const auto [lw_axial, lw_lateral] = love_weber();
-  std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g\n", sys_->time(),
-               coupling::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), coupling::unbalanced_force_ratio(*sys_), lw_axial,
-               lw_lateral);
+  const std::array<double, 4> lw = love_weber();
+  std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g\n",
+               sys_->time(), coupling::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), coupling::unbalanced_force_ratio(*sys_), lw[0],
+               lw[1], lw[2], lw[3]);
   std::fflush(history_);
   if (membrane_ && prm_.output.membrane_rows > 0 && ++rows_written_ % prm_.output.membrane_rows == 0)
     write_membrane_snapshot(sys_->time());

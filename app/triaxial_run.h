@@ -24,6 +24,10 @@
 //     consolidated one during shear (strains restart at 0 each stage)
 //   lw_axial, lw_lateral = the Love-Weber average stress of the specimen over V (DemSystem::
 //     particle_stress_moments, averaged over the full cylinder): sigma_zz and (sigma_xx + sigma_yy)/2
+//   lw_axial_band, lw_lateral_band = the same of the particles whose centres lie in the band
+//     sigma_radial is measured on (LateralBoundary::measured_band; the membrane's middle cells,
+//     Coupling/Measured height fraction), over the band's volume; the rigid cylinder's band is
+//     the whole specimen
 //   porosity     = 1 - sum(4/3 pi r^3) / V
 //   unbalanced_force_ratio = mean_i |F_i| / mean_c |f_c|: the mean net force on a particle over
 //     the mean contact force (particle and wall contacts), both of the row's last step (local
@@ -40,6 +44,7 @@
 #include "coupling/triaxial_stages.h"
 #include "dem/system/dem_system.h"
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -94,7 +99,8 @@ private:
   double height() const { return stages_->height(); }   ///< between the platens (m)
   /// The Love-Weber average stress over V of the last (recorded) step: sigma_zz and
   /// (sigma_xx + sigma_yy) / 2 of the full cylinder's average (Pa).
-  std::pair<double, double> love_weber() const;
+  /// lw_axial, lw_lateral, lw_axial_band, lw_lateral_band (Pa) of the last step.
+  std::array<double, 4> love_weber() const;
   void write_membrane_snapshot(double time);
 
   // The stages' observer: a history row per output interval (its last step's contacts

@@ -2,7 +2,16 @@
 // What confines a triaxial specimen laterally, as the test stages (triaxial_stages.h) see it:
 // the rigid cylinder of the DEM-only test (RigidCylinder), the membrane (MembraneBoundary); the
 // box example's two side walls too.  Stresses compression positive.
+#include <limits>
+
 namespace coupling {
+
+/// Where the lateral stress is measured: the specimen between the heights z_low and z_high (m),
+/// of `volume` (m^3, voids included).  The whole specimen by default.
+struct MeasuredBand {
+  double z_low = -std::numeric_limits<double>::infinity(), z_high = std::numeric_limits<double>::infinity();
+  double volume = 0.0;
+};
 
 class LateralBoundary {
 public:
@@ -14,6 +23,12 @@ public:
   virtual double platen_area() const = 0;
   /// The volume it encloses between the platens (m^3).
   virtual double volume() const = 0;
+  /// The part of the specimen radial_stress() is measured on (the whole specimen unless told).
+  virtual MeasuredBand measured_band() const {
+    MeasuredBand b;
+    b.volume = volume();
+    return b;
+  }
   /// From now on its radial stress is held at `stress` (Pa) (a stress servo).
   virtual void hold(double stress) = 0;
   /// Whether radial_stress() is what hold() controls, so that a consolidation waits for it to

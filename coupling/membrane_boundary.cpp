@@ -71,8 +71,24 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
       middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0, 0.5 * h) ? 1 : 0;
     }
   }
-  measure(v0_, a0_, m0_);
-  v1_ = v0_, a1_ = a0_, m1_ = m0_;
+  // The band's edges: the rows of the measured cells with the lowest and the highest centres.
+  {
+    double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
+    std::vector<double> centre(membrane_->n_cells());
+    for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
+      centre[c] = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
+      if (middle_[c])
+        lowest = std::min(lowest, centre[c]), highest = std::max(highest, centre[c]);
+    }
+    for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
+      if (middle_[c] && centre[c] == lowest)
+        band_bottom_cells_.push_back(c);
+      if (middle_[c] && centre[c] == highest)
+        band_top_cells_.push_back(c);
+    }
+  }
+  m0_ = measure();
+  m1_ = m0_;
   interval_ = parameters_.interval > 0 ? parameters_.interval : 1;
   const dem::ParticleStore &p = sys_.particles();
   r_min_ = *std::min_element(p.r.begin(), p.r.begin() + p.size());
@@ -141,31 +157,56 @@ double MembraneBoundary::height() const {
   return (t.point() - b.point()).dot(b.normal());
 }
 
-double MembraneBoundary::area() const {
-  const double s = static_cast<double>(steps_in_interval_) / interval_;
-  return a0_ + s * (a1_ - a0_);
+double MembraneBoundary::area() const { return now().whole; }
+
+double MembraneBoundary::volume() const { return now().volume; }
+
+MeasuredBand MembraneBoundary::measured_band() const { return now().band; }
+
+MembraneBoundary::Measures MembraneBoundary::Measures::interpolate(const Measures &end, double s) const {
+  const auto at = [s](double a, double b) { return a + s * (b - a); };
+  Measures m;
+  m.volume = at(volume, end.volume);
+  m.whole = at(whole, end.whole);
+  m.middle = at(middle, end.middle);
+  m.band = {at(band.z_low, end.band.z_low), at(band.z_high, end.band.z_high), at(band.volume, end.band.volume)};
+  return m;
 }
 
-double MembraneBoundary::volume() const {
-  const double s = static_cast<double>(steps_in_interval_) / interval_;
-  return v0_ + s * (v1_ - v0_);
-}
-
-void MembraneBoundary::measure(double &volume, double &whole, double &middle) const {
-  volume = whole = middle = 0.0;
+MembraneBoundary::Measures MembraneBoundary::measure() const {
+  Measures m;
   for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
     double v, a;
     surface_->cell_measures(c, v, a);
-    volume += v;
-    whole += a;
-    middle += middle_[c] ? a : 0.0;
+    m.volume += v;
+    m.whole += a;
+    if (middle_[c])
+      m.middle += a, m.band.volume += v;
   }
+  // The band's edge heights: the mean over its edge rows of the height of the cells' lowest
+  // (highest) edge midpoint (the edges stay level to a fraction of a sphere: the membrane is
+  // dragged along the specimen evenly around).  Its volume is exact for the band bounded by the
+  // horizontal rays from the axis to its deformed edges: the flux of (x, y, 0) / 2 through such
+  // a ray surface is zero (the field lies in it), so the cells' shares of the enclosed volume
+  // sum to it.
+  const dealii::Point<2> edges[4] = {{0.5, 0.0}, {0.5, 1.0}, {0.0, 0.5}, {1.0, 0.5}};
+  const auto edge_height = [&](unsigned int c, bool lowest) {
+    double z = lowest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (const dealii::Point<2> &xi : edges) {
+      const double h = surface_->evaluate(c, xi).position[2];
+      z = lowest ? std::min(z, h) : std::max(z, h);
+    }
+    return z;
+  };
+  m.band.z_low = m.band.z_high = 0.0;
+  for (const unsigned int c : band_bottom_cells_)
+    m.band.z_low += edge_height(c, true) / band_bottom_cells_.size();
+  for (const unsigned int c : band_top_cells_)
+    m.band.z_high += edge_height(c, false) / band_top_cells_.size();
+  return m;
 }
 
-double MembraneBoundary::radial_stress() const {
-  const double s = static_cast<double>(steps_in_interval_) / interval_;
-  return contacts_->radial_force(middle_) / (m0_ + s * (m1_ - m0_));
-}
+double MembraneBoundary::radial_stress() const { return contacts_->radial_force(middle_) / now().middle; }
 
 void MembraneBoundary::hold(double stress) {
   pressure_ = stress;
@@ -212,7 +253,7 @@ void MembraneBoundary::exchange() {
     interval_ = fixed_ || pressure_ == 0.0 ? (parameters_.interval > 0 ? parameters_.interval : 100) : 1;
     surface_->update(u, u, interval_ * dt);
     contacts_->surface_moved(0.0);
-    v0_ = v1_, a0_ = a1_, m0_ = m1_;
+    m0_ = m1_;
     coupling_seconds_ += seconds_since(start);
     return;
   }
@@ -316,9 +357,9 @@ void MembraneBoundary::exchange() {
     fail(s.str());
   }
   watch_oscillation(std::sqrt(total));
-  v0_ = v1_, a0_ = a1_, m0_ = m1_;
+  m0_ = m1_;
   surface_->set_time(interval_ * dt);
-  measure(v1_, a1_, m1_);
+  m1_ = measure();
   surface_->set_time(0.0);
   coupling_seconds_ += seconds_since(start) - membrane_time;
 }

@@ -70,6 +70,9 @@ public:
   double volume() const override;
   void hold(double stress) override;
   bool holds_measured_stress() const override { return false; }
+  /// The cells measured (CouplingParameters::measured_height_fraction): the heights of their
+  /// lower and upper edges and the volume they enclose.
+  MeasuredBand measured_band() const override;
   void fix() override { fixed_ = true; }
   void update() override;
 
@@ -111,9 +114,18 @@ public:
 
 private:
   void exchange();
-  /// The enclosed volume (m^3) and the radial area (SurfaceQueries::cell_measures) of the
-  /// whole membrane now and of the cells measured (middle_) (m^2), in one pass.
-  void measure(double &volume, double &whole, double &middle) const;
+  /// What the membrane encloses and offers at one state (the ends of an interval; the values
+  /// in between are interpolated linearly, as the surface moves).
+  struct Measures {
+    double volume = 0.0;              ///< enclosed (m^3)
+    double whole = 0.0, middle = 0.0; ///< radial areas of the whole membrane, of the cells measured (m^2)
+    MeasuredBand band;                ///< the cells measured: their heights and the volume inside them
+    Measures interpolate(const Measures &end, double s) const;
+  };
+  /// The measures now (SurfaceQueries::cell_measures, in one pass over the cells).
+  Measures measure() const;
+  /// The measures at the present step of the interval.
+  Measures now() const { return m0_.interpolate(m1_, static_cast<double>(steps_in_interval_) / interval_); }
   /// The interval for the contacts now (automatic) or the one set.
   unsigned int choose_interval() const;
   /// Throws dem::NumericalInstability with the step, time and `what`.
@@ -151,8 +163,10 @@ private:
   unsigned int outrun_ = 0;   // exchanges in a row at the speed limit with the specimen pressing on it
   // volume, area, and area of the cells away from the platens at the start and the end of the
   // current interval
-  double v0_ = 0.0, v1_ = 0.0, a0_ = 0.0, a1_ = 0.0, m0_ = 0.0, m1_ = 0.0;
+  Measures m0_, m1_; // at the start and the end of the interval
   std::vector<char> middle_; // per cell: in the middle half of the height
+  // The cells of the measured band's lowest and highest rows: its lower and upper edges.
+  std::vector<unsigned int> band_bottom_cells_, band_top_cells_;
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;
   std::deque<double> loads_history_; // |nodal loads| of the exchanges of the current block (N)
   double previous_rms_ = 0.0;        // of the last block's increments (N)

@@ -112,11 +112,19 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
 // membrane of 6 x 7 cells of 6 mm): consolidated in the mould, then under the vacuum until at
 // rest, then sheared to 0.5%.  The membrane holds sigma_3: the contact pressure on it (its
 // middle half, sigma_radial) within 2% of sigma_3 at the end of consolidation (measured
-// -0.8%, the whole specimen's Love-Weber lateral stress -2.7%) and within 3% on every shear row
+// -0.8%) and within 3% on every shear row
 // (to 3% strain the rows read -2.0 .. +4.8%, mean +1.7%: 15 contacts a row; before the springs
 // answered the contacts' damping, +5% by 1.8%); the overlaps of its contacts below 1% of r;
 // its snapshots written as a ParaView series.  A membrane that does not hold the vacuum
-// misses by tens of %.
+// misses by tens of %.  The Love-Weber average stress of the same middle band (the spheres
+// whose centres lie in it, over the volume it encloses) within 2% of sigma_3 at the end of
+// consolidation, both axially and laterally (the tolerance): measured +0.9% and -1.9%.
+// Over the packings of five seeds (2026, 2, 3, 4, 5) the band's lateral stress spans -1.9% ..
+// +1.2% and its axial one -3.2% .. +1.4% (seed 3 misses), the whole specimen's lateral stress
+// -2.3% .. -4.8% (its sealed ends carry part of the vacuum: the band stands for the specimen
+// away from them).  sigma_radial itself spans -5.5% .. +8.0% over those seeds (15 contacts a row):
+// this test's 2% on it holds for this packing, not for any, a limit of the tiny specimen that
+// the physical one does not share (+1.1%).
 // The membrane test at a fixed thread count is bit-for-bit deterministic: the contact search
 // runs over the DEM's threads, each candidate row writing only its own entries, the contacts
 // merged in row order.  Two runs with 2 threads give the same history.csv byte for byte.
@@ -153,7 +161,7 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
   EXPECT_NE(log.find("membrane and coupling:"), std::string::npos) << log;
   std::string header;
   const auto rows = read_history(out / "history.csv", header);
-  EXPECT_NE(header.find(",lw_axial,lw_lateral"), std::string::npos) << header;
+  EXPECT_NE(header.find(",lw_axial,lw_lateral,lw_axial_band,lw_lateral_band"), std::string::npos) << header;
   std::size_t last_consolidation = 0, shear_rows = 0;
   for (std::size_t i = 0; i < rows.size(); ++i)
     if (rows[i].at("stage") == "consolidation")
@@ -164,11 +172,14 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
     }
   ASSERT_GT(shear_rows, 2u);
   const auto &c = rows.at(last_consolidation);
-  std::printf("consolidated under the membrane: sigma_radial %s, sigma_axial %s, Love-Weber axial %s, lateral %s\n",
+  std::printf("consolidated under the membrane: sigma_radial %s, sigma_axial %s, Love-Weber axial %s, lateral %s; "
+              "in the middle band: axial %s, lateral %s\n",
               c.at("sigma_radial").c_str(), c.at("sigma_axial").c_str(), c.at("lw_axial").c_str(),
-              c.at("lw_lateral").c_str());
+              c.at("lw_lateral").c_str(), c.at("lw_axial_band").c_str(), c.at("lw_lateral_band").c_str());
   EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.02 * 80e3);
   EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.02 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("lw_lateral_band")), 80e3, 0.02 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("lw_axial_band")), 80e3, 0.02 * 80e3);
   const std::string summary = read_text(out / "summary.json");
   EXPECT_LT(summary_number(summary, "max_overlap_over_radius"), 0.01) << summary;
   EXPECT_GT(summary_number(summary, "exchanges"), 10.0) << summary;

@@ -492,14 +492,14 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   const dem::PackingData p = dem::read_packing_csv((out / "final_packing.csv").string());
   EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
   EXPECT_GT(p.size(), 400u);
-  // Complete rows only: every line ends with a newline and has all 13 columns.
+  // Complete rows only: every line ends with a newline and has all 17 columns.
   const std::string history = read_text(out / "history.csv");
   ASSERT_FALSE(history.empty());
   EXPECT_EQ(history.back(), '\n');
   std::istringstream lines(history);
   std::size_t n = 0;
   for (std::string line; std::getline(lines, line); ++n)
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 14) << "line " << n + 1 << ": " << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 16) << "line " << n + 1 << ": " << line;
   EXPECT_GE(n, 21u);
 }
 
