@@ -161,7 +161,32 @@ double MembraneBoundary::area() const { return now().whole; }
 
 double MembraneBoundary::volume() const { return now().volume; }
 
-MeasuredBand MembraneBoundary::measured_band() const { return now().band; }
+MeasuredBand MembraneBoundary::measured_band() const {
+  // The band's edge heights (at the surface's present time): the mean over its edge rows of the
+  // height of the cells' lowest (highest) edge midpoint; the edges stay level to a fraction of a
+  // sphere (the membrane is dragged along the specimen evenly around).  Its volume is exact for
+  // the band bounded by the horizontal rays from the axis to its deformed edges: the flux of
+  // (x, y, 0) / 2 through such a ray surface is zero (the field lies in it), so the cells'
+  // shares of the enclosed volume sum to it.  Found when asked (an output row), not at every
+  // exchange.
+  const dealii::Point<2> edges[4] = {{0.5, 0.0}, {0.5, 1.0}, {0.0, 0.5}, {1.0, 0.5}};
+  const auto edge_height = [&](unsigned int c, bool lowest) {
+    double z = lowest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
+    for (const dealii::Point<2> &xi : edges) {
+      const double h = surface_->evaluate(c, xi).position[2];
+      z = lowest ? std::min(z, h) : std::max(z, h);
+    }
+    return z;
+  };
+  MeasuredBand b;
+  b.z_low = b.z_high = 0.0;
+  for (const unsigned int c : band_bottom_cells_)
+    b.z_low += edge_height(c, true) / band_bottom_cells_.size();
+  for (const unsigned int c : band_top_cells_)
+    b.z_high += edge_height(c, false) / band_top_cells_.size();
+  b.volume = now().band;
+  return b;
+}
 
 MembraneBoundary::Measures MembraneBoundary::Measures::interpolate(const Measures &end, double s) const {
   const auto at = [s](double a, double b) { return a + s * (b - a); };
@@ -169,7 +194,7 @@ MembraneBoundary::Measures MembraneBoundary::Measures::interpolate(const Measure
   m.volume = at(volume, end.volume);
   m.whole = at(whole, end.whole);
   m.middle = at(middle, end.middle);
-  m.band = {at(band.z_low, end.band.z_low), at(band.z_high, end.band.z_high), at(band.volume, end.band.volume)};
+  m.band = at(band, end.band);
   return m;
 }
 
@@ -181,28 +206,8 @@ MembraneBoundary::Measures MembraneBoundary::measure() const {
     m.volume += v;
     m.whole += a;
     if (middle_[c])
-      m.middle += a, m.band.volume += v;
+      m.middle += a, m.band += v;
   }
-  // The band's edge heights: the mean over its edge rows of the height of the cells' lowest
-  // (highest) edge midpoint (the edges stay level to a fraction of a sphere: the membrane is
-  // dragged along the specimen evenly around).  Its volume is exact for the band bounded by the
-  // horizontal rays from the axis to its deformed edges: the flux of (x, y, 0) / 2 through such
-  // a ray surface is zero (the field lies in it), so the cells' shares of the enclosed volume
-  // sum to it.
-  const dealii::Point<2> edges[4] = {{0.5, 0.0}, {0.5, 1.0}, {0.0, 0.5}, {1.0, 0.5}};
-  const auto edge_height = [&](unsigned int c, bool lowest) {
-    double z = lowest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
-    for (const dealii::Point<2> &xi : edges) {
-      const double h = surface_->evaluate(c, xi).position[2];
-      z = lowest ? std::min(z, h) : std::max(z, h);
-    }
-    return z;
-  };
-  m.band.z_low = m.band.z_high = 0.0;
-  for (const unsigned int c : band_bottom_cells_)
-    m.band.z_low += edge_height(c, true) / band_bottom_cells_.size();
-  for (const unsigned int c : band_top_cells_)
-    m.band.z_high += edge_height(c, false) / band_top_cells_.size();
   return m;
 }
 

@@ -119,7 +119,7 @@ private:
   struct Measures {
     double volume = 0.0;              ///< enclosed (m^3)
     double whole = 0.0, middle = 0.0; ///< radial areas of the whole membrane, of the cells measured (m^2)
-    MeasuredBand band;                ///< the cells measured: their heights and the volume inside them
+    double band = 0.0;                ///< the volume inside the cells measured (m^3)
     Measures interpolate(const Measures &end, double s) const;
   };
   /// The measures now (SurfaceQueries::cell_measures, in one pass over the cells).
