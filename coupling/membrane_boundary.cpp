@@ -71,6 +71,34 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
       middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0, 0.5 * h) ? 1 : 0;
     }
   }
+  // Each node's share of its area in the measured cells: sum over the marked cells around it of
+  // int_c N_I dA over the sum over all of them.  A sleeve cell's Jacobian is constant (R dphi
+  // dz on the cylinder), so int_c N_I dA = |dX_0 x dX_1| int_unit N_b dxi, the latter by 3 x 3
+  // Gauss points (exact for the degree-2 basis).
+  {
+    const double g[3] = {0.5 - std::sqrt(0.15), 0.5, 0.5 + std::sqrt(0.15)}, gw[3] = {5.0 / 18, 8.0 / 18, 5.0 / 18};
+    double unit[9] = {0.0}, N[9];
+    unsigned int nb = 0;
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = 0; j < 3; ++j) {
+        nb = surface_->shape_values(dealii::Point<2>(g[i], g[j]), N);
+        for (unsigned int b = 0; b < nb; ++b)
+          unit[b] += gw[i] * gw[j] * N[b];
+      }
+    std::vector<double> marked(membrane_->n_dofs(), 0.0), all(membrane_->n_dofs(), 0.0);
+    for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
+      const fem::ReferencePoint r = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5));
+      const double area = dealii::cross_product_3d(r.dX[0], r.dX[1]).norm();
+      for (unsigned int b = 0; b < nb; ++b) {
+        const auto dof = membrane_->dof(c, b, 0);
+        all[dof] += area * unit[b];
+        marked[dof] += middle_[c] ? area * unit[b] : 0.0;
+      }
+    }
+    middle_weight_.assign(membrane_->n_dofs(), 0.0);
+    for (std::size_t k = 0; k < all.size(); ++k)
+      middle_weight_[k] = all[k] > 0.0 ? marked[k] / all[k] : 0.0;
+  }
   // The band's edges: the rows of the measured cells with the lowest and the highest centres.
   {
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
@@ -211,7 +239,7 @@ MembraneBoundary::Measures MembraneBoundary::measure() const {
   return m;
 }
 
-double MembraneBoundary::radial_stress() const { return contacts_->radial_force(middle_) / now().middle; }
+double MembraneBoundary::radial_stress() const { return contacts_->radial_force(middle_weight_) / now().middle; }
 
 void MembraneBoundary::hold(double stress) {
   pressure_ = stress;

@@ -22,7 +22,9 @@
 //                   the radial resultant p A_r however the membrane drapes between the spheres,
 //                   so a membrane in balance with its contacts reads p, plus what its own
 //                   stress and the linearised contacts of the last solve add), summed over the
-//                   cells of the middle half of the height
+//                   middle half of the height, each contact shared by its cell's nodes
+//                   (N_b(xi_c), as its reaction) and each node counted by the share of its area
+//                   int N_I dA in the cells
 //                   (their reference centres within H/4 of mid-height): near the platens the
 //                   sealed edges carry the vacuum on the strips no sphere presses (a sphere's
 //                   contact lies at least r above a platen), and the membrane's nodes there pass
@@ -165,6 +167,8 @@ private:
   // current interval
   Measures m0_, m1_; // at the start and the end of the interval
   std::vector<char> middle_; // per cell: in the middle half of the height
+  // Per node (by its x dof): the share of its area int N_I dA that lies in the cells measured.
+  std::vector<double> middle_weight_;
   // The cells of the measured band's lowest and highest rows: its lower and upper edges.
   std::vector<unsigned int> band_bottom_cells_, band_top_cells_;
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;

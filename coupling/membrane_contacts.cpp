@@ -365,35 +365,22 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
   elapsed_ += dt_;
 }
 
-double MembraneContacts::radial_force(const std::vector<char> &cells) const {
-  // A contact on an edge or a vertex lies on every cell that shares it; it counts in equal
-  // shares for the marked ones among them, so the reading does not depend on which of them the
-  // search gave it (a tie decided by round-off).  Counted whole for its own cell, the tiny test
-  // specimen's sigma_radial over 1-3% strain moved by 0.3% with the order the cells were
-  // searched in, sigma_axial and the Love-Weber stresses unchanged.  On the edge: xi within
-  // 1e-6 of it (10 nm of a 10 mm cell; the search resolves xi to 1e-7, and a descent that ends
-  // at a vertex from inside can stop 1e-16 short of it).  Faces 0, 1: xi_0 = 0, 1; 2, 3:
-  // xi_1 = 0, 1; the mesh is structured, so the cell across face f of a neighbour across face
-  // g is the diagonal one.
-  constexpr double on_edge = 1e-6;
+double MembraneContacts::radial_force(const std::vector<double> &node_weight) const {
+  // Shared by the nodes as the vacuum is: node I carries p int N_I dA of it and, balanced,
+  // sum_c N_I(xi_c) F_c of the contacts, so a part of the membrane that takes the share w_I of
+  // each node's area takes the share w_I of its contacts' loads.  (Counted by the cell a contact
+  // lies in, a band's reading carried the loads its edge rows' contacts take for the cells
+  // beyond, or lacked those that contacts beyond take for it: with about one contact a cell the
+  // tiny test specimen's middle band read -5.5% .. +8.0% of sigma_3 over five packings.)
+  double N[9];
   double f = 0.0;
   for (std::size_t q = 0; q < last_.size(); ++q) {
-    const unsigned int c = last_[q].cell;
-    const Point<2> &xi = last_[q].xi;
-    const int f0 = xi[0] <= on_edge ? 0 : (xi[0] >= 1.0 - on_edge ? 1 : -1),
-              f1 = xi[1] <= on_edge ? 2 : (xi[1] >= 1.0 - on_edge ? 3 : -1);
-    unsigned int sharing[4] = {c, no_cell, no_cell, no_cell};
-    if (f0 >= 0)
-      sharing[1] = neighbour_[c][f0];
-    if (f1 >= 0)
-      sharing[2] = neighbour_[c][f1];
-    if (sharing[1] != no_cell && f1 >= 0)
-      sharing[3] = neighbour_[sharing[1]][f1];
-    unsigned int n = 0, marked = 0;
-    for (const unsigned int s : sharing)
-      if (s != no_cell)
-        ++n, marked += cells[s] ? 1 : 0;
-    f += last_radial_[q] * marked / n;
+    const Last &c = last_[q];
+    const unsigned int nb = surface_.shape_values(c.xi, N);
+    double share = 0.0;
+    for (unsigned int b = 0; b < nb; ++b)
+      share += N[b] * node_weight[membrane_.dof(c.cell, b, 0)];
+    f += last_radial_[q] * share;
   }
   return f;
 }

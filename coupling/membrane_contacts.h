@@ -111,9 +111,12 @@ public:
   /// gauge reads (along the membrane's normal instead, the tiny test specimen's shear read 0.2%
   /// more).
   double radial_force() const { return radial_force_; }
-  /// The same over the contacts in the cells marked in `cells` (N); a contact on an edge or a
-  /// vertex counts in equal shares for the cells that share it.
-  double radial_force(const std::vector<char> &cells) const;
+  /// The same, each contact's force shared among its cell's nodes as its reaction is (by the
+  /// shape functions at its point, N_b(xi)) and counted by the nodes' weights, `node_weight`
+  /// indexed by a node's x dof (N): the force on a part of the membrane whose nodes carry the
+  /// vacuum in the proportions given (MembraneBoundary's measured band).  Continuous as a
+  /// contact moves over edges and vertices.
+  double radial_force(const std::vector<double> &node_weight) const;
   std::size_t n_contacts() const { return last_.size(); }
   /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
   double max_overlap() const { return max_overlap_; }

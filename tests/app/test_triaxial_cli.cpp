@@ -111,20 +111,19 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
 // The membrane test end to end on the tiny specimen (R = 20 mm, H = 40 mm, 3 mm balls; the
 // membrane of 6 x 7 cells of 6 mm): consolidated in the mould, then under the vacuum until at
 // rest, then sheared to 0.5%.  The membrane holds sigma_3: the contact pressure on it (its
-// middle half, sigma_radial) within 2% of sigma_3 at the end of consolidation (measured
-// -0.8%) and within 3% on every shear row
-// (to 3% strain the rows read -2.0 .. +4.8%, mean +1.7%: 15 contacts a row; before the springs
-// answered the contacts' damping, +5% by 1.8%); the overlaps of its contacts below 1% of r;
-// its snapshots written as a ParaView series.  A membrane that does not hold the vacuum
-// misses by tens of %.  The Love-Weber average stress of the same middle band (the spheres
-// whose centres lie in it, over the volume it encloses) within 2% of sigma_3 at the end of
-// consolidation, both axially and laterally (the tolerance): measured +0.9% and -1.9%.
-// Over the packings of five seeds (2026, 2, 3, 4, 5) the band's lateral stress spans -1.9% ..
-// +1.2% and its axial one -3.2% .. +1.4% (seed 3 misses), the whole specimen's lateral stress
-// -2.3% .. -4.8% (its sealed ends carry part of the vacuum: the band stands for the specimen
-// away from them).  sigma_radial itself spans -5.5% .. +8.0% over those seeds (15 contacts a row):
-// this test's 2% on it holds for this packing, not for any, a limit of the tiny specimen that
-// the physical one does not share (+1.1%).
+// middle half, sigma_radial) within 2% of sigma_3 (the tolerance) at the end of
+// consolidation (measured +0.25%) and on every shear row (0.24 .. 0.32% to 0.5%; to 3% strain
+// the rows read +0.24 .. +1.24%, mean +0.59%); the overlaps of its contacts below 1% of r; its
+// snapshots written as a ParaView series.  A membrane that does not hold the vacuum misses by
+// tens of %.  Over the packings of five seeds (2026, 2, 3, 4, 5) sigma_radial at the end of
+// consolidation spans -0.03 .. +0.41%.  (With the contacts counted by the cell they lie in,
+// instead of by their nodes' shares of the band, it spanned -5.5 .. +8.0% and the shear rows
+// of this packing -2.0 .. +4.8%: about one contact a cell.)  The Love-Weber average stress of
+// the same middle band (the spheres whose centres lie in it, over the volume it encloses)
+// within 2% of sigma_3 at the end of consolidation, both axially and laterally: measured +0.9%
+// and -1.9%.  Over the five seeds the band's lateral stress spans -1.9 .. +1.2% and its axial
+// one -3.2 .. +1.4% (seed 3 misses), the whole specimen's lateral stress -2.3 .. -4.8% (its
+// sealed ends carry part of the vacuum: the band stands for the specimen away from them).
 // The membrane test at a fixed thread count is bit-for-bit deterministic: the contact search
 // runs over the DEM's threads, each candidate row writing only its own entries, the contacts
 // merged in row order.  Two runs with 2 threads give the same history.csv byte for byte.
@@ -168,7 +167,7 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
       last_consolidation = i;
     else if (rows[i].at("stage") == "shear") {
       ++shear_rows;
-      EXPECT_NEAR(std::stod(rows[i].at("sigma_radial")), 80e3, 0.03 * 80e3) << "row " << i;
+      EXPECT_NEAR(std::stod(rows[i].at("sigma_radial")), 80e3, 0.02 * 80e3) << "row " << i;
     }
   ASSERT_GT(shear_rows, 2u);
   const auto &c = rows.at(last_consolidation);

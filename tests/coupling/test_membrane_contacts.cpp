@@ -395,8 +395,8 @@ Seen seen(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, const
   return out;
 }
 
-/// xi within 1e-6 of the cell's boundary in coordinate a (MembraneContacts::radial_force's
-/// "on the edge"), or in either.
+/// xi within 1e-6 of the cell's boundary in coordinate a (the search resolves xi to 1e-7), or
+/// in either.
 bool on_boundary(const Point<2> &xi, unsigned int a) { return xi[a] <= 1e-6 || xi[a] >= 1.0 - 1e-6; }
 bool on_boundary(const Point<2> &xi) { return on_boundary(xi, 0) || on_boundary(xi, 1); }
 } // namespace
@@ -438,12 +438,14 @@ TEST(MembraneContacts, SearchBetweenRebuildsFindsTheFreshSearchsContact) {
   EXPECT_GE(held, 5); // the walk crosses the ridge: the search held on the edge is tested
 }
 
-// A contact on an edge or a vertex lies on every cell that shares it, and the radial force of
-// some cells (the measured band's) counts it in equal shares for the marked ones among them:
-// which cell the search gave it is a tie that round-off decides.  A node pushed 1 mm towards
-// the axis makes a tent whose apex is the vertex (45 deg, 0.4 H); a sphere over it touches the
-// apex, shared by four cells.
-TEST(MembraneContacts, ContactOnAVertexCountsInSharesForTheCellsAroundIt) {
+// The radial force of a part of the membrane (the measured band's) shares each contact among
+// its cell's nodes by the shape functions at its point and counts the nodes by their weights:
+// a contact on a vertex lies on every cell that shares it, which of them the search gave it is
+// a tie that round-off decides, and the reading must not depend on it.  A node pushed 1 mm
+// towards the axis makes a tent whose apex is the vertex (45 deg, 0.4 H); a sphere over it
+// touches the apex, shared by four cells: the vertex node carries the whole force (N = 1 to the
+// search's resolution of xi, 1e-7, so within 1e-6 of it), the nodes around it nothing.
+TEST(MembraneContacts, ContactOnAVertexCountsByItsNodesWeight) {
   fem::Membrane m(wedge_parameters());
   const double phi = 0.25 * M_PI, z = 0.4 * H, dent = 1e-3;
   const Point<3> apex(R * std::cos(phi), R * std::sin(phi), z);
@@ -465,26 +467,21 @@ TEST(MembraneContacts, ContactOnAVertexCountsInSharesForTheCellsAroundIt) {
       << "the contact lies on a corner of its cell: " << contact.xi;
   const double whole = mc.radial_force();
   ASSERT_GT(whole, 0.9); // N: the reaction -n on the membrane, nearly along e_r
-  // The four cells around the apex, and one away from it.
-  std::vector<unsigned int> around;
-  unsigned int away = 0;
-  for (const auto &cell : m.triangulation().active_cell_iterators()) {
-    bool shares = false;
-    for (unsigned int v = 0; v < 4; ++v)
-      shares = shares ||
-               m.geometry().evaluate(cell->active_cell_index(), Point<2>(v % 2, v / 2)).X.distance(apex) < 1e-9;
-    if (shares)
-      around.push_back(cell->active_cell_index());
-    else
-      away = cell->active_cell_index();
-  }
-  ASSERT_EQ(around.size(), 4u);
-  std::vector<char> marked(m.n_cells(), 0);
-  marked[away] = 1;
-  EXPECT_EQ(mc.radial_force(marked), 0.0);
-  for (unsigned int n = 1; n <= 4; ++n) {
-    marked[around[n - 1]] = 1;
-    // Exact: the shares are n / 4 of the same force.
-    EXPECT_NEAR(mc.radial_force(marked), 0.25 * n * whole, 1e-15 * whole) << n << " of the 4 cells marked";
+  // The apex node's x dof, and the nodes around it (within one cell).
+  dealii::types::global_dof_index apex_dof = m.n_dofs();
+  std::vector<double> weight(m.n_dofs(), 0.0);
+  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
+    if (X[k].distance(apex) < 1e-9)
+      apex_dof = k;
+  ASSERT_LT(apex_dof, m.n_dofs());
+  unsigned int neighbours = 0;
+  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
+    if (k != apex_dof && X[k].distance(apex) < 1.5 * std::max(H / 5, R * M_PI / 8)) // a cell: H / 5 by pi R / 8
+      weight[k] = 1.0, ++neighbours;
+  ASSERT_GE(neighbours, 8u); // every other node of the four cells
+  EXPECT_NEAR(mc.radial_force(weight), 0.0, 1e-6 * whole) << "the nodes around the apex";
+  for (const double w : {0.25, 0.5, 1.0}) {
+    weight[apex_dof] = w;
+    EXPECT_NEAR(mc.radial_force(weight), w * whole, 1e-6 * whole) << "the apex weighted " << w;
   }
 }
