@@ -312,6 +312,12 @@ void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
                     "The membrane is mounted stretched axially by this factor (its stress-free length is the "
                     "specimen's height over it); 1 = mounted slack-free.  Its tension adds a hoop confinement of "
                     "about mu t (1 - lambda^-2) / R (0.7 kPa for the default latex, 1.15 and R = 50 mm).");
+  prm.declare_entry("Measured height fraction", dealii::Utilities::to_string(d.measured_height_fraction),
+                    Patterns::Double(0, 1),
+                    "sigma_radial and the band's Love-Weber stresses (history lw_*_band) are measured on the "
+                    "membrane's cells whose centres lie within this fraction of the height about mid-height "
+                    "(at least the middle row): away from the platens, whose sealed edges carry part of the "
+                    "vacuum.  1: the whole membrane.");
   prm.leave_subsection();
 }
 
@@ -324,6 +330,7 @@ void CouplingSectionParameters::parse_parameters(ParameterHandler &prm) {
   values.max_motion_fraction = prm.get_double("Maximum motion fraction");
   values.approach_speed = prm.get_double("Membrane speed limit");
   values.axial_prestretch = prm.get_double("Axial pre-stretch");
+  values.measured_height_fraction = prm.get_double("Measured height fraction");
   prm.leave_subsection();
 }
 

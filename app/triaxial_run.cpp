@@ -336,7 +336,8 @@ coupling::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
                              fmt(l.consolidation_unbalanced) + " and Loading/Consolidation creep fraction = " +
                              fmt(l.consolidation_creep) + " in Loading/Consolidation maximum steps = " +
                              std::to_string(l.consolidation_max_steps) + ": last window sigma_axial = " +
-                             fmt(w.axial) + " Pa, sigma_radial = " + fmt(w.radial) +
+                             fmt(w.axial) + " Pa (the bottom platen " + fmt(w.bottom) + " Pa), sigma_radial = " +
+                             fmt(w.radial) +
                              " Pa, unbalanced force ratio " + fmt(w.unbalanced) + ", creep rate " +
                              fmt(w.creep_rate) + " 1/s");
   return w;

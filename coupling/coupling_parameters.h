@@ -30,8 +30,9 @@ struct CouplingParameters {
   /// increments of 0.35 m, the line search failing.  Off by default: on the tiny specimen's
   /// dense contacts it slowed the membrane enough to lower sigma_radial in shear by ~2-3%.
   bool support_every_node = false;
-  /// sigma_radial is measured on the cells whose reference centres lie within this fraction of
-  /// the height about mid-height (at least the middle row): away from the platens, whose
+  /// sigma_radial (and the band's Love-Weber stresses) are measured on the cells whose reference
+  /// centres lie within this fraction of the height about mid-height (at least the middle row
+  /// or, with an even number of rows, the middle two): away from the platens, whose
   /// sealed edges carry the vacuum on the strips no sphere presses.  0.5: the middle half.
   double measured_height_fraction = 0.5;
   /// The membrane is mounted stretched axially by this factor (its stress-free length is the

@@ -68,7 +68,12 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     const double H0 = membrane.mesh.height, h = H0 / membrane_->parameters().mesh.n_z();
     for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
       const double z = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
-      middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0, 0.5 * h) ? 1 : 0;
+      // (With an even number of rows the two middle ones lie h / 2 off mid-height: both, not
+      // neither by round-off.)
+      middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0,
+                                                      0.5 * h * (1.0 + 1e-9))
+                       ? 1
+                       : 0;
     }
   }
   // Each node's share of its area in the measured cells: sum over the marked cells around it of
@@ -99,6 +104,8 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     for (std::size_t k = 0; k < all.size(); ++k)
       middle_weight_[k] = all[k] > 0.0 ? marked[k] / all[k] : 0.0;
   }
+  if (std::find(middle_.begin(), middle_.end(), 1) == middle_.end())
+    throw std::logic_error("MembraneBoundary: no membrane cell in the measured band");
   // The band's edges: the rows of the measured cells with the lowest and the highest centres.
   {
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;

@@ -163,8 +163,6 @@ private:
   unsigned long held_exchanges_ = 0; // exchanges re-solved with nodes held at the speed limit
   unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
   unsigned int outrun_ = 0;   // exchanges in a row at the speed limit with the specimen pressing on it
-  // volume, area, and area of the cells away from the platens at the start and the end of the
-  // current interval
   Measures m0_, m1_; // at the start and the end of the interval
   std::vector<char> middle_; // per cell: in the middle half of the height
   // Per node (by its x dof): the share of its area int N_I dA that lies in the cells measured.

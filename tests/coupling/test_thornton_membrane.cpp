@@ -17,7 +17,10 @@
 // stages' platen area: V the volume it encloses with the platens), sigma_3 =
 // MembraneBoundary::radial_stress() = sum F.e_r / A_mid over the contacts in the cell rows that
 // do not touch a platen (CouplingParameters::measured_height_fraction = 5/7 of the 7 rows), over
-// those rows' area projected on e_r.  For a cylindrical membrane of radius R,
+// those rows' area projected on e_r.  (Since the tenth session each contact counts by its
+// nodes' shares of the band's area, so contacts of the platen rows that load the band's edge
+// nodes count in part: the peaks moved by at most 0.2% of the ratio, -7.84 / -8.87 / -10.09%
+// against the table's -7.8 / -8.8 / -10.3%.)  For a cylindrical membrane of radius R,
 // sigma_1 / sigma_3 = 2 h_mid F_platen / (R F_mid): the rigid test's 2 H F_platen / (R F_radial),
 // independent of the area assigned to the lattice, with H replaced by the height h_mid of the
 // rows whose contacts are counted.  The membrane has 7 cell rows: the platen rows' inner
@@ -169,6 +172,7 @@ thornton::Peak shear_under_membrane(double mu, Consolidated &consolidated) {
   PeakObserver observer(sys, specimen.top, boundary);
   coupling::StageSettings stage;
   stage.servo = thornton::servo();
+  stage.both_platens = false; // the bottom at z = 0, where the layers' planes are reckoned (above)
   coupling::TriaxialStages stages(sys, specimen.bottom, specimen.top, *specimen.boundary, specimen.solid_volume(), stage, observer);
   coupling::Window last;
   // At rest is not reached (the membrane creeps into the pockets, above): 25 windows of 2,000.
