@@ -409,7 +409,7 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
                     "sigma_3 (Pa), > 0: consolidation brings the axial and radial stresses to it; shearing "
                     "keeps the radial stress at it (servo lateral boundary).");
   prm.declare_entry("Servo gain", "0.2", Patterns::Double(0, 1),
-                    "Fraction of its force error a stress-servo wall (top platen, cylinder) removes per "
+                    "Fraction of its force error a stress-servo wall (the platens, cylinder) removes per "
                     "step at the summed normal stiffness of its contacts, in (0, 1].");
   prm.declare_entry("Servo speed", "0.05", Patterns::Double(0, max_double),
                     "Speed limit (m/s) of the stress-servo walls, > 0.");
@@ -420,8 +420,8 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
                     "makes the wall oscillate); about 4 / Servo gain is critically damped.  0: no integral, the "
                     "elastic force is held and the viscous forces add 2-12% to sigma_3 in shear.");
   prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
-                    "Consolidated when |sigma / sigma_3 - 1| is below this for the axial and (servo) "
-                    "radial stress, both averaged over a window (under the membrane the vacuum is sigma_3 "
+                    "Consolidated when |sigma / sigma_3 - 1| is below this for each servo platen's stress and "
+                    "the (servo) radial stress, averaged over a window (under the membrane the vacuum is sigma_3 "
                     "exactly: the radial stress its contacts carry is reported, not waited for).");
   prm.declare_entry("Consolidation unbalanced force ratio", "0.01", Patterns::Double(0, 1),
                     "Consolidated (and, with Preparation/Target porosity = 0, compacted) also needs the mean net "

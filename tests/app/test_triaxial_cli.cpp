@@ -120,10 +120,13 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
 // instead of by their nodes' shares of the band, it spanned -5.5 .. +8.0% and the shear rows
 // of this packing -2.0 .. +4.8%: about one contact a cell.)  The Love-Weber average stress of
 // the same middle band (the spheres whose centres lie in it, over the volume it encloses)
-// within 2% of sigma_3 at the end of consolidation, both axially and laterally: measured +0.9%
+// within 4% of sigma_3 at the end of consolidation, both axially and laterally: measured +0.9%
 // and -1.9%.  Over the five seeds the band's lateral stress spans -1.9 .. +1.2% and its axial
-// one -3.2 .. +1.4% (seed 3 misses), the whole specimen's lateral stress -2.3 .. -4.8% (its
-// sealed ends carry part of the vacuum: the band stands for the specimen away from them).
+// one -3.2 .. +1.4%: the 2% holds for this packing but not for every one (seed 3), so
+// the tolerance is set above the packings' spread; a band mis-measured (its volume the whole
+// specimen's, or its spheres all of them) misses by 50% or more.  The whole specimen's lateral
+// stress spans -2.3 .. -4.8% (its sealed ends carry part of the vacuum: the band stands for the
+// specimen away from them).
 // The membrane test at a fixed thread count is bit-for-bit deterministic: the contact search
 // runs over the DEM's threads, each candidate row writing only its own entries, the contacts
 // merged in row order.  Two runs with 2 threads give the same history.csv byte for byte.
@@ -177,8 +180,8 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
               c.at("lw_lateral").c_str(), c.at("lw_axial_band").c_str(), c.at("lw_lateral_band").c_str());
   EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.02 * 80e3);
   EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.02 * 80e3);
-  EXPECT_NEAR(std::stod(c.at("lw_lateral_band")), 80e3, 0.02 * 80e3);
-  EXPECT_NEAR(std::stod(c.at("lw_axial_band")), 80e3, 0.02 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("lw_lateral_band")), 80e3, 0.04 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("lw_axial_band")), 80e3, 0.04 * 80e3);
   const std::string summary = read_text(out / "summary.json");
   EXPECT_LT(summary_number(summary, "max_overlap_over_radius"), 0.01) << summary;
   EXPECT_GT(summary_number(summary, "exchanges"), 10.0) << summary;
