@@ -81,6 +81,9 @@ public:
   // --- the coupling, for measurements and output ----------------------------------------
   double height() const; ///< distance between the platens (m)
   const fem::Membrane &membrane() const { return *membrane_; }
+  /// Per node (by its x dof): the share of its area int N_I dA in the cells measured, by which
+  /// radial_stress() counts the contacts' loads on it.
+  const std::vector<double> &measured_node_weights() const { return middle_weight_; }
   /// For output: writing a snapshot refreshes the membrane's stress cache (its state stays).
   fem::Membrane &membrane_for_output() { return *membrane_; }
   const fem::SurfaceQueries &surface() const { return *surface_; }

@@ -195,6 +195,32 @@ thornton::Peak shear_under_membrane(double mu, Consolidated &consolidated) {
   return peak;
 }
 
+// radial_stress() counts each node by the share of its area int N_I dA in the measured band
+// (here the 5 middle rows of 7, z from H / 7 to 6 H / 7): on this mesh of equal rows (degree
+// 1) a node inside the band has all of it there, a node on its edges half, the others none,
+// the seam's image nodes as their masters.  Found from the node's place, independently of the
+// weights' construction (cells, quadrature, dof numbering), to round-off.
+TEST(ThorntonMembraneMount, MeasuredBandCountsEachNodeByItsAreaInIt) {
+  Specimen specimen(0.1);
+  const fem::Membrane &m = specimen.boundary->membrane();
+  const std::vector<double> &w = specimen.boundary->measured_node_weights();
+  const auto &X = m.support_points();
+  const double H = m.parameters().mesh.height, tol = 1e-9 * H;
+  ASSERT_EQ(m.parameters().mesh.cells_along_height, 7u);
+  ASSERT_EQ(w.size(), m.n_dofs());
+  unsigned int inside = 0, edge = 0, outside = 0;
+  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3) {
+    const double z = X[k][2];
+    const bool on_edge = std::abs(z - H / 7) < tol || std::abs(z - 6 * H / 7) < tol;
+    const double expected = on_edge ? 0.5 : (z > H / 7 && z < 6 * H / 7 ? 1.0 : 0.0);
+    EXPECT_NEAR(w[k], expected, 1e-12) << "node at z = " << z;
+    (on_edge ? edge : expected > 0.0 ? inside : outside) += 1;
+  }
+  EXPECT_GT(inside, 0u);
+  EXPECT_GT(edge, 0u);
+  EXPECT_GT(outside, 0u);
+}
+
 // The membrane mounted just touching the array (16 contacts of vanishing overlap on its 56
 // nodes) arrives on it under the vacuum.  Two faults of MembraneBoundary stopped this at its
 // first exchanges: the instability check compared the membrane's motion with the overlap of
