@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <vector>
 
@@ -438,50 +439,106 @@ TEST(MembraneContacts, SearchBetweenRebuildsFindsTheFreshSearchsContact) {
   EXPECT_GE(held, 5); // the walk crosses the ridge: the search held on the edge is tested
 }
 
+namespace {
+/// The wedge's membrane with the nodes at `dents` (on the sleeve, at angle phi) pushed `dent`
+/// towards the axis, and one sphere over them at (phi, z) touching it by overlap0: its single
+/// contact, the whole radial force, and the nodes' x dofs by place.
+struct DentedScene {
+  fem::Membrane m{wedge_parameters()};
+  std::unique_ptr<fem::SurfaceQueries> q;
+  std::unique_ptr<coupling::MembraneContacts> mc;
+  Seen contact;
+  double whole = 0.0;
+  DentedScene(const std::vector<Point<3>> &dents, double phi, double z, double dent) {
+    dealii::Vector<double> &u = m.displacement();
+    for (const Point<3> &p : dents)
+      u[node(p)] = -dent * std::cos(phi), u[node(p) + 1] = -dent * std::sin(phi);
+    m.constraints().distribute(u);
+    q = std::make_unique<fem::SurfaceQueries>(m);
+    mc = std::make_unique<coupling::MembraneContacts>(m, *q, 1, 1e-3);
+    const dem::PeriodicWedge wedge(4);
+    const Scene s = sphere_in_wedge(wedge, R - dent - r + overlap0, phi, z);
+    rebuilt(*mc, wedge, s);
+    contact = seen(*mc, wedge, s);
+    whole = mc->radial_force();
+  }
+  /// The x dof of the node at p (n_dofs() if none).
+  dealii::types::global_dof_index node(const Point<3> &p) const {
+    const auto &X = m.support_points();
+    for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
+      if (X[k].distance(p) < 1e-9)
+        return k;
+    return m.n_dofs();
+  }
+  /// Weight 1 on every node within a cell's size of `p` except those at `except` (a cell: H / 5
+  /// by pi R / 8); returns how many.
+  unsigned int weigh_around(const Point<3> &p, const std::vector<Point<3>> &except, std::vector<double> &weight) const {
+    const auto &X = m.support_points();
+    unsigned int n = 0;
+    for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3) {
+      bool excluded = false;
+      for (const Point<3> &e : except)
+        excluded = excluded || X[k].distance(e) < 1e-9;
+      if (!excluded && X[k].distance(p) < 1.5 * std::max(H / 5, R * M_PI / 8))
+        weight[k] = 1.0, ++n;
+    }
+    return n;
+  }
+};
+
+Point<3> on_sleeve(double phi, double z) { return Point<3>(R * std::cos(phi), R * std::sin(phi), z); }
+} // namespace
+
 // The radial force of a part of the membrane (the measured band's) shares each contact among
 // its cell's nodes by the shape functions at its point and counts the nodes by their weights:
-// a contact on a vertex lies on every cell that shares it, which of them the search gave it is
-// a tie that round-off decides, and the reading must not depend on it.  A node pushed 1 mm
-// towards the axis makes a tent whose apex is the vertex (45 deg, 0.4 H); a sphere over it
-// touches the apex, shared by four cells: the vertex node carries the whole force (N = 1 to the
-// search's resolution of xi, 1e-7, so within 1e-6 of it), the nodes around it nothing.
+// a contact on a vertex or an edge lies on every cell that shares it, which of them the search
+// gave it is a tie that round-off decides, and the reading must not depend on it.  A node
+// pushed 1 mm towards the axis makes a tent whose apex is the vertex (45 deg, 0.4 H); a sphere
+// over it touches the apex, shared by four cells: the vertex node carries the whole force
+// (N = 1 to the search's resolution of xi, 1e-7, so within 1e-6 of it), the nodes around it
+// nothing.
 TEST(MembraneContacts, ContactOnAVertexCountsByItsNodesWeight) {
-  fem::Membrane m(wedge_parameters());
-  const double phi = 0.25 * M_PI, z = 0.4 * H, dent = 1e-3;
-  const Point<3> apex(R * std::cos(phi), R * std::sin(phi), z);
-  dealii::Vector<double> &u = m.displacement();
-  const auto &X = m.support_points();
-  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
-    if (X[k].distance(apex) < 1e-9)
-      u[k] = -dent * std::cos(phi), u[k + 1] = -dent * std::sin(phi);
-  m.constraints().distribute(u);
-  fem::SurfaceQueries q(m);
-  coupling::MembraneContacts mc(m, q, 1, 1e-3);
-  const dem::PeriodicWedge wedge(4);
-  const Scene s = sphere_in_wedge(wedge, R - dent - r + overlap0, phi, z);
-  rebuilt(mc, wedge, s);
-  const Seen contact = seen(mc, wedge, s);
-  ASSERT_EQ(contact.contacts, 1u);
-  EXPECT_NEAR(contact.overlap, overlap0, 1e-12);
-  ASSERT_TRUE(on_boundary(contact.xi, 0) && on_boundary(contact.xi, 1))
-      << "the contact lies on a corner of its cell: " << contact.xi;
-  const double whole = mc.radial_force();
+  const double phi = 0.25 * M_PI, z = 0.4 * H;
+  const Point<3> apex = on_sleeve(phi, z);
+  DentedScene scene({apex}, phi, z, 1e-3);
+  ASSERT_EQ(scene.contact.contacts, 1u);
+  EXPECT_NEAR(scene.contact.overlap, overlap0, 1e-12);
+  ASSERT_TRUE(on_boundary(scene.contact.xi, 0) && on_boundary(scene.contact.xi, 1))
+      << "the contact lies on a corner of its cell: " << scene.contact.xi;
+  const double whole = scene.whole;
   ASSERT_GT(whole, 0.9); // N: the reaction -n on the membrane, nearly along e_r
-  // The apex node's x dof, and the nodes around it (within one cell).
-  dealii::types::global_dof_index apex_dof = m.n_dofs();
-  std::vector<double> weight(m.n_dofs(), 0.0);
-  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
-    if (X[k].distance(apex) < 1e-9)
-      apex_dof = k;
-  ASSERT_LT(apex_dof, m.n_dofs());
-  unsigned int neighbours = 0;
-  for (dealii::types::global_dof_index k = 0; k < m.n_dofs(); k += 3)
-    if (k != apex_dof && X[k].distance(apex) < 1.5 * std::max(H / 5, R * M_PI / 8)) // a cell: H / 5 by pi R / 8
-      weight[k] = 1.0, ++neighbours;
-  ASSERT_GE(neighbours, 8u); // every other node of the four cells
-  EXPECT_NEAR(mc.radial_force(weight), 0.0, 1e-6 * whole) << "the nodes around the apex";
+  std::vector<double> weight(scene.m.n_dofs(), 0.0);
+  ASSERT_GE(scene.weigh_around(apex, {apex}, weight), 8u); // every other node of the four cells
+  EXPECT_NEAR(scene.mc->radial_force(weight), 0.0, 1e-6 * whole) << "the nodes around the apex";
+  const auto apex_dof = scene.node(apex);
+  ASSERT_LT(apex_dof, scene.m.n_dofs());
   for (const double w : {0.25, 0.5, 1.0}) {
     weight[apex_dof] = w;
-    EXPECT_NEAR(mc.radial_force(weight), w * whole, 1e-6 * whole) << "the apex weighted " << w;
+    EXPECT_NEAR(scene.mc->radial_force(weight), w * whole, 1e-6 * whole) << "the apex weighted " << w;
   }
+}
+
+// The same on an edge: the two nodes of the axial edge at 45 deg from 0.4 H to 0.6 H pushed in
+// alike make a straight ridge, and a sphere over its midpoint touches it there, shared by the
+// two cells beside it: each of the edge's nodes carries half the force (N = 1/2 each), the
+// other nodes nothing.  (Counted by cells, the reading of a band whose edge this is would have
+// been all or none of the force, by round-off.)
+TEST(MembraneContacts, ContactOnAnEdgeCountsHalfByEachOfItsNodes) {
+  const double phi = 0.25 * M_PI;
+  const Point<3> low = on_sleeve(phi, 0.4 * H), high = on_sleeve(phi, 0.6 * H);
+  DentedScene scene({low, high}, phi, 0.5 * H, 1e-3);
+  ASSERT_EQ(scene.contact.contacts, 1u);
+  EXPECT_NEAR(scene.contact.overlap, overlap0, 1e-12);
+  const Point<2> &xi = scene.contact.xi;
+  ASSERT_TRUE(on_boundary(xi) && !(on_boundary(xi, 0) && on_boundary(xi, 1)))
+      << "the contact lies on an edge of its cell, not a corner: " << xi;
+  const double whole = scene.whole;
+  ASSERT_GT(whole, 0.9);
+  std::vector<double> weight(scene.m.n_dofs(), 0.0);
+  ASSERT_GE(scene.weigh_around(on_sleeve(phi, 0.5 * H), {low, high}, weight), 4u);
+  EXPECT_NEAR(scene.mc->radial_force(weight), 0.0, 1e-6 * whole) << "the nodes around the edge";
+  weight[scene.node(low)] = 1.0;
+  EXPECT_NEAR(scene.mc->radial_force(weight), 0.5 * whole, 1e-6 * whole) << "its lower node";
+  weight[scene.node(high)] = 1.0;
+  EXPECT_NEAR(scene.mc->radial_force(weight), whole, 1e-6 * whole) << "both its nodes";
 }
