@@ -64,18 +64,21 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
     scheme_ = std::make_unique<ExplicitStaggered>(membrane.explicit_dynamics);
   // The cells measured (CouplingParameters::measured_height_fraction), at least the middle row.
   middle_.assign(membrane_->n_cells(), 0);
+  std::vector<double> centre(membrane_->n_cells()); // the cells' reference centre heights (m)
   {
     const double H0 = membrane.mesh.height, h = H0 / membrane_->parameters().mesh.n_z();
     for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
-      const double z = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
+      centre[c] = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
       // (With an even number of rows the two middle ones lie h / 2 off mid-height: both, not
       // neither by round-off.)
-      middle_[c] = std::abs(z - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0,
-                                                      0.5 * h * (1.0 + 1e-9))
+      middle_[c] = std::abs(centre[c] - 0.5 * H0) <= std::max(0.5 * parameters_.measured_height_fraction * H0,
+                                                              0.5 * h * (1.0 + 1e-9))
                        ? 1
                        : 0;
     }
   }
+  if (std::find(middle_.begin(), middle_.end(), 1) == middle_.end())
+    throw std::logic_error("MembraneBoundary: no membrane cell in the measured band");
   // Each node's share of its area in the measured cells: sum over the marked cells around it of
   // int_c N_I dA over the sum over all of them.  A sleeve cell's Jacobian is constant (R dphi
   // dz on the cylinder), so int_c N_I dA = |dX_0 x dX_1| int_unit N_b dxi, the latter by 3 x 3
@@ -100,21 +103,17 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
         marked[dof] += middle_[c] ? area * unit[b] : 0.0;
       }
     }
-    middle_weight_.assign(membrane_->n_dofs(), 0.0);
+    std::vector<double> weight(membrane_->n_dofs(), 0.0);
     for (std::size_t k = 0; k < all.size(); ++k)
-      middle_weight_[k] = all[k] > 0.0 ? marked[k] / all[k] : 0.0;
+      weight[k] = all[k] > 0.0 ? marked[k] / all[k] : 0.0;
+    contacts_->set_band_weights(std::move(weight));
   }
-  if (std::find(middle_.begin(), middle_.end(), 1) == middle_.end())
-    throw std::logic_error("MembraneBoundary: no membrane cell in the measured band");
   // The band's edges: the rows of the measured cells with the lowest and the highest centres.
   {
     double lowest = std::numeric_limits<double>::infinity(), highest = -lowest;
-    std::vector<double> centre(membrane_->n_cells());
-    for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
-      centre[c] = membrane_->geometry().evaluate(c, dealii::Point<2>(0.5, 0.5)).X[2];
+    for (unsigned int c = 0; c < membrane_->n_cells(); ++c)
       if (middle_[c])
         lowest = std::min(lowest, centre[c]), highest = std::max(highest, centre[c]);
-    }
     for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
       if (middle_[c] && centre[c] == lowest)
         band_bottom_cells_.push_back(c);
@@ -246,7 +245,7 @@ MembraneBoundary::Measures MembraneBoundary::measure() const {
   return m;
 }
 
-double MembraneBoundary::radial_stress() const { return contacts_->radial_force(middle_weight_) / now().middle; }
+double MembraneBoundary::radial_stress() const { return contacts_->band_radial_force() / now().middle; }
 
 void MembraneBoundary::hold(double stress) {
   pressure_ = stress;

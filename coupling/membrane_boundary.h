@@ -83,7 +83,7 @@ public:
   const fem::Membrane &membrane() const { return *membrane_; }
   /// Per node (by its x dof): the share of its area int N_I dA in the cells measured, by which
   /// radial_stress() counts the contacts' loads on it.
-  const std::vector<double> &measured_node_weights() const { return middle_weight_; }
+  const std::vector<double> &measured_node_weights() const { return contacts_->band_weights(); }
   /// For output: writing a snapshot refreshes the membrane's stress cache (its state stays).
   fem::Membrane &membrane_for_output() { return *membrane_; }
   const fem::SurfaceQueries &surface() const { return *surface_; }
@@ -168,8 +168,6 @@ private:
   unsigned int outrun_ = 0;   // exchanges in a row at the speed limit with the specimen pressing on it
   Measures m0_, m1_; // at the start and the end of the interval
   std::vector<char> middle_; // per cell: in the middle half of the height
-  // Per node (by its x dof): the share of its area int N_I dA that lies in the cells measured.
-  std::vector<double> middle_weight_;
   // The cells of the measured band's lowest and highest rows: its lower and upper edges.
   std::vector<unsigned int> band_bottom_cells_, band_top_cells_;
   double membrane_seconds_ = 0.0, coupling_seconds_ = 0.0;

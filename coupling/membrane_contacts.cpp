@@ -343,11 +343,19 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
                                          const std::vector<dem::ExternalReaction> &reactions) {
   // The reaction -F of each contact to the nodes, f_I += N_I(xi) (-F) dt; the stiffnesses of
   // this evaluation replace the last ones (the springs are made of the interval's last ones, in
-  // take_loads).
+  // take_loads).  The band's radial force with the same N: node I carries p int N_I dA of the
+  // vacuum and, balanced, sum_c N_I(xi_c) F_c of the contacts, so a part of the membrane that
+  // takes the share w_I of each node's area takes the share w_I of its contacts' loads.
+  // (Counted by the cell a contact lies in, a band's reading carried the loads its edge rows'
+  // contacts take for the cells beyond, or lacked those that contacts beyond take for it: with
+  // about one contact a cell the tiny test specimen's middle band read -5.5% .. +8.0% of
+  // sigma_3 over five packings.)
   double N[9];
   last_radial_.resize(contacts.size());
   last_stiffness_.resize(contacts.size());
   radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
+  band_radial_force_ = 0.0;
+  const bool band = !band_weight_.empty();
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     const Last &c = last_[q];
     const dem::Vec3 &F = reactions[q].force;
@@ -357,32 +365,18 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
         impulse_[membrane_.dof(c.cell, b, i)] -= N[b] * F[i] * dt_;
     last_radial_[q] = -(F[0] * c.radial[0] + F[1] * c.radial[1]);
     radial_force_ += last_radial_[q];
+    if (band) {
+      double share = 0.0;
+      for (unsigned int b = 0; b < nb; ++b)
+        share += N[b] * band_weight_[membrane_.dof(c.cell, b, 0)];
+      band_radial_force_ += last_radial_[q] * share;
+    }
     max_overlap_ = std::max(max_overlap_, contacts[q].contact.overlap);
     sum_overlap_ += contacts[q].contact.overlap;
     last_stiffness_[q] = {reactions[q].normal_stiffness, reactions[q].tangential_stiffness, reactions[q].normal_damping};
     max_stiffness_ = std::max(max_stiffness_, reactions[q].normal_stiffness);
   }
   elapsed_ += dt_;
-}
-
-double MembraneContacts::radial_force(const std::vector<double> &node_weight) const {
-  // Shared by the nodes as the vacuum is: node I carries p int N_I dA of it and, balanced,
-  // sum_c N_I(xi_c) F_c of the contacts, so a part of the membrane that takes the share w_I of
-  // each node's area takes the share w_I of its contacts' loads.  (Counted by the cell a contact
-  // lies in, a band's reading carried the loads its edge rows' contacts take for the cells
-  // beyond, or lacked those that contacts beyond take for it: with about one contact a cell the
-  // tiny test specimen's middle band read -5.5% .. +8.0% of sigma_3 over five packings.)
-  double N[9];
-  double f = 0.0;
-  for (std::size_t q = 0; q < last_.size(); ++q) {
-    const Last &c = last_[q];
-    const unsigned int nb = surface_.shape_values(c.xi, N);
-    double share = 0.0;
-    for (unsigned int b = 0; b < nb; ++b)
-      share += N[b] * node_weight[membrane_.dof(c.cell, b, 0)];
-    f += last_radial_[q] * share;
-  }
-  return f;
 }
 
 ContactLoads MembraneContacts::take_loads(double interval) {

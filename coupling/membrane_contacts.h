@@ -111,12 +111,15 @@ public:
   /// gauge reads (along the membrane's normal instead, the tiny test specimen's shear read 0.2%
   /// more).
   double radial_force() const { return radial_force_; }
-  /// The same, each contact's force shared among its cell's nodes as its reaction is (by the
-  /// shape functions at its point, N_b(xi)) and counted by the nodes' weights, `node_weight`
-  /// indexed by a node's x dof (N): the force on a part of the membrane whose nodes carry the
-  /// vacuum in the proportions given (MembraneBoundary's measured band).  Continuous as a
-  /// contact moves over edges and vertices.
-  double radial_force(const std::vector<double> &node_weight) const;
+  /// The part of the membrane band_radial_force() reports: each node's weight, indexed by its x
+  /// dof (MembraneBoundary's measured band: the share of the node's area in it); empty: none.
+  void set_band_weights(std::vector<double> node_weight) { band_weight_ = std::move(node_weight); }
+  const std::vector<double> &band_weights() const { return band_weight_; }
+  /// radial_force() over that part (N): each contact's force shared among its cell's nodes as
+  /// its reaction is (by the shape functions at its point, N_b(xi)) and counted by the nodes'
+  /// weights, so the part takes the contacts' loads in the proportions it takes the vacuum.
+  /// Continuous as a contact moves over edges and vertices.
+  double band_radial_force() const { return band_radial_force_; }
   std::size_t n_contacts() const { return last_.size(); }
   /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
   double max_overlap() const { return max_overlap_; }
@@ -237,6 +240,8 @@ private:
   double elapsed_ = 0.0, dt_ = 0.0;
   unsigned long taken_ = 0; // intervals taken (take_loads)
   double radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
+  std::vector<double> band_weight_; // set_band_weights
+  double band_radial_force_ = 0.0;
 };
 
 } // namespace coupling

@@ -447,6 +447,8 @@ struct DentedScene {
   fem::Membrane m{wedge_parameters()};
   std::unique_ptr<fem::SurfaceQueries> q;
   std::unique_ptr<coupling::MembraneContacts> mc;
+  const dem::PeriodicWedge wedge{4};
+  Scene s;
   Seen contact;
   double whole = 0.0;
   DentedScene(const std::vector<Point<3>> &dents, double phi, double z, double dent) {
@@ -456,11 +458,16 @@ struct DentedScene {
     m.constraints().distribute(u);
     q = std::make_unique<fem::SurfaceQueries>(m);
     mc = std::make_unique<coupling::MembraneContacts>(m, *q, 1, 1e-3);
-    const dem::PeriodicWedge wedge(4);
-    const Scene s = sphere_in_wedge(wedge, R - dent - r + overlap0, phi, z);
+    s = sphere_in_wedge(wedge, R - dent - r + overlap0, phi, z);
     rebuilt(*mc, wedge, s);
     contact = seen(*mc, wedge, s);
     whole = mc->radial_force();
+  }
+  /// The band radial force with the nodes weighted by `weight`, of the same contact seen again.
+  double band_force(const std::vector<double> &weight) {
+    mc->set_band_weights(weight);
+    EXPECT_EQ(seen(*mc, wedge, s).contacts, 1u);
+    return mc->band_radial_force();
   }
   /// The x dof of the node at p (n_dofs() if none).
   dealii::types::global_dof_index node(const Point<3> &p) const {
@@ -509,12 +516,12 @@ TEST(MembraneContacts, ContactOnAVertexCountsByItsNodesWeight) {
   ASSERT_GT(whole, 0.9); // N: the reaction -n on the membrane, nearly along e_r
   std::vector<double> weight(scene.m.n_dofs(), 0.0);
   ASSERT_GE(scene.weigh_around(apex, {apex}, weight), 8u); // every other node of the four cells
-  EXPECT_NEAR(scene.mc->radial_force(weight), 0.0, 1e-6 * whole) << "the nodes around the apex";
+  EXPECT_NEAR(scene.band_force(weight), 0.0, 1e-6 * whole) << "the nodes around the apex";
   const auto apex_dof = scene.node(apex);
   ASSERT_LT(apex_dof, scene.m.n_dofs());
   for (const double w : {0.25, 0.5, 1.0}) {
     weight[apex_dof] = w;
-    EXPECT_NEAR(scene.mc->radial_force(weight), w * whole, 1e-6 * whole) << "the apex weighted " << w;
+    EXPECT_NEAR(scene.band_force(weight), w * whole, 1e-6 * whole) << "the apex weighted " << w;
   }
 }
 
@@ -536,9 +543,9 @@ TEST(MembraneContacts, ContactOnAnEdgeCountsHalfByEachOfItsNodes) {
   ASSERT_GT(whole, 0.9);
   std::vector<double> weight(scene.m.n_dofs(), 0.0);
   ASSERT_GE(scene.weigh_around(on_sleeve(phi, 0.5 * H), {low, high}, weight), 4u);
-  EXPECT_NEAR(scene.mc->radial_force(weight), 0.0, 1e-6 * whole) << "the nodes around the edge";
+  EXPECT_NEAR(scene.band_force(weight), 0.0, 1e-6 * whole) << "the nodes around the edge";
   weight[scene.node(low)] = 1.0;
-  EXPECT_NEAR(scene.mc->radial_force(weight), 0.5 * whole, 1e-6 * whole) << "its lower node";
+  EXPECT_NEAR(scene.band_force(weight), 0.5 * whole, 1e-6 * whole) << "its lower node";
   weight[scene.node(high)] = 1.0;
-  EXPECT_NEAR(scene.mc->radial_force(weight), whole, 1e-6 * whole) << "both its nodes";
+  EXPECT_NEAR(scene.band_force(weight), whole, 1e-6 * whole) << "both its nodes";
 }
