@@ -173,10 +173,23 @@ void SparseLU::factorize_band(const dealii::SparseMatrix<double> &A) {
   for (std::size_t j = 0; j < n; ++j) {
     const std::size_t km = std::min<std::size_t>(kl, n - 1 - j);
     double *const col = b + j * ld + kv;
+    // The pivot: the first of the largest |col[i]|.  The largest by four independent running
+    // maxima, then the first entry that equals it: the one-pass search (p = i where |col[i]| >
+    // |col[p]|) is one chain of dependent compare-and-selects, a third of the factorisation's
+    // time (perf, the physical specimen's 567 dofs).
+    double largest[4] = {std::abs(col[0]), 0.0, 0.0, 0.0};
+    std::size_t i = 1;
+    for (; i + 3 <= km; i += 4)
+      for (unsigned int l = 0; l < 4; ++l)
+        largest[l] = std::max(largest[l], std::abs(col[i + l]));
+    for (; i <= km; ++i)
+      largest[0] = std::max(largest[0], std::abs(col[i]));
+    const double pivot = std::max(std::max(largest[0], largest[1]), std::max(largest[2], largest[3]));
     std::size_t p = 0;
-    for (std::size_t i = 1; i <= km; ++i)
-      if (std::abs(col[i]) > std::abs(col[p]))
-        p = i;
+    while (p < km && std::abs(col[p]) != pivot)
+      ++p;
+    if (std::isnan(pivot))
+      p = 0; // col[0] is NaN (a NaN elsewhere is skipped, as the one-pass search skipped it)
     pivot_[j] = static_cast<unsigned int>(j + p);
     if (!(col[p] != 0.0) || !std::isfinite(col[p]))
       throw ConvergenceError("membrane tangent singular (band LU: no pivot in column " + std::to_string(j) + ")");
