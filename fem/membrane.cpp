@@ -124,6 +124,11 @@ void Membrane::setup_system() {
         support_points_[dof(c, b, i)] = geometry_->evaluate(c, unit_nodes[b]).X;
 
   make_constraints(0.0, 0.0, homogeneous_constraints_);
+  cell_constrained_.assign(n_cells(), 0);
+  for (unsigned int c = 0; c < n_cells(); ++c)
+    for (unsigned int k = 0; k < 3 * nodes_per_cell_; ++k)
+      if (homogeneous_constraints_.is_constrained(cell_dofs_[c * 3 * nodes_per_cell_ + k]))
+        cell_constrained_[c] = 1;
   {
     // Each line's inhomogeneity as a function of the platens' displacements, from the
     // constraints at (1, 0) and (0, 1): rebuilding them at every exchange (the edge nodes
@@ -325,7 +330,7 @@ void Membrane::assemble_system(const Vector<double> &u, SparseMatrix<double> &ta
 }
 
 Membrane::AssemblyScratch::AssemblyScratch(unsigned int nb)
-    : u_nodes(nb), dE(3 * nb), w(3 * nb), CdE(3 * nb), geometric(nb), dn(3 * nb) {}
+    : u_nodes(nb), dE(3 * nb), w(3 * nb), CdE(9 * nb), dn(9 * nb), geometric(nb) {}
 
 void Membrane::set_threads(unsigned int threads) { threads_ = std::max(1u, threads); }
 
@@ -337,6 +342,15 @@ void Membrane::assemble(const Vector<double> &u, SparseMatrix<double> *K, Vector
   std::vector<global_dof_index> local_dofs(nd);
   const auto distribute = [&](unsigned int c, const FullMatrix<double> &cell_K, const Vector<double> &cell_r) {
     std::copy(&cell_dofs_[c * nd], &cell_dofs_[c * nd] + nd, local_dofs.begin());
+    if (!cell_constrained_[c]) {
+      // No constraint to resolve: what distribute_local_to_global adds, entry by entry, without
+      // its row sorting and constraint lookups (~60% of its time, perf: the physical specimen).
+      if (K != nullptr)
+        K->add(local_dofs, cell_K);
+      for (unsigned int k = 0; k < nd; ++k)
+        r(local_dofs[k]) += cell_r(k);
+      return;
+    }
     if (K != nullptr)
       homogeneous_constraints_.distribute_local_to_global(cell_K, cell_r, local_dofs, *K, r);
     else
@@ -398,9 +412,10 @@ void Membrane::assemble_cell(unsigned int c, const Vector<double> &u, bool tange
   const double t0 = parameters_.material.thickness;
   const double p = loads_.pressure;
   const Tensor<1, 3> e[3] = {unit(0), unit(1), unit(2)};
-  std::vector<Tensor<1, 3>> &u_nodes = scratch.u_nodes, &dn = scratch.dn;
+  std::vector<Tensor<1, 3>> &u_nodes = scratch.u_nodes;
   std::vector<SymmetricTensor<2, 2>> &dE = scratch.dE;
-  std::vector<std::array<double, 3>> &w = scratch.w, &CdE = scratch.CdE;
+  std::vector<std::array<double, 3>> &w = scratch.w;
+  double *const CdE = scratch.CdE.data(), *const dn = scratch.dn.data();
   std::vector<double> &geometric = scratch.geometric;
   const global_dof_index *local_dofs = &cell_dofs_[c * nd];
   for (unsigned int b = 0; b < nb; ++b)
@@ -448,12 +463,16 @@ void Membrane::assemble_cell(unsigned int c, const Vector<double> &u, bool tange
       const SymmetricTensor<2, 2> &v = dE[k];
       w[k] = {v[0][0], v[1][1], 2.0 * v[0][1]};
       for (unsigned int a = 0; a < 3; ++a)
-        CdE[k][a] = CC[a][0] * w[k][0] + CC[a][1] * w[k][1] + CC[a][2] * w[k][2];
+        CdE[a * nd + k] = CC[a][0] * w[k][0] + CC[a][1] * w[k][1] + CC[a][2] * w[k][2];
     }
     for (unsigned int b = 0; b < nb; ++b)
-      for (unsigned int j = 0; j < 3; ++j)
-        dn[b * 3 + j] =
+      for (unsigned int j = 0; j < 3; ++j) {
+        const Tensor<1, 3> dn_bj =
             (d.JxW * p) * (dN[b][0] * cross_product_3d(e[j], f[1]) + dN[b][1] * cross_product_3d(f[0], e[j]));
+        for (unsigned int i = 0; i < 3; ++i)
+          dn[i * nd + b * 3 + j] = dn_bj[i];
+      }
+    const double *const C0 = CdE, *const C1 = CdE + nd, *const C2 = CdE + 2 * nd;
     for (unsigned int b = 0; b < nb; ++b) {
       const Tensor<1, 2> SdNb = m.stress * dN[b];
       for (unsigned int dd = 0; dd < nb; ++dd)
@@ -461,8 +480,9 @@ void Membrane::assemble_cell(unsigned int c, const Vector<double> &u, bool tange
       for (unsigned int i = 0; i < 3; ++i) {
         double *row = &cell_K(b * 3 + i, 0);
         const std::array<double, 3> &wr = w[b * 3 + i];
+        const double *const dn_i = dn + i * nd;
         for (unsigned int col = 0; col < nd; ++col)
-          row[col] += wr[0] * CdE[col][0] + wr[1] * CdE[col][1] + wr[2] * CdE[col][2] + N[b] * dn[col][i];
+          row[col] += wr[0] * C0[col] + wr[1] * C1[col] + wr[2] * C2[col] + N[b] * dn_i[col];
         for (unsigned int dd = 0; dd < nb; ++dd)
           row[dd * 3 + i] += geometric[dd];
       }

@@ -138,9 +138,13 @@ private:
     explicit AssemblyScratch(unsigned int nodes_per_cell);
     std::vector<Tensor<1, 3>> u_nodes;
     std::vector<dealii::SymmetricTensor<2, 2>> dE;
-    std::vector<std::array<double, 3>> w, CdE; // the tangent's strain variations, CC of them
+    std::vector<std::array<double, 3>> w; // the tangent's strain variations
+    // By component, then column (the tangent's row loop runs over the columns, contiguous):
+    // CC of the strain variations, CdE[a nd + k], and d(f_0 x f_1)_i/du_k times JxW p,
+    // dn[i nd + k] (nd = 3 nodes per cell).  (As arrays of 3-vectors per column, the loop
+    // read them with a stride of 3 and ran scalar.)
+    std::vector<double> CdE, dn;
     std::vector<double> geometric;
-    std::vector<Tensor<1, 3>> dn; // d(f_0 x f_1)/du_Jj, times JxW p
   };
   /// Cell c's residual and (with `tangent`) its tangent, its point loads included, at u; keeps
   /// its quadrature points' C and S.  Writes cell c's data only: the cells may be computed
@@ -178,6 +182,7 @@ private:
   unsigned int n_q_ = 0;
   std::vector<unsigned int> local_index_;        ///< (node * 3 + component) -> FESystem local dof
   std::vector<global_dof_index> cell_dofs_;      ///< per cell, ordered (node, component)
+  std::vector<char> cell_constrained_;           ///< per cell: one of its dofs is (homogeneously) constrained
   std::vector<Point<3>> support_points_;
   std::vector<QuadraturePointData> qp_data_;     ///< per cell and quadrature point
   std::vector<double> shape_value_;              ///< N_b at (cell, q, b)
