@@ -120,6 +120,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   }
   groups_.push_back(static_cast<std::uint32_t>(rows_.size()));
   clearance_.assign(rows_.size(), Clearance{});
+  planes_.assign(rows_.size(), fem::TangentPlane{});
   slot_xi_.resize(cells_.size());
   slot_step_.assign(cells_.size(), no_step);
   // Every id gets its record now: the contacts point at the histories, which must not move.
@@ -144,7 +145,11 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
   const bool warm = last && last->turn == turn && std::find(begin, end, last->cell) != end;
   if (warm) {
     const unsigned int cell = last->cell;
-    hit.point = surface_.follow(cell, x, last->xi);
+    fem::TangentPlane &plane = planes_[q];
+    if (!surface_.plane_holds(plane, cell, last->xi))
+      plane = surface_.tangent_plane(cell, last->xi);
+    hit.point = surface_.follow(plane, x, last->xi);
+    hit.plane = &plane;
     // Faces 0, 1: xi_0 = 0, 1; 2, 3: xi_1 = 0, 1; an edge's margin 2 d tan(alpha / 2), alpha
     // the larger kink of its two vertices; an edge on the mesh's boundary has nothing across
     // (the seam's other side is another row's).
@@ -186,7 +191,7 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
     slot_xi_[slot] = cp.xi;
     slot_step_[slot] = steps_;
     if (cp.distance < hit.point.distance)
-      hit.point = cp;
+      hit.point = cp, hit.plane = nullptr;
   }
   return hit;
 }
@@ -248,7 +253,8 @@ void MembraneContacts::search(const dem::ParticleView &view) {
       clear.gap = 0.0;
       touches_[q] = 1;
       hit.normal = inward_normal(hit, p.x[row]);
-      hit.velocity = vec(surface_.velocity(hit.point.cell, hit.point.xi));
+      hit.velocity = vec(hit.plane ? surface_.velocity(*hit.plane, hit.point.xi)
+                                   : surface_.velocity(hit.point.cell, hit.point.xi));
     }
     const std::uint32_t q = merge(view, groups_[g], groups_[g + 1]);
     winner_[static_cast<std::size_t>(g)] = q;

@@ -149,6 +149,7 @@ private:
     dem::Vec3 velocity = dem::Vec3::Zero(); ///< the surface's at the point (m/s)
     double overlap = 0.0;                   ///< m, > 0 in contact
     dealii::Tensor<1, 3> radial;            ///< e_r at the point (the winner's only, merge())
+    const fem::TangentPlane *plane = nullptr; ///< the point was found on this plane (velocity from it)
   };
   void build_candidates(const dem::ParticleView &view);
   /// The nearest point of candidate q's cells (the row of particle `id`, seen through `turn`);
@@ -203,6 +204,7 @@ private:
     double gap = 0.0, travel = 0.0;
   };
   std::vector<Clearance> clearance_; // per candidate
+  std::vector<fem::TangentPlane> planes_; // per candidate: the surface about its contact over this interval
   std::vector<std::uint32_t> groups_; // where each particle's candidates begin, and the end
   static constexpr std::uint32_t no_row = ~0u;
   std::vector<std::uint32_t> winner_; // per group: its contact's candidate, or no_row

@@ -59,6 +59,7 @@ void SurfaceQueries::update(const dealii::Vector<double> &u_start, const dealii:
     }
   duration_ = duration;
   inverse_duration_ = moving ? 1.0 / duration : 0.0;
+  ++motion_index_;
   set_time(0.0);
   if (degree_ == 1)
     bilinear_boxes();
@@ -209,6 +210,62 @@ ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const 
 
 template <unsigned int degree>
 ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const {
+  SurfacePoint s;
+  interpolate<degree>(cell, xi, fraction_, s);
+  return step<degree>(cell, p, xi, s, false);
+}
+
+ClosestPoint SurfaceQueries::follow(const TangentPlane &plane, const Point<3> &p, const Point<2> &xi) const {
+  const double f = fraction_;
+  SurfacePoint s;
+  for (unsigned int a = 0; a < 2; ++a)
+    s.tangent[a] = plane.tangent[a] + f * plane.tangent_motion[a];
+  s.position = Point<3>(plane.position + f * plane.motion + (xi[0] - plane.xi[0]) * s.tangent[0] +
+                        (xi[1] - plane.xi[1]) * s.tangent[1]);
+  return degree_ == 1 ? step<1>(plane.cell, p, xi, s, true) : step<2>(plane.cell, p, xi, s, true);
+}
+
+TangentPlane SurfaceQueries::tangent_plane(unsigned int cell, const Point<2> &xi) const {
+  return degree_ == 1 ? tangent_plane<1>(cell, xi) : tangent_plane<2>(cell, xi);
+}
+
+template <unsigned int degree>
+TangentPlane SurfaceQueries::tangent_plane(unsigned int cell, const Point<2> &xi) const {
+  // interpolate()'s sums with the nodes' start and change apart.
+  constexpr unsigned int n = degree + 1;
+  double v0[n], d0[n], v1[n], d1[n];
+  lagrange_1d<degree>(xi[0], v0, d0);
+  lagrange_1d<degree>(xi[1], v1, d1);
+  const ReferencePoint r = geometry_.evaluate_inline(cell, xi);
+  TangentPlane plane;
+  plane.cell = cell;
+  plane.xi = xi;
+  plane.motion_index = motion_index_;
+  Tensor<1, 3> u, du0, du1;
+  const NodalMotion *node = &nodal_[cell * n * n];
+  for (unsigned int j = 0; j < n; ++j)
+    for (unsigned int i = 0; i < n; ++i) {
+      const NodalMotion &m = node[j * n + i];
+      const double N = v0[i] * v1[j], N0 = d0[i] * v1[j], N1 = v0[i] * d1[j];
+      u += N * m.start, du0 += N0 * m.start, du1 += N1 * m.start;
+      plane.motion += N * m.delta, plane.tangent_motion[0] += N0 * m.delta, plane.tangent_motion[1] += N1 * m.delta;
+    }
+  plane.position = r.X + u;
+  plane.tangent[0] = r.dX[0] + du0;
+  plane.tangent[1] = r.dX[1] + du1;
+  plane.length[0] = plane.tangent[0].norm();
+  plane.length[1] = plane.tangent[1].norm();
+  return plane;
+}
+
+Tensor<1, 3> SurfaceQueries::velocity(const TangentPlane &plane, const Point<2> &xi) const {
+  return inverse_duration_ * (plane.motion + (xi[0] - plane.xi[0]) * plane.tangent_motion[0] +
+                              (xi[1] - plane.xi[1]) * plane.tangent_motion[1]);
+}
+
+template <unsigned int degree>
+ClosestPoint SurfaceQueries::step(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s,
+                                  bool approximate) const {
   // One Gauss-Newton step from xi, the closest point of a point near p (the last DEM step's):
   // delta = -H^-1 g, H_ab = t_a . t_b, g_a = (x - p) . t_a, and the point taken to first order,
   // x(xi) + t_a delta_a, without a second evaluation.  Its error is the surface's curvature
@@ -226,8 +283,13 @@ ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const 
   // the cells next to the contact's, whose nearest points mostly lie on the shared edge: so
   // they too cost one evaluation a step.  Any other step that leaves the cell, or a long one
   // (> 0.05 of the cell: a sphere that jumped), goes to the bounded descent from xi instead.
-  SurfacePoint s;
-  interpolate<degree>(cell, xi, fraction_, s);
+  const auto fall_back = [&]() {
+    if (!approximate)
+      return descend<degree>(cell, p, xi, s);
+    SurfacePoint exact;
+    interpolate<degree>(cell, xi, fraction_, exact);
+    return descend<degree>(cell, p, xi, exact);
+  };
   const Tensor<1, 3> d = s.position - p;
   const double g[2] = {d * s.tangent[0], d * s.tangent[1]};
   const double H00 = s.tangent[0] * s.tangent[0], H01 = s.tangent[0] * s.tangent[1],
@@ -242,14 +304,14 @@ ClosestPoint SurfaceQueries::follow(unsigned int cell, const Point<3> &p, const 
     for (unsigned int a = 0; a < 2; ++a)
       held[a] = (xi[a] <= 0.0 && g[a] > 0.0) || (xi[a] >= 1.0 && g[a] < 0.0);
     if (!held[0] && !held[1])
-      return descend<degree>(cell, p, xi, s);
+      return fall_back();
     step[0] = held[0] ? 0.0 : -g[0] / H00;
     step[1] = held[1] ? 0.0 : -g[1] / H11;
     for (unsigned int a = 0; a < 2; ++a)
       if (!held[a] && !(xi[a] + step[a] > 0.0 && xi[a] + step[a] < 1.0))
-        return descend<degree>(cell, p, xi, s);
+        return fall_back();
     if (!small(step))
-      return descend<degree>(cell, p, xi, s);
+      return fall_back();
   }
   const Point<2> next(xi[0] + step[0], xi[1] + step[1]);
   ClosestPoint r;

@@ -36,6 +36,7 @@
 #include <deal.II/base/tensor.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace fem {
@@ -54,6 +55,26 @@ struct ClosestPoint {
   double distance = 0.0;        ///< |p - point| (m)
   double signed_distance = 0.0; ///< (p - point) . normal (m): > 0 outside the membrane
   bool on_edge = false;         ///< xi ended clamped on the cell's boundary (a coordinate 0 or 1)
+};
+
+/// The surface near one point of a cell over the whole of the current motion (update()): at
+/// the point xi and the fraction f of the motion the surface's point is position + f motion and
+/// its tangents tangent_a + f tangent_motion_a, exactly (the nodes move linearly in time); near
+/// it the surface is the plane through them, off it by kappa |dx|^2 / 2 at a distance |dx| from
+/// the point (kappa the surface's curvature).  SurfaceQueries::tangent_plane makes one,
+/// follow(plane, ...) steps on it without reading the cell's nodes.
+struct TangentPlane {
+  static constexpr unsigned int no_cell = ~0u;
+  unsigned int cell = no_cell;
+  Point<2> xi;
+  Tensor<1, 3> position, motion;         ///< x and its change over the motion (m)
+  Tensor<1, 3> tangent[2], tangent_motion[2]; ///< dx/dxi_a and its change (m)
+  double length[2] = {0.0, 0.0};         ///< |dx/dxi_a| at the motion's start (m)
+  unsigned long motion_index = 0;        ///< the motion it belongs to (SurfaceQueries::motion_index)
+  /// Farthest from xi (m, sum_a |dx/dxi_a| |xi'_a - xi_a|) that the plane is used: there its
+  /// error kappa |dx|^2 / 2 is ~1e-13 m for kappa ~ 1/R = 20 1/m, the error of follow()'s own
+  /// first-order point for a DEM step's motion (~0.1 um), against overlaps of ~1e-5 m.
+  static constexpr double reach = 1e-7;
 };
 
 class SurfaceQueries {
@@ -95,6 +116,23 @@ public:
   /// outward runs along that edge instead (on_edge is then set).  Other steps that leave the
   /// cell, or exceed 0.05 of it, fall back to closest_point_in_cell from xi.
   ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
+  /// follow() with the surface's point and tangents at xi taken from the plane (of xi's cell,
+  /// made in this motion) at its first order: no nodal data read, the point off by the plane's
+  /// error at xi (see TangentPlane).  The fall-backs to closest_point_in_cell evaluate the
+  /// surface itself.
+  ClosestPoint follow(const TangentPlane &plane, const Point<3> &p, const Point<2> &xi) const;
+  /// The plane of cell's surface at xi over the current motion.
+  TangentPlane tangent_plane(unsigned int cell, const Point<2> &xi) const;
+  /// Counts the update() calls: a plane holds for the motion of its index only.
+  unsigned long motion_index() const { return motion_index_; }
+  /// The plane is of this cell and motion, and xi within its reach.
+  bool plane_holds(const TangentPlane &plane, unsigned int cell, const Point<2> &xi) const {
+    return plane.cell == cell && plane.motion_index == motion_index_ &&
+           plane.length[0] * std::abs(xi[0] - plane.xi[0]) + plane.length[1] * std::abs(xi[1] - plane.xi[1]) <=
+               TangentPlane::reach;
+  }
+  /// velocity() at xi to first order from the plane (m/s).
+  Tensor<1, 3> velocity(const TangentPlane &plane, const Point<2> &xi) const;
   /// The (phi, z) of p mapped into the cell's chart, clamped to [0, 1]^2: a start for the above.
   Point<2> reference_guess(unsigned int cell, const Point<3> &p) const { return guess_in_chart(cell, chart_of(p)); }
   /// The reference cylinder's chart (r, phi, z) of p (SleeveGeometry::chart_of: a hypot and an
@@ -143,6 +181,12 @@ private:
   template <unsigned int degree>
   ClosestPoint descend(unsigned int cell, const Point<3> &p, Point<2> xi, SurfacePoint s) const;
   template <unsigned int degree> ClosestPoint follow(unsigned int cell, const Point<3> &p, const Point<2> &xi) const;
+  /// follow's Gauss-Newton step from xi with s the surface at xi, exact or (`approximate`) the
+  /// plane's; its fall-backs evaluate the surface.
+  template <unsigned int degree>
+  ClosestPoint step(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s,
+                    bool approximate) const;
+  template <unsigned int degree> TangentPlane tangent_plane(unsigned int cell, const Point<2> &xi) const;
   ClosestPoint descend(unsigned int cell, const Point<3> &p, const Point<2> &xi, const SurfacePoint &s) const;
   Box cell_box(unsigned int cell, double f) const;
   /// The cells' boxes over the motion: exact for Q1, sampled (cell_box) for Q2.
@@ -158,6 +202,7 @@ private:
   double fraction_ = 0.0;                 ///< time_ / duration_ (0 when static)
   double inverse_duration_ = 0.0;         ///< 1 / duration_ (0 when static)
   double max_node_motion_ = 0.0;
+  unsigned long motion_index_ = 0;
   std::vector<Box> boxes_;
   std::vector<Box> reference_boxes_; ///< of the cells' reference surface (SleeveGeometry::reference_box)
   dealii::Vector<double> end_state_; ///< the last update's u_end

@@ -324,16 +324,18 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   ASSERT_EQ(loads.springs.size(), 1u);
   const fem::PointSpring &spring = loads.springs[0];
   // n: the membrane's outward normal at the spring's point (the contact's inward normal is
-  // minus it to the closest point's tolerance only, ~4e-7 here); the stiffness within 1e-8:
-  // its normal is the one of its last step's Gauss-Newton start (SurfaceQueries::follow), ~1e-9
-  // off the one at the point here, and a missing gamma_n / T would be off by 75x.
+  // minus it to the closest point's tolerance only, ~4e-7 here); the stiffness within 1e-5:
+  // its normal is the one of the tangent plane its steps are taken on (SurfaceQueries::
+  // follow(TangentPlane)), made at most TangentPlane::reach = 0.1 um away, so off the one at
+  // the point by up to kappa 0.1 um ~ 2e-6 (measured 2.1e-8 here, the plane made at the first
+  // search's point, converged to 1e-7 in xi), and a missing gamma_n / T would be off by 75x.
   const Tensor<1, 3> n = q.evaluate(spring.cell, spring.xi).normal;
   EXPECT_LT((n + Tensor<1, 3>({inward[0], inward[1], inward[2]})).norm(), 1e-5);
   const Tensor<1, 3> along_n = spring.stiffness * n;
-  EXPECT_LT((along_n - (kn + gamma / T) * n).norm(), 1e-8 * (kn + gamma / T));
+  EXPECT_LT((along_n - (kn + gamma / T) * n).norm(), 1e-5 * (kn + gamma / T));
   Tensor<1, 3> t = cross_product_3d(n, Tensor<1, 3>({0.0, 0.0, 1.0}));
   t /= t.norm();
-  EXPECT_LT((spring.stiffness * t - kt * t).norm(), 1e-8 * (kn + gamma / T));
+  EXPECT_LT((spring.stiffness * t - kt * t).norm(), 1e-5 * (kn + gamma / T));
   // The anchor: u_h at the contact point plus the mean velocity times T.
   double N[9];
   const unsigned int nb = q.shape_values(spring.xi, N);
