@@ -232,11 +232,18 @@ MembraneBoundary::Measures MembraneBoundary::Measures::interpolate(const Measure
   return m;
 }
 
-MembraneBoundary::Measures MembraneBoundary::measure() const {
+MembraneBoundary::Measures MembraneBoundary::measure() {
+  // The cells' shares on the DEM's threads (the exchange's other thread is idle), summed in cell
+  // order: the same sums on any number of threads.
+  const int n = static_cast<int>(membrane_->n_cells());
+  cell_volume_.resize(n);
+  cell_area_.resize(n);
+#pragma omp parallel for num_threads(sys_.settings().threads) schedule(static)
+  for (int c = 0; c < n; ++c)
+    surface_->cell_measures(static_cast<unsigned int>(c), cell_volume_[c], cell_area_[c]);
   Measures m;
-  for (unsigned int c = 0; c < membrane_->n_cells(); ++c) {
-    double v, a;
-    surface_->cell_measures(c, v, a);
+  for (int c = 0; c < n; ++c) {
+    const double v = cell_volume_[c], a = cell_area_[c];
     m.volume += v;
     m.whole += a;
     if (middle_[c])
@@ -291,7 +298,7 @@ void MembraneBoundary::exchange() {
     // vacuum): the membrane keeps its shape; it is first solved with the loads of an interval.
     interval_ = fixed_ || pressure_ == 0.0 ? (parameters_.interval > 0 ? parameters_.interval : 100) : 1;
     surface_->update(u, u, interval_ * dt);
-    contacts_->surface_moved(0.0);
+    contacts_->surface_moved(0.0, sys_.settings().threads);
     m0_ = m1_;
     coupling_seconds_ += seconds_since(start);
     return;
@@ -376,7 +383,7 @@ void MembraneBoundary::exchange() {
   const double motion = std::max(radial_motion, std::max(std::abs(loads.top_displacement - top_w_),
                                                          std::abs(loads.bottom_displacement - bottom_w_)));
   top_w_ = loads.top_displacement, bottom_w_ = loads.bottom_displacement;
-  contacts_->surface_moved(surface_->max_point_motion());
+  contacts_->surface_moved(surface_->max_point_motion(), sys_.settings().threads);
   // Too long an interval: five exchanges in a row moving the membrane by more than the fraction
   // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).
   // Only once the membrane rests on the specimen (its contacts carry at least half the vacuum's

@@ -128,7 +128,7 @@ private:
     Measures interpolate(const Measures &end, double s) const;
   };
   /// The measures now (SurfaceQueries::cell_measures, in one pass over the cells).
-  Measures measure() const;
+  Measures measure();
   /// The measures at the present step of the interval.
   Measures now() const { return m0_.interpolate(m1_, static_cast<double>(steps_in_interval_) / interval_); }
   /// The interval for the contacts now (automatic) or the one set.
@@ -167,6 +167,7 @@ private:
   unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
   unsigned int outrun_ = 0;   // exchanges in a row at the speed limit with the specimen pressing on it
   Measures m0_, m1_; // at the start and the end of the interval
+  std::vector<double> cell_volume_, cell_area_; // measure()'s per-cell shares
   std::vector<char> middle_; // per cell: in the middle half of the height
   // The cells of the measured band's lowest and highest rows: its lower and upper edges.
   std::vector<unsigned int> band_bottom_cells_, band_top_cells_;

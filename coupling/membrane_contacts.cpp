@@ -40,14 +40,20 @@ MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::Sur
   measure_kinks();
 }
 
-void MembraneContacts::measure_kinks() {
+void MembraneContacts::measure_kinks(int threads) {
   // Corner v of a quad sits at xi = (v % 2, v / 2).  A vertex's kink: the largest angle between
   // the normals there of the cells meeting at it (the creases of its edges end there).  Each
   // cell's corner normals once (4 evaluations a cell, not 2 per pair of cells at a vertex).
-  for (unsigned int c = 0; c < corner_normal_.size(); ++c)
+  // Cell by cell, then vertex by vertex, on `threads` (each writes its own entries).
+  const int n_cells = static_cast<int>(corner_normal_.size()), n_vertices = static_cast<int>(corners_.size());
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp for schedule(static)
+  for (int c = 0; c < n_cells; ++c)
     for (unsigned int v = 0; v < 4; ++v)
-      corner_normal_[c][v] = surface_.evaluate(c, Point<2>(v % 2, v / 2)).normal;
-  for (std::size_t vertex = 0; vertex < corners_.size(); ++vertex) {
+      corner_normal_[c][v] = surface_.evaluate(static_cast<unsigned int>(c), Point<2>(v % 2, v / 2)).normal;
+#pragma omp for schedule(static)
+  for (int vertex = 0; vertex < n_vertices; ++vertex) {
     const auto &at = corners_[vertex];
     double angle = 0.0;
     for (std::size_t i = 0; i < at.size(); ++i)
@@ -56,6 +62,7 @@ void MembraneContacts::measure_kinks() {
         angle = std::max(angle, std::atan2(cross_product_3d(a, b).norm(), a * b));
       }
     vertex_kink_tan_[vertex] = std::tan(0.5 * angle);
+  }
   }
 }
 
@@ -79,8 +86,8 @@ void MembraneContacts::on_rebuild(const dem::RebuildMap &map) {
   stale_ = true;
 }
 
-void MembraneContacts::surface_moved(double distance) {
-  measure_kinks();
+void MembraneContacts::surface_moved(double distance, int threads) {
+  measure_kinks(threads);
   interval_motion_ = distance;
   moved_since_build_ += distance;
   travel_ += distance;

@@ -99,8 +99,9 @@ public:
 
   // --- the coupling's side ---------------------------------------------------------------
   /// The surface moved (an exchange updated it): by at most `distance` (m) over the coming
-  /// interval, on top of what it moved since the last rebuild.
-  void surface_moved(double distance);
+  /// interval, on top of what it moved since the last rebuild.  Its kinks are measured again on
+  /// `threads` threads.
+  void surface_moved(double distance, int threads = 1);
   /// The averaged loads since the last call, and the springs of the last evaluation for a
   /// membrane that moves over the next `interval` (s); restarts the accumulation.
   ContactLoads take_loads(double interval);
@@ -165,7 +166,8 @@ private:
   Touch &touch(std::int64_t id);
   /// Per vertex, tan(alpha / 2), alpha the largest angle between the normals of the cells
   /// meeting there.
-  void measure_kinks();
+  /// On `threads` threads.
+  void measure_kinks(int threads = 1);
 
   const fem::Membrane &membrane_;
   const fem::SurfaceQueries &surface_;
