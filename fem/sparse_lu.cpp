@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 
 namespace fem {
@@ -115,6 +116,19 @@ void SparseLU::analyse_band(const dealii::SparsityPattern &p) {
       ku_ = std::max<unsigned int>(ku_, d < 0 ? static_cast<unsigned int>(-d) : 0u);
     }
   envelope_flops_ = flops_in_envelope(p, new_);
+  // Column j's entries below the diagonal lie in the rows whose first entry is in a column <= j
+  // (fill comes only from such rows), and the interchanges swap two of those rows: the last
+  // such row bounds the column through the whole factorisation.
+  std::vector<std::size_t> first_col(n);
+  std::iota(first_col.begin(), first_col.end(), 0);
+  for (std::size_t i = 0; i < n; ++i)
+    for (auto e = p.begin(i); e != p.end(i); ++e)
+      first_col[new_[i]] = std::min<std::size_t>(first_col[new_[i]], new_[e->column()]);
+  lower_end_.assign(n, 0);
+  for (std::size_t r = 0; r < n; ++r)
+    lower_end_[first_col[r]] = std::max<std::size_t>(lower_end_[first_col[r]], r);
+  for (std::size_t j = 0; j < n; ++j)
+    lower_end_[j] = std::max<std::size_t>({lower_end_[j], j, j > 0 ? lower_end_[j - 1] : 0});
 }
 
 void SparseLU::analyse_umfpack(const dealii::SparsityPattern &p) {
@@ -171,7 +185,7 @@ void SparseLU::factorize_band(const dealii::SparseMatrix<double> &A) {
   double *const b = band_.data();
   std::size_t ju = 0; // the last column U's rows reach so far
   for (std::size_t j = 0; j < n; ++j) {
-    const std::size_t km = std::min<std::size_t>(kl, n - 1 - j);
+    const std::size_t km = std::min<std::size_t>(kl, lower_end_[j] - j);
     double *const col = b + j * ld + kv;
     // The pivot: the first of the largest |col[i]|.  The largest by four independent running
     // maxima, then the first entry that equals it: the one-pass search (p = i where |col[i]| >
@@ -232,7 +246,7 @@ void SparseLU::solve_band(dealii::Vector<double> &x) const {
     y[new_[i]] = x[i];
   for (std::size_t j = 0; j + 1 < n; ++j) {
     std::swap(y[j], y[pivot_[j]]);
-    const std::size_t km = std::min<std::size_t>(kl, n - 1 - j);
+    const std::size_t km = std::min<std::size_t>(kl, lower_end_[j] - j);
     const double *const col = b + j * ld + kv;
     for (std::size_t i = 1; i <= km; ++i)
       y[j + i] -= col[i] * y[j];

@@ -71,6 +71,7 @@ private:
   double envelope_flops_ = 0.0;
   std::vector<double> band_;
   std::vector<unsigned int> pivot_;
+  std::vector<std::size_t> lower_end_; // the last row column j's entries below the diagonal can be in
   mutable std::vector<double> work_;
 
   // umfpack
