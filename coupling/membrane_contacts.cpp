@@ -111,6 +111,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   std::sort(order.begin(), order.end(),
             [&](std::uint32_t a, std::uint32_t b) { return p.id[a] != p.id[b] ? p.id[a] < p.id[b] : a < b; });
   groups_.clear();
+  group_id_.clear();
   for (const std::uint32_t row : order) {
     const double reach = p.r[row] + skin_;
     const dem::Vec3 &x = p.x[row];
@@ -119,8 +120,10 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
     const std::vector<unsigned int> near = surface_.cells_near(point(x), reach);
     if (near.empty())
       continue;
-    if (rows_.empty() || p.id[rows_.back()] != p.id[row])
+    if (rows_.empty() || p.id[rows_.back()] != p.id[row]) {
       groups_.push_back(static_cast<std::uint32_t>(rows_.size()));
+      group_id_.push_back(p.id[row]);
+    }
     rows_.push_back(row);
     cells_.insert(cells_.end(), near.begin(), near.end());
     cells_begin_.push_back(static_cast<std::uint32_t>(cells_.size()));
@@ -242,6 +245,12 @@ void MembraneContacts::search(const dem::ParticleView &view) {
   const std::int64_t n_groups = static_cast<std::int64_t>(groups_.size()) - 1;
 #pragma omp for schedule(dynamic, 64) nowait
   for (std::int64_t g = 0; g < n_groups; ++g) {
+    // The particle's records (by id, so scattered) asked for a few groups ahead.
+    if (g + 4 < n_groups) {
+      __builtin_prefetch(&touch_[static_cast<std::size_t>(group_id_[g + 4])]);
+      __builtin_prefetch(&histories_[static_cast<std::size_t>(group_id_[g + 4])]);
+    }
+    const std::int64_t id = group_id_[g];
     for (std::uint32_t q = groups_[g]; q < groups_[g + 1]; ++q) {
       const std::uint32_t row = rows_[q];
       Clearance &clear = clearance_[q];
@@ -251,7 +260,7 @@ void MembraneContacts::search(const dem::ParticleView &view) {
         continue;
       const int turn = row < owned ? 0 : view.image_turn[row - owned];
       RowHit &hit = hits_[q];
-      hit = nearest(view, q, p.id[row], turn);
+      hit = nearest(view, q, id, turn);
       hit.overlap = overlap(hit, p.r[row]);
       if (!(hit.overlap > 0.0)) {
         clear = {p.x[row], -hit.overlap, travel_ - interval_motion_}; // the surface moves all through the interval
@@ -263,7 +272,7 @@ void MembraneContacts::search(const dem::ParticleView &view) {
       hit.velocity = vec(hit.plane ? surface_.velocity(*hit.plane, hit.point.xi)
                                    : surface_.velocity(hit.point.cell, hit.point.xi));
     }
-    const std::uint32_t q = merge(view, groups_[g], groups_[g + 1]);
+    const std::uint32_t q = merge(view, id, groups_[g], groups_[g + 1]);
     winner_[static_cast<std::size_t>(g)] = q;
     if (q == no_row)
       continue;
@@ -276,7 +285,7 @@ void MembraneContacts::search(const dem::ParticleView &view) {
     c.contact.overlap = b.overlap;
     c.contact.velocity = b.velocity;
     c.contact.feature = static_cast<int>(b.point.cell);
-    c.history = &histories_[static_cast<std::size_t>(p.id[b.row])];
+    c.history = &histories_[static_cast<std::size_t>(id)];
     c.evaluated = nullptr;
     if (view.law) {
       view.law->evaluate(c, material_, evaluation_[static_cast<std::size_t>(g)]);
@@ -285,9 +294,8 @@ void MembraneContacts::search(const dem::ParticleView &view) {
   }
 }
 
-void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
+void MembraneContacts::find_contacts(const dem::ParticleView &, std::vector<dem::ExternalContact> &contacts) {
   // In id order, the winners' contacts of search() become the step's contacts.
-  const dem::ParticleStore &p = view.particles;
   seen_ids_.clear();
   contacts.clear();
   last_.clear();
@@ -296,7 +304,7 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
     if (q == no_row)
       continue;
     const RowHit &b = hits_[q];
-    const std::int64_t id = p.id[b.row];
+    const std::int64_t id = group_id_[g];
     seen_ids_.push_back(id);
     contacts.push_back(contact_[g]);
     last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, b.radial});
@@ -313,7 +321,8 @@ void MembraneContacts::find_contacts(const dem::ParticleView &view, std::vector<
   previous_ids_.swap(seen_ids_);
 }
 
-std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::uint32_t begin, std::uint32_t end) {
+std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::int64_t id, std::uint32_t begin,
+                                      std::uint32_t end) {
   // The nearest of a particle's touching rows wins, ties to the lower row (the owner): the same
   // contact every time.
   const dem::ParticleStore &p = view.particles;
@@ -325,7 +334,6 @@ std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::uint32
   if (best == no_row)
     return no_row;
   RowHit &b = hits_[best];
-  const std::int64_t id = p.id[b.row];
   const int turn = b.row < p.size() ? 0 : view.image_turn[b.row - p.size()];
   Touch &t = touch_[static_cast<std::size_t>(id)];
   touching_[static_cast<std::size_t>(id)] = 1;

@@ -158,9 +158,9 @@ private:
   RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn);
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
-  /// Of the candidates [begin, end) of one particle, the touching one whose point is nearest
+  /// Of the candidates [begin, end) of particle `id`, the touching one whose point is nearest
   /// (or no_row); updates that particle's Touch record with it.
-  std::uint32_t merge(const dem::ParticleView &view, std::uint32_t begin, std::uint32_t end);
+  std::uint32_t merge(const dem::ParticleView &view, std::int64_t id, std::uint32_t begin, std::uint32_t end);
   static double overlap(const RowHit &hit, double radius);
   static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);
@@ -208,6 +208,7 @@ private:
   std::vector<Clearance> clearance_; // per candidate
   std::vector<fem::TangentPlane> planes_; // per candidate: the surface about its contact over this interval
   std::vector<std::uint32_t> groups_; // where each particle's candidates begin, and the end
+  std::vector<std::int64_t> group_id_; // each group's particle id
   static constexpr std::uint32_t no_row = ~0u;
   std::vector<std::uint32_t> winner_; // per group: its contact's candidate, or no_row
   std::vector<dem::ExternalContact> contact_;       // per group: its winner's contact (search())
