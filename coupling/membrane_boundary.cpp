@@ -233,8 +233,8 @@ MembraneBoundary::Measures MembraneBoundary::Measures::interpolate(const Measure
 }
 
 MembraneBoundary::Measures MembraneBoundary::measure() {
-  // The cells' shares on the DEM's threads (the exchange's other thread is idle), summed in cell
-  // order: the same sums on any number of threads.
+  // The cells' shares on the DEM's threads (idle during the exchange), summed in cell order:
+  // the same sums on any number of threads.
   const int n = static_cast<int>(membrane_->n_cells());
   cell_volume_.resize(n);
   cell_area_.resize(n);

@@ -131,6 +131,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   groups_.push_back(static_cast<std::uint32_t>(rows_.size()));
   clearance_.assign(rows_.size(), Clearance{});
   planes_.assign(rows_.size(), fem::TangentPlane{});
+  hits_.assign(rows_.size(), RowHit{}); // none points at a plane of the old candidates
   slot_xi_.resize(cells_.size());
   slot_step_.assign(cells_.size(), no_step);
   // Every id gets its record now: the contacts point at the histories, which must not move.
@@ -159,7 +160,9 @@ MembraneContacts::RowHit MembraneContacts::nearest(const dem::ParticleView &view
     if (!surface_.plane_holds(plane, cell, last->xi))
       plane = surface_.tangent_plane(cell, last->xi);
     hit.point = surface_.follow(plane, x, last->xi);
-    hit.plane = &plane;
+    // The velocity from the plane too where the point lies within its reach (not where the step
+    // fell back to a descent, which can end anywhere in the cell).
+    hit.plane = surface_.plane_holds(plane, cell, hit.point.xi) ? &plane : nullptr;
     // Faces 0, 1: xi_0 = 0, 1; 2, 3: xi_1 = 0, 1; an edge's margin 2 d tan(alpha / 2), alpha
     // the larger kink of its two vertices; an edge on the mesh's boundary has nothing across
     // (the seam's other side is another row's).

@@ -141,7 +141,7 @@ private:
     std::vector<std::array<double, 3>> w; // the tangent's strain variations
     // By component, then column (the tangent's row loop runs over the columns, contiguous):
     // CC of the strain variations, CdE[a nd + k], and d(f_0 x f_1)_i/du_k times JxW p,
-    // dn[i nd + k] (nd = 3 nodes per cell).  (As arrays of 3-vectors per column, the loop
+    // dn[i nd + k] (nd = 3 x nodes per cell).  (As arrays of 3-vectors per column, the loop
     // read them with a stride of 3 and ran scalar.)
     std::vector<double> CdE, dn;
     std::vector<double> geometric;

@@ -274,7 +274,9 @@ ClosestPoint SurfaceQueries::step(unsigned int cell, const Point<3> &p, const Po
   // distance, stationary at the minimum, is off by less.  What Gauss-Newton leaves of xi's
   // error (a contraction ~ d kappa ~ 0.05, d the distance) the next step's iteration takes up,
   // so the error stays at that level instead of adding up.  The normal is the one at xi (its
-  // direction off by kappa |t delta| ~ 1e-6: it only orients the contact's spring).
+  // direction off by kappa |t delta| ~ 1e-6: it only orients the contact's spring); on a
+  // TangentPlane (`approximate`), s and the normal are the plane's, at plane.xi, and their
+  // error that of the plane at xi (see TangentPlane).
   //
   // A step that leaves the cell from a coordinate of xi on a bound whose gradient still points
   // out of the cell holds that coordinate there, as the bounded descent holds it: the minimum

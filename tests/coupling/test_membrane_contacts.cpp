@@ -326,8 +326,8 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   // n: the membrane's outward normal at the spring's point (the contact's inward normal is
   // minus it to the closest point's tolerance only, ~4e-7 here); the stiffness within 1e-5:
   // its normal is the one of the tangent plane its steps are taken on (SurfaceQueries::
-  // follow(TangentPlane)), made at most TangentPlane::reach = 0.1 um away, so off the one at
-  // the point by up to kappa 0.1 um ~ 2e-6 (measured 2.1e-8 here, the plane made at the first
+  // follow(TangentPlane)), made at most TangentPlane::reach = 0.1 um from the step's start, so
+  // off the one at the point by up to kappa (0.1 um + the step) ~ 2e-6 (measured 2.1e-8 here, the plane made at the first
   // search's point, converged to 1e-7 in xi), and a missing gamma_n / T would be off by 75x.
   const Tensor<1, 3> n = q.evaluate(spring.cell, spring.xi).normal;
   EXPECT_LT((n + Tensor<1, 3>({inward[0], inward[1], inward[2]})).norm(), 1e-5);
