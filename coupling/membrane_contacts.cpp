@@ -49,20 +49,21 @@ void MembraneContacts::measure_kinks(int threads) {
 #pragma omp parallel num_threads(threads)
   {
 #pragma omp for schedule(static)
-  for (int c = 0; c < n_cells; ++c)
-    for (unsigned int v = 0; v < 4; ++v)
-      corner_normal_[c][v] = surface_.evaluate(static_cast<unsigned int>(c), Point<2>(v % 2, v / 2)).normal;
+    for (int c = 0; c < n_cells; ++c)
+      for (unsigned int v = 0; v < 4; ++v)
+        corner_normal_[c][v] = surface_.evaluate(static_cast<unsigned int>(c), Point<2>(v % 2, v / 2)).normal;
 #pragma omp for schedule(static)
-  for (int vertex = 0; vertex < n_vertices; ++vertex) {
-    const auto &at = corners_[vertex];
-    double angle = 0.0;
-    for (std::size_t i = 0; i < at.size(); ++i)
-      for (std::size_t j = i + 1; j < at.size(); ++j) {
-        const Tensor<1, 3> &a = corner_normal_[at[i].first][at[i].second], &b = corner_normal_[at[j].first][at[j].second];
-        angle = std::max(angle, std::atan2(cross_product_3d(a, b).norm(), a * b));
-      }
-    vertex_kink_tan_[vertex] = std::tan(0.5 * angle);
-  }
+    for (int vertex = 0; vertex < n_vertices; ++vertex) {
+      const auto &at = corners_[vertex];
+      double angle = 0.0;
+      for (std::size_t i = 0; i < at.size(); ++i)
+        for (std::size_t j = i + 1; j < at.size(); ++j) {
+          const Tensor<1, 3> &a = corner_normal_[at[i].first][at[i].second],
+                             &b = corner_normal_[at[j].first][at[j].second];
+          angle = std::max(angle, std::atan2(cross_product_3d(a, b).norm(), a * b));
+        }
+      vertex_kink_tan_[vertex] = std::tan(0.5 * angle);
+    }
   }
 }
 

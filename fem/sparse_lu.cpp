@@ -18,8 +18,9 @@ namespace {
 /// The flops of an LU inside the envelope of the renumbered pattern (no interchanges): with
 /// f_i the first column of row i and g_j the first row of column j, eliminating column k
 /// updates the rows i > k with f_i <= k times the columns j > k with g_j <= k, 2 flops each.
-/// The band LU skips the zeros outside the envelope (its update loops skip a zero entry u of the pivot row, and each column runs to the last row that can hold its entries), so
-/// this is its cost; interchanges (rare on the membrane's diagonally strong tangents) add to it.
+/// The band LU skips the zeros outside the envelope (its update loops skip a zero entry of the
+/// pivot row, and each column runs to the last row that can hold its entries), so this is its
+/// cost; interchanges (rare on the membrane's diagonally strong tangents) add to it.
 double flops_in_envelope(const dealii::SparsityPattern &p, const std::vector<unsigned int> &new_index) {
   const std::size_t n = p.n_rows();
   std::vector<std::size_t> first_col(n), first_row(n);

@@ -231,7 +231,9 @@ TangentPlane SurfaceQueries::tangent_plane(unsigned int cell, const Point<2> &xi
 
 template <unsigned int degree>
 TangentPlane SurfaceQueries::tangent_plane(unsigned int cell, const Point<2> &xi) const {
-  // interpolate()'s sums with the nodes' start and change apart.
+  // interpolate()'s sums with the nodes' start and change apart.  (interpolate() is not written
+  // through a plane: it would then sum twice the terms on the paths that need one time only,
+  // the full search's descents and the measures.)
   constexpr unsigned int n = degree + 1;
   double v0[n], d0[n], v1[n], d1[n];
   lagrange_1d<degree>(xi[0], v0, d0);

@@ -67,10 +67,10 @@ struct TangentPlane {
   static constexpr unsigned int no_cell = ~0u;
   unsigned int cell = no_cell;
   Point<2> xi;
-  Tensor<1, 3> position, motion;         ///< x and its change over the motion (m)
+  Tensor<1, 3> position, motion;              ///< x and its change over the motion (m)
   Tensor<1, 3> tangent[2], tangent_motion[2]; ///< dx/dxi_a and its change (m)
-  double length[2] = {0.0, 0.0};         ///< |dx/dxi_a| at the motion's start (m)
-  unsigned long motion_index = 0;        ///< the motion it belongs to (SurfaceQueries::motion_index)
+  double length[2] = {0.0, 0.0};              ///< |dx/dxi_a| at the motion's start (m)
+  unsigned long motion_index = 0;             ///< the motion it belongs to (SurfaceQueries::motion_index)
   /// Farthest from xi (m, sum_a |dx/dxi_a| |xi'_a - xi_a|) that the plane is used: there its
   /// error kappa |dx|^2 / 2 is ~1e-13 m for kappa ~ 1/R = 20 1/m, the error of follow()'s own
   /// first-order point for a DEM step's motion (~0.1 um), against overlaps of ~1e-5 m.
