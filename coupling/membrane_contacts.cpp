@@ -138,7 +138,16 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   // Every id gets its record now: the contacts point at the histories, which must not move.
   for (std::uint32_t row = 0; row < p.n_rows(); ++row)
     touch(p.id[row]);
-  touching_.resize(touch_.size(), 0);
+  // A contact ends in merge() when its particle's rows touch no more; one whose particle is no
+  // candidate now ends here.
+  std::vector<char> grouped(touch_.size(), 0);
+  for (const std::int64_t id : group_id_)
+    grouped[static_cast<std::size_t>(id)] = 1;
+  for (std::size_t id = 0; id < touch_.size(); ++id)
+    if (!grouped[id] && touch_[id].turn >= 0) {
+      touch_[id].turn = -1;
+      histories_[id].setZero();
+    }
   stale_ = false;
 }
 
@@ -234,6 +243,8 @@ void MembraneContacts::begin_evaluation(const dem::ParticleView &view) {
   winner_.resize(groups_.size() - 1);
   contact_.resize(winner_.size());
   evaluation_.resize(winner_.size());
+  spread_.resize(winner_.size());
+  stiffness_.resize(winner_.size());
 }
 
 void MembraneContacts::search(const dem::ParticleView &view) {
@@ -281,8 +292,9 @@ void MembraneContacts::search(const dem::ParticleView &view) {
     if (q == no_row)
       continue;
     // The winner's contact, and its force with the run's law where the DEM lends it (on this
-    // thread: the group's history is its particle's alone).
+    // thread: the group's history is its particle's alone); how its reaction will spread.
     const RowHit &b = hits_[q];
+    spread(b.point, spread_[static_cast<std::size_t>(g)]);
     dem::ExternalContact &c = contact_[static_cast<std::size_t>(g)];
     c.row = b.row;
     c.contact.normal = b.normal;
@@ -298,31 +310,24 @@ void MembraneContacts::search(const dem::ParticleView &view) {
   }
 }
 
-void MembraneContacts::find_contacts(const dem::ParticleView &, std::vector<dem::ExternalContact> &contacts) {
-  // In id order, the winners' contacts of search() become the step's contacts.
-  seen_ids_.clear();
+void MembraneContacts::find_contacts(const dem::ParticleView &, std::vector<const dem::ExternalContact *> &contacts) {
+  // In id order, the winners' contacts of search() are the step's contacts.
   contacts.clear();
-  last_.clear();
-  for (std::size_t g = 0; g < winner_.size(); ++g) {
-    const std::uint32_t q = winner_[g];
-    if (q == no_row)
-      continue;
-    const RowHit &b = hits_[q];
-    const std::int64_t id = group_id_[g];
-    seen_ids_.push_back(id);
-    contacts.push_back(contact_[g]);
-    last_.push_back({id, b.point.cell, b.point.xi, b.point.normal, b.radial});
-  }
-  // A contact of the last step that ended forgets its tangential force and its place (only those
-  // are looked at: no pass over every particle per step).
-  for (const std::int64_t id : previous_ids_)
-    if (!touching_[static_cast<std::size_t>(id)]) {
-      touch_[static_cast<std::size_t>(id)].turn = -1;
-      histories_[static_cast<std::size_t>(id)].setZero();
-    }
-  for (const std::int64_t id : seen_ids_)
-    touching_[static_cast<std::size_t>(id)] = 0;
-  previous_ids_.swap(seen_ids_);
+  for (std::size_t g = 0; g < winner_.size(); ++g)
+    if (winner_[g] != no_row)
+      contacts.push_back(&contact_[g]);
+}
+
+void MembraneContacts::spread(const fem::ClosestPoint &point, Spread &out) const {
+  out.cell = point.cell;
+  out.nodes = surface_.shape_values(point.xi, out.N);
+  out.band_share = 0.0;
+  if (!band_weight_.empty())
+    for (unsigned int b = 0; b < out.nodes; ++b)
+      out.band_share += out.N[b] * band_weight_[membrane_.dof(out.cell, b, 0)];
+  const Point<3> &at = point.point;
+  const double rho = std::sqrt(at[0] * at[0] + at[1] * at[1]); // no overflow to guard against (std::hypot's cost)
+  out.radial = Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0});
 }
 
 std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::int64_t id, std::uint32_t begin,
@@ -335,12 +340,17 @@ std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::int64_
     if (touches_[q] && (best == no_row || hits_[q].point.distance < hits_[best].point.distance))
       best = q;
   }
-  if (best == no_row)
-    return no_row;
-  RowHit &b = hits_[best];
-  const int turn = b.row < p.size() ? 0 : view.image_turn[b.row - p.size()];
   Touch &t = touch_[static_cast<std::size_t>(id)];
-  touching_[static_cast<std::size_t>(id)] = 1;
+  if (best == no_row) {
+    // A contact that ended forgets its tangential force and its place.
+    if (t.turn >= 0) {
+      t.turn = -1;
+      histories_[static_cast<std::size_t>(id)].setZero();
+    }
+    return no_row;
+  }
+  const RowHit &b = hits_[best];
+  const int turn = b.row < p.size() ? 0 : view.image_turn[b.row - p.size()];
   // Seen through another row than at the last step (its nearest point crossed the seam
   // between two rebuilds): the tangential force, kept in the frame of the row it was seen
   // through, turns with the row, R^(k - k_last).  (Unturned, a circumferential force at one
@@ -358,13 +368,10 @@ std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::int64_
   t.cell = b.point.cell;
   t.xi = b.point.xi;
   t.turn = turn;
-  const Point<3> &at = b.point.point;
-  const double rho = std::sqrt(at[0] * at[0] + at[1] * at[1]); // no overflow to guard against (std::hypot's cost)
-  b.radial = Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0});
   return best;
 }
 
-void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact> &contacts,
+void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalContact *> &contacts,
                                          const std::vector<dem::ExternalReaction> &reactions) {
   // The reaction -F of each contact to the nodes, f_I += N_I(xi) (-F) dt; the stiffnesses of
   // this evaluation replace the last ones (the springs are made of the interval's last ones, in
@@ -375,30 +382,24 @@ void MembraneContacts::receive_reactions(const std::vector<dem::ExternalContact>
   // contacts take for the cells beyond, or lacked those that contacts beyond take for it: with
   // about one contact a cell the tiny test specimen's middle band read -5.5% .. +8.0% of
   // sigma_3 over five packings.)
-  double N[9];
-  last_radial_.resize(contacts.size());
-  last_stiffness_.resize(contacts.size());
+  n_contacts_ = contacts.size();
   radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   band_radial_force_ = 0.0;
   const bool band = !band_weight_.empty();
   for (std::size_t q = 0; q < contacts.size(); ++q) {
-    const Last &c = last_[q];
+    const std::size_t g = static_cast<std::size_t>(contacts[q] - contact_.data());
+    const Spread &s = spread_[g];
     const dem::Vec3 &F = reactions[q].force;
-    const unsigned int nb = surface_.shape_values(c.xi, N);
-    for (unsigned int b = 0; b < nb; ++b)
+    for (unsigned int b = 0; b < s.nodes; ++b)
       for (unsigned int i = 0; i < 3; ++i)
-        impulse_[membrane_.dof(c.cell, b, i)] -= N[b] * F[i] * dt_;
-    last_radial_[q] = -(F[0] * c.radial[0] + F[1] * c.radial[1]);
-    radial_force_ += last_radial_[q];
-    if (band) {
-      double share = 0.0;
-      for (unsigned int b = 0; b < nb; ++b)
-        share += N[b] * band_weight_[membrane_.dof(c.cell, b, 0)];
-      band_radial_force_ += last_radial_[q] * share;
-    }
-    max_overlap_ = std::max(max_overlap_, contacts[q].contact.overlap);
-    sum_overlap_ += contacts[q].contact.overlap;
-    last_stiffness_[q] = {reactions[q].normal_stiffness, reactions[q].tangential_stiffness, reactions[q].normal_damping};
+        impulse_[membrane_.dof(s.cell, b, i)] -= s.N[b] * F[i] * dt_;
+    const double radial = -(F[0] * s.radial[0] + F[1] * s.radial[1]);
+    radial_force_ += radial;
+    if (band)
+      band_radial_force_ += radial * s.band_share;
+    max_overlap_ = std::max(max_overlap_, contacts[q]->contact.overlap);
+    sum_overlap_ += contacts[q]->contact.overlap;
+    stiffness_[g] = {reactions[q].normal_stiffness, reactions[q].tangential_stiffness, reactions[q].normal_damping};
     max_stiffness_ = std::max(max_stiffness_, reactions[q].normal_stiffness);
   }
   elapsed_ += dt_;
@@ -421,7 +422,7 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // m = 1 / 2 / 4 / 16 with v_n only; 1.357 / 1.362 / 1.372 / 1.390 with v).
   const dealii::Vector<double> &u = membrane_.displacement();
   double N[9];
-  loads.springs.resize(last_.size());
+  loads.springs.reserve(n_contacts_);
   // The membrane moves to its new state at the speed Delta / T over the next interval T, and
   // the viscous normal force -gamma_n v_n answers that speed: the interval's mean contact force
   // changes by -(k_n + gamma_n / T) Delta_n.  Without gamma_n / T the membrane's Newton sees
@@ -439,13 +440,16 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // period 2, tangential); with k_t the membrane moves along the slip by what the spring lets
   // it, an under-relaxation that changes nothing at rest (the springs are relaxed where the
   // membrane is).
-  for (std::size_t q = 0; q < loads.springs.size(); ++q) {
-    fem::PointSpring &s = loads.springs[q];
-    s.cell = last_[q].cell;
-    s.xi = last_[q].xi;
-    const Stiffness &k = last_stiffness_[q];
+  for (std::size_t g = 0; g < winner_.size(); ++g) {
+    if (winner_[g] == no_row)
+      continue;
+    const fem::ClosestPoint &at = hits_[winner_[g]].point;
+    fem::PointSpring &s = loads.springs.emplace_back();
+    s.cell = at.cell;
+    s.xi = at.xi;
+    const Stiffness &k = stiffness_[g];
     const double normal = k.normal + k.damping / interval;
-    const Tensor<1, 3> &n = last_[q].normal;
+    const Tensor<1, 3> &n = at.normal;
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
         s.stiffness[i][j] = (normal - k.tangential) * n[i] * n[j] + (i == j ? k.tangential : 0.0);
@@ -454,7 +458,7 @@ ContactLoads MembraneContacts::take_loads(double interval) {
     for (unsigned int b = 0; b < nb; ++b)
       for (unsigned int i = 0; i < 3; ++i)
         s.anchor[i] += N[b] * u[membrane_.dof(s.cell, b, i)];
-    const Touch &t = touch_[static_cast<std::size_t>(last_[q].id)];
+    const Touch &t = touch_[static_cast<std::size_t>(group_id_[g])];
     if (t.interval == taken_ && t.time > 0.0) {
       for (unsigned int i = 0; i < 3; ++i)
         s.anchor[i] += t.travel[i] * (interval / t.time);

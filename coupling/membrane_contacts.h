@@ -63,6 +63,8 @@
 // loads of the interval (impulse / time), and it returns the linearised contacts of the last
 // step (PointSpring: K = (k_n + gamma_n / T) n n + k_t (I - n n), sliding contacts too: see
 // take_loads), made there from the stiffnesses receive_reactions keeps of each step's contacts.
+// What the spreading needs of a contact's point (its shape values, e_r) is made in the search;
+// receive_reactions, serial and in id order, only adds.
 #include "dem/boundaries/external_boundary.h"
 
 #include "fem/membrane.h"
@@ -93,8 +95,8 @@ public:
   void on_rebuild(const dem::RebuildMap &map) override;
   void begin_evaluation(const dem::ParticleView &view) override;
   void search(const dem::ParticleView &view) override;
-  void find_contacts(const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) override;
-  void receive_reactions(const std::vector<dem::ExternalContact> &contacts,
+  void find_contacts(const dem::ParticleView &view, std::vector<const dem::ExternalContact *> &contacts) override;
+  void receive_reactions(const std::vector<const dem::ExternalContact *> &contacts,
                          const std::vector<dem::ExternalReaction> &reactions) override;
 
   // --- the coupling's side ---------------------------------------------------------------
@@ -121,10 +123,10 @@ public:
   /// weights, so the part takes the contacts' loads in the proportions it takes the vacuum.
   /// Continuous as a contact moves over edges and vertices.
   double band_radial_force() const { return band_radial_force_; }
-  std::size_t n_contacts() const { return last_.size(); }
+  std::size_t n_contacts() const { return n_contacts_; }
   /// The largest overlap of the last evaluation (m) and the mean (m, 0 without contacts).
   double max_overlap() const { return max_overlap_; }
-  double mean_overlap() const { return last_.empty() ? 0.0 : sum_overlap_ / last_.size(); }
+  double mean_overlap() const { return n_contacts_ == 0 ? 0.0 : sum_overlap_ / n_contacts_; }
   /// The largest normal contact stiffness of the last evaluation (N/m).
   double max_stiffness() const { return max_stiffness_; }
 
@@ -149,7 +151,6 @@ private:
     dem::Vec3 normal = dem::Vec3::Zero();   ///< from the surface into the sphere
     dem::Vec3 velocity = dem::Vec3::Zero(); ///< the surface's at the point (m/s)
     double overlap = 0.0;                   ///< m, > 0 in contact
-    dealii::Tensor<1, 3> radial;            ///< e_r at the point (the winner's only, merge())
     const fem::TangentPlane *plane = nullptr; ///< the point was found on this plane (velocity from it)
   };
   void build_candidates(const dem::ParticleView &view);
@@ -159,8 +160,11 @@ private:
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
   /// Of the candidates [begin, end) of particle `id`, the touching one whose point is nearest
-  /// (or no_row); updates that particle's Touch record with it.
+  /// (or no_row); updates that particle's Touch record with it, or ends its contact.
   std::uint32_t merge(const dem::ParticleView &view, std::int64_t id, std::uint32_t begin, std::uint32_t end);
+  /// How the reaction of a contact at `point` spreads over its cell's nodes (Spread).
+  struct Spread;
+  void spread(const fem::ClosestPoint &point, Spread &out) const;
   static double overlap(const RowHit &hit, double radius);
   static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);
@@ -213,6 +217,18 @@ private:
   std::vector<std::uint32_t> winner_; // per group: its contact's candidate, or no_row
   std::vector<dem::ExternalContact> contact_;       // per group: its winner's contact (search())
   std::vector<dem::ExternalEvaluation> evaluation_; // and that contact's force (with ParticleView::law)
+  /// How a group's contact spreads its reaction over its cell's nodes: what receive_reactions
+  /// needs of it besides the force, made in the search (on the thread that found the contact,
+  /// where its point is at hand; in receive_reactions, serially, the spreading had cost 8 us a
+  /// step of the physical specimen's shear, the other thread waiting).
+  struct Spread {
+    double N[9];                 // the cell's shape functions at the point (degree <= 2)
+    unsigned int nodes = 0;      // how many
+    unsigned int cell = 0;
+    double band_share = 0.0;     // sum_b N_b w_b of the band's node weights (0 without a band)
+    dealii::Tensor<1, 3> radial; // e_r at the point
+  };
+  std::vector<Spread> spread_; // per group, its winner's
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
   std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
@@ -224,23 +240,12 @@ private:
   // record with the merge's fields each of its reads fetched a cache line the other thread had
   // just written, 3% of the physical specimen's wall time.)
   std::vector<dem::Vec3> histories_;
-  std::vector<std::int64_t> seen_ids_;     // ids in contact this step
-  std::vector<std::int64_t> previous_ids_; // ids in contact the step before
-  std::vector<char> touching_;             // per id: in contact this step (reset after the step)
-  struct Last {
-    std::int64_t id;
-    unsigned int cell;
-    dealii::Point<2> xi;
-    dealii::Tensor<1, 3> normal; // outward (membrane)
-    dealii::Tensor<1, 3> radial; // e_r at the contact point
-  };
-  std::vector<Last> last_;            // the contacts of the last evaluation, in contact order
-  std::vector<double> last_radial_;   // their forces on the membrane along e_r (N)
   struct Stiffness {
     double normal, tangential; // k_n, k_t (N/m)
     double damping;            // gamma_n (N s/m)
   };
-  std::vector<Stiffness> last_stiffness_; // theirs
+  std::vector<Stiffness> stiffness_; // per group: its contact's at the last evaluation (receive_reactions)
+  std::size_t n_contacts_ = 0;       // of the last evaluation
   dealii::Vector<double> impulse_;    // N s per raw dof
   double elapsed_ = 0.0, dt_ = 0.0;
   unsigned long taken_ = 0; // intervals taken (take_loads)

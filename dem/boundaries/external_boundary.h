@@ -23,7 +23,12 @@
 //        else of the evaluation runs concurrently except the other threads' pairs, which write
 //        their own force buffers and read the particles' state;
 //     3. after the built-in surfaces, before the images are folded back: find_contacts(view,
-//        out), serial, then receive_reactions(out, reactions).
+//        out), serial, then receive_reactions(out, reactions).  `out` points at contacts the
+//        body keeps until receive_reactions returns: this phase is serial, the other threads
+//        waiting, so it should do no more than add (the physical specimen's membrane, ~540
+//        contacts a step: 18 us a step here when it copied its contacts out and spread their
+//        reactions over the nodes from scratch; with both made in its search, the shear to
+//        1.5% ran 2.4% faster).
 //    A body without a shared search keeps the defaults of 1 and 2 (nothing) and does all in 3.
 //    A body that finds its contacts in 2 may also evaluate their forces there, with the run's
 //    contact law (view.law, null outside DemSystem): it points each contact of 3 at its
@@ -127,8 +132,8 @@ public:
   /// Step 2: called by every thread of the pair phase; nothing by default.
   virtual void search(const ParticleView &) {}
   /// Step 3 (serial): the contacts of this evaluation.
-  virtual void find_contacts(const ParticleView &view, std::vector<ExternalContact> &contacts) = 0;
-  virtual void receive_reactions(const std::vector<ExternalContact> &contacts,
+  virtual void find_contacts(const ParticleView &view, std::vector<const ExternalContact *> &contacts) = 0;
+  virtual void receive_reactions(const std::vector<const ExternalContact *> &contacts,
                                  const std::vector<ExternalReaction> &reactions) = 0;
 };
 

@@ -270,13 +270,13 @@ private:
 /// else by `law` here; the force on the particle of each contact and its stiffnesses go to
 /// `reactions`.
 template <class Tally>
-void external_forces(ParticleStore &p, const std::vector<ExternalContact> &contacts, const ExternalForceLaw &law,
+void external_forces(ParticleStore &p, const std::vector<const ExternalContact *> &contacts, const ExternalForceLaw &law,
                      int material, std::size_t index, std::vector<ExternalReaction> &reactions, Tally &tally,
                      OverlapWatch &watch, ContactRecord *record) {
   reactions.resize(contacts.size());
   ExternalEvaluation here;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
-    const ExternalContact &c = contacts[q];
+    const ExternalContact &c = *contacts[q];
     const ExternalEvaluation *e = c.evaluated;
     if (!e) {
       law.evaluate(c, material, here);

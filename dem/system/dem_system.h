@@ -210,7 +210,7 @@ private:
   std::vector<EnergyTally> thread_energy_;
   std::vector<std::size_t> thread_bounds_; // particle blocks of the threads, cut at rebuilds
   std::vector<std::shared_ptr<ExternalBoundary>> externals_;
-  std::vector<ExternalContact> external_contacts_; // of the boundary being evaluated
+  std::vector<const ExternalContact *> external_contacts_; // of the boundary being evaluated (its own)
   std::vector<ExternalReaction> external_reactions_;
   bool record_contacts_ = false;
   ContactRecord record_;

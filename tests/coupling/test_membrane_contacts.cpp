@@ -101,7 +101,7 @@ void rebuilt(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, co
 }
 
 /// As a force evaluation of the DEM asks (external_boundary.h), on one thread.
-void evaluate(coupling::MembraneContacts &mc, const dem::ParticleView &view, std::vector<dem::ExternalContact> &contacts) {
+void evaluate(coupling::MembraneContacts &mc, const dem::ParticleView &view, std::vector<const dem::ExternalContact *> &contacts) {
   mc.begin_evaluation(view);
   mc.search(view);
   mc.find_contacts(view, contacts);
@@ -111,12 +111,12 @@ Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, do
   Scene s = sphere_at(wedge, psi, z);
   rebuilt(mc, wedge, s);
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
-  std::vector<dem::ExternalContact> contacts;
+  std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
   Sample out{contacts.size(), 0.0, dem::Vec3::Zero()};
   if (contacts.empty())
     return out;
-  const dem::ExternalContact &c = contacts.front();
+  const dem::ExternalContact &c = *contacts.front();
   const dem::Vec3 &x = s.particles.x[c.row];
   // Turn the normal from the row's frame to the frame where the sphere is at psi.
   const double turn = psi - std::atan2(x[1], x[0]);
@@ -197,10 +197,10 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     Scene s = sphere_at(wedge, k % 2 ? -0.05 - 0.01 * k : 0.3 + 0.1 * k, 0.2 * H + 0.1 * k * H);
     rebuilt(mc, wedge, s);
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
-    std::vector<dem::ExternalContact> contacts;
+    std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
-    const dem::Vec3 F = 2.0 * contacts[0].contact.normal + dem::Vec3(0.3, -0.2, 0.5 + 0.1 * k); // on the particle
+    const dem::Vec3 F = 2.0 * contacts[0]->contact.normal + dem::Vec3(0.3, -0.2, 0.5 + 0.1 * k); // on the particle
     mc.receive_reactions(contacts, {dem::ExternalReaction{F, 1e5, 0.0}});
     // One step's loads: the mean over one step is the step's reaction; the contact's point is
     // its spring's.
@@ -236,10 +236,10 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   rebuilt(mc, wedge, s);
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
   for (const double f : {1.0, 2.0, 6.0}) {
-    std::vector<dem::ExternalContact> contacts;
+    std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
-    mc.receive_reactions(contacts, {dem::ExternalReaction{f * contacts[0].contact.normal, 1e5, 0.0}});
+    mc.receive_reactions(contacts, {dem::ExternalReaction{f * contacts[0]->contact.normal, 1e5, 0.0}});
   }
   const coupling::ContactLoads loads = mc.take_loads(1e-7);
   EXPECT_NEAR(loads.elapsed, 3e-7, 1e-21);
@@ -279,12 +279,12 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
   };
   const auto touch_at = [&](const Scene &s, std::uint32_t row) {
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
-    std::vector<dem::ExternalContact> contacts;
+    std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     EXPECT_EQ(contacts.size(), 1u);
-    EXPECT_EQ(contacts.front().row, row);
-    mc.receive_reactions(contacts, {dem::ExternalReaction{-1.0 * contacts.front().contact.normal, 1e5, 1e5}});
-    return contacts.front().history;
+    EXPECT_EQ(contacts.front()->row, row);
+    mc.receive_reactions(contacts, {dem::ExternalReaction{-1.0 * contacts.front()->contact.normal, 1e5, 1e5}});
+    return contacts.front()->history;
   };
   const Scene inside = at(delta), across = at(-delta);
   rebuilt(mc, wedge, inside); // the candidates of both rows; no rebuild after this
@@ -313,11 +313,11 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   for (const dem::Vec3 &v : velocities) {
     s.particles.v[0] = v;
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
-    std::vector<dem::ExternalContact> contacts;
+    std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
-    ASSERT_EQ(contacts[0].row, 0u);
-    inward = contacts[0].contact.normal;
+    ASSERT_EQ(contacts[0]->row, 0u);
+    inward = contacts[0]->contact.normal;
     mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
   }
   const coupling::ContactLoads loads = mc.take_loads(T);
@@ -350,7 +350,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   // The next interval starts afresh: a sphere at rest gives an anchor at u_h.
   s.particles.v[0].setZero();
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
-  std::vector<dem::ExternalContact> contacts;
+  std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
   mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
   const coupling::ContactLoads next = mc.take_loads(T);
@@ -386,14 +386,14 @@ struct Seen {
 };
 Seen seen(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, const Scene &s) {
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
-  std::vector<dem::ExternalContact> contacts;
+  std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
   Seen out;
   out.contacts = contacts.size();
   if (contacts.empty())
     return out;
-  out.overlap = contacts.front().contact.overlap;
-  mc.receive_reactions(contacts, {dem::ExternalReaction{contacts.front().contact.normal, 1e5, 0.0}});
+  out.overlap = contacts.front()->contact.overlap;
+  mc.receive_reactions(contacts, {dem::ExternalReaction{contacts.front()->contact.normal, 1e5, 0.0}});
   out.xi = mc.take_loads(1e-7).springs.front().xi;
   return out;
 }

@@ -39,16 +39,28 @@ namespace {
 constexpr double r = 0.5e-3; // m
 
 /// A rigid body of the tests: it keeps the total force of its contacts on it (N).
+/// Its contacts are those collect() makes, kept until the reactions come.
 class RigidTestBody : public ExternalBoundary {
 public:
-  void receive_reactions(const std::vector<ExternalContact> &, const std::vector<ExternalReaction> &reactions) override {
+  void find_contacts(const ParticleView &view, std::vector<const ExternalContact *> &out) final {
+    found_.clear();
+    collect(view, found_);
+    for (const ExternalContact &c : found_)
+      out.push_back(&c);
+  }
+  void receive_reactions(const std::vector<const ExternalContact *> &,
+                         const std::vector<ExternalReaction> &reactions) override {
     force_.setZero();
     for (const ExternalReaction &f : reactions)
       force_ -= f.force;
   }
   const Vec3 &force() const { return force_; }
 
+protected:
+  virtual void collect(const ParticleView &view, std::vector<ExternalContact> &out) = 0;
+
 private:
+  std::vector<ExternalContact> found_;
   Vec3 force_ = Vec3::Zero();
 };
 
@@ -71,7 +83,7 @@ public:
     point_at_build_ = point_;
   }
   void advance(double dt) { point_ += dt * velocity_; } // as PlaneWall::advance
-  void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+  void collect(const ParticleView &view, std::vector<ExternalContact> &out) override {
     const ParticleStore &p = view.particles;
     for (std::uint32_t i = 0; i < p.size(); ++i) { // a plane z = const is its own turned copy: owned rows only
       const double overlap = -((p.x[i] - point_).dot(normal_) - p.r[i]);
@@ -110,7 +122,7 @@ public:
     history_.swap(carried);
     centre_at_build_ = centre_;
   }
-  void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+  void collect(const ParticleView &view, std::vector<ExternalContact> &out) override {
     for (std::uint32_t i = 0; i < view.particles.n_rows(); ++i)
       report(view, i, overlap(view.particles, i), out);
   }
@@ -171,7 +183,7 @@ public:
     if (mode_ != Mode::serial)
       overlaps_of_rows(view);
   }
-  void find_contacts(const ParticleView &view, std::vector<ExternalContact> &out) override {
+  void collect(const ParticleView &view, std::vector<ExternalContact> &out) override {
     if (mode_ == Mode::serial)
       overlaps_of_rows(view);
     for (std::uint32_t i = 0; i < view.particles.n_rows(); ++i) {
