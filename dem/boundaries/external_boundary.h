@@ -67,7 +67,6 @@ struct ExternalReaction {
   double normal_stiffness = 0.0;     ///< dF_n/d(overlap) of the elastic normal force (N/m)
   double tangential_stiffness = 0.0; ///< k_t of the tangential spring (N/m)
   double normal_damping = 0.0;       ///< gamma of the viscous normal force -gamma v_n (N s/m)
-  bool sliding = false;              ///< the tangential force at the Coulomb cap
 };
 
 /// One external contact's force as the run's contact law gives it: what DemSystem adds to the

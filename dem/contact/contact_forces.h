@@ -228,21 +228,18 @@ void surface_forces(ParticleStore &p, const PairConstantsTable &pc, Surface &sur
 
 /// The force of one external contact (ExternalBoundary::find_contacts, on an owned or an
 /// image row) and its linearisation, its energy tallied apart (the moving body's work
-/// included).  A contact slides when its tangential force sits at the Coulomb cap mu F_n (to
-/// 1e-9 relative: the cap is applied by scaling).
+/// included).
 template <class Law, class Tally>
 void evaluate_external_contact(const ParticleStore &p, const PairConstantsTable &pc, const ExternalContact &c,
                                int material, double dt, ExternalEvaluation &out) {
   const PairConstants &k = pc(p.material[c.row], material);
-  const double r = p.r[c.row];
   Tally tally;
   const ContactResult res = surface_contact_result<Law>(p, k, c.row, c.contact, dt, *c.history, tally);
   ExternalReaction &x = out.reaction;
   x.force = res.force;
-  x.normal_stiffness = Law::elastic_normal(k, c.contact.overlap, r).stiffness;
-  x.tangential_stiffness = Law::tangential_stiffness(k, c.contact.overlap, r);
-  x.normal_damping = Law::normal_damping(k, x.normal_stiffness, p.m[c.row]); // the stiffness of this evaluation
-  x.sliding = !(c.history->norm() < (1.0 - 1e-9) * k.friction * res.force.dot(c.contact.normal));
+  x.normal_stiffness = res.normal_stiffness;
+  x.tangential_stiffness = res.tangential_stiffness;
+  x.normal_damping = res.normal_damping;
   out.torque = res.torque_i;
   if constexpr (Law::has_rolling)
     out.couple = res.couple;

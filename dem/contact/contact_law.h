@@ -43,6 +43,12 @@ struct ContactResult {
   Vec3 torque_i;             ///< -r_i n x force
   Vec3 torque_j;             ///< -r_j n x force
   Vec3 couple = Vec3::Zero(); ///< rolling resistance on i (N m); unread without a rolling part
+  // The contact's linearisation at this step, for a scheme that linearises it (an external
+  // body's ExternalReaction): what the law computed on its way, not asked of it again (three
+  // square roots of an external contact's evaluation).  The pair kernels do not read them.
+  double normal_stiffness = 0.0;     ///< elastic dF_n/d(delta) (N/m)
+  double tangential_stiffness = 0.0; ///< k_t (N/m)
+  double normal_damping = 0.0;       ///< gamma of F_d = -gamma v_n (N s/m)
 };
 
 // The kernels call a law from three places; returning the torques too, its body grew enough
@@ -180,6 +186,9 @@ struct ContactLaw {
     const Vec3 nxf = k.normal.cross(res.force);
     res.torque_i = -(k.r_i * nxf);
     res.torque_j = -(k.r_j * nxf);
+    res.normal_stiffness = nr.stiffness;
+    res.tangential_stiffness = kt;
+    res.normal_damping = gamma;
     return res;
   }
 };

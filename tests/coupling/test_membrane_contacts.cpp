@@ -318,7 +318,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
     ASSERT_EQ(contacts.size(), 1u);
     ASSERT_EQ(contacts[0]->row, 0u);
     inward = contacts[0]->contact.normal;
-    mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
+    mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma}});
   }
   const coupling::ContactLoads loads = mc.take_loads(T);
   ASSERT_EQ(loads.springs.size(), 1u);
@@ -352,7 +352,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
   std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
-  mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma, false}});
+  mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma}});
   const coupling::ContactLoads next = mc.take_loads(T);
   ASSERT_EQ(next.springs.size(), 1u);
   Tensor<1, 3> uh_next;
