@@ -104,7 +104,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   cells_.clear();
   cells_begin_.assign(1, 0);
   // The candidates in (particle id, row) order: a particle's rows side by side, its owner's (the
-  // lowest row) first, so that each particle's rows are one range (a group, merge()) and the
+  // lowest row) first, so that each particle's rows are one range (a group, search()) and the
   // threads of search() take ranges of the per-candidate arrays.  (Taken in row order, a group's
   // candidates lay apart, and the two threads wrote into the same cache lines all the time.)
   std::vector<std::uint32_t> order(p.n_rows());
@@ -138,8 +138,8 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   // Every id gets its record now: the contacts point at the histories, which must not move.
   for (std::uint32_t row = 0; row < p.n_rows(); ++row)
     touch(p.id[row]);
-  // A contact ends in merge() when its particle's rows touch no more; one whose particle is no
-  // candidate now ends here.
+  // A contact ends in record_touch() when its particle's rows touch no more; one whose
+  // particle is no candidate now ends here.
   std::vector<char> grouped(touch_.size(), 0);
   for (const std::int64_t id : group_id_)
     grouped[static_cast<std::size_t>(id)] = 1;
@@ -239,7 +239,6 @@ void MembraneContacts::begin_evaluation(const dem::ParticleView &view) {
   dt_ = view.dt;
   ++steps_;
   hits_.resize(rows_.size());
-  touches_.resize(rows_.size());
   winner_.resize(groups_.size() - 1);
   contact_.resize(winner_.size());
   evaluation_.resize(winner_.size());
@@ -266,10 +265,12 @@ void MembraneContacts::search(const dem::ParticleView &view) {
       __builtin_prefetch(&histories_[static_cast<std::size_t>(group_id_[g + 4])]);
     }
     const std::int64_t id = group_id_[g];
+    // The nearest of the particle's touching rows wins, ties to the lower row (the owner): the
+    // same contact every time.
+    std::uint32_t best = no_row;
     for (std::uint32_t q = groups_[g]; q < groups_[g + 1]; ++q) {
       const std::uint32_t row = rows_[q];
       Clearance &clear = clearance_[q];
-      touches_[q] = 0;
       const double slack = clear.gap - (travel_ - clear.travel);
       if (slack > 0.0 && (p.x[row] - clear.x).squaredNorm() < slack * slack)
         continue;
@@ -282,12 +283,13 @@ void MembraneContacts::search(const dem::ParticleView &view) {
         continue;
       }
       clear.gap = 0.0;
-      touches_[q] = 1;
+      if (best == no_row || hit.point.distance < hits_[best].point.distance)
+        best = q;
       hit.normal = inward_normal(hit, p.x[row]);
       hit.velocity = vec(hit.plane ? surface_.velocity(*hit.plane, hit.point.xi)
                                    : surface_.velocity(hit.point.cell, hit.point.xi));
     }
-    const std::uint32_t q = merge(view, id, groups_[g], groups_[g + 1]);
+    const std::uint32_t q = record_touch(view, id, best);
     winner_[static_cast<std::size_t>(g)] = q;
     if (q == no_row)
       continue;
@@ -330,16 +332,8 @@ void MembraneContacts::spread(const fem::ClosestPoint &point, Spread &out) const
   out.radial = Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0});
 }
 
-std::uint32_t MembraneContacts::merge(const dem::ParticleView &view, std::int64_t id, std::uint32_t begin,
-                                      std::uint32_t end) {
-  // The nearest of a particle's touching rows wins, ties to the lower row (the owner): the same
-  // contact every time.
+std::uint32_t MembraneContacts::record_touch(const dem::ParticleView &view, std::int64_t id, std::uint32_t best) {
   const dem::ParticleStore &p = view.particles;
-  std::uint32_t best = no_row;
-  for (std::uint32_t q = begin; q < end; ++q) {
-    if (touches_[q] && (best == no_row || hits_[q].point.distance < hits_[best].point.distance))
-      best = q;
-  }
   Touch &t = touch_[static_cast<std::size_t>(id)];
   if (best == no_row) {
     // A contact that ended forgets its tangential force and its place.

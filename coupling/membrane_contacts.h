@@ -159,9 +159,9 @@ private:
   RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn);
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
-  /// Of the candidates [begin, end) of particle `id`, the touching one whose point is nearest
-  /// (or no_row); updates that particle's Touch record with it, or ends its contact.
-  std::uint32_t merge(const dem::ParticleView &view, std::int64_t id, std::uint32_t begin, std::uint32_t end);
+  /// Particle `id`'s contact through its candidate `best` (no_row: none): updates its Touch
+  /// record with it, or ends its contact; returns `best`.
+  std::uint32_t record_touch(const dem::ParticleView &view, std::int64_t id, std::uint32_t best);
   /// How the reaction of a contact at `point` spreads over its cell's nodes (Spread).
   struct Spread;
   void spread(const fem::ClosestPoint &point, Spread &out) const;
@@ -230,14 +230,13 @@ private:
   };
   std::vector<Spread> spread_; // per group, its winner's
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
-  std::vector<char> touches_;        // per candidate: it overlaps the membrane this step
   double travel_ = 0.0; // a bound on how far any surface point has moved, summed since construction (m)
 
   std::vector<Touch> touch_;           // by particle id
   // By particle id: the tangential force on the particle of its contact, mesh frame (N).  The
   // contacts point at these (ExternalContact::history), so they must not move between the
   // search and the contact law.  (Apart from touch_ since the contact law ran serially: in one
-  // record with the merge's fields each of its reads fetched a cache line the other thread had
+  // record with the touch's fields each of its reads fetched a cache line the other thread had
   // just written, 3% of the physical specimen's wall time.)
   std::vector<dem::Vec3> histories_;
   struct Stiffness {
