@@ -1,6 +1,7 @@
 #include "membrane_contacts.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -252,8 +253,9 @@ void MembraneContacts::search(const dem::ParticleView &view) {
   // surface velocity; then of the particle's rows the nearest wins and its record is updated.
   // The groups are shared out among the pair phase's threads as each finishes its pairs
   // (dynamic: the searches even out the pairs' imbalance); a group writes its own rows'
-  // entries, its particle's records and its winner only, and reads the surface and the last
-  // step's contacts: the same contacts at any thread count and any sharing.
+  // entries, its particle's records (touch, history) and its own entries (winner, contact,
+  // evaluation, spread) only, and reads the surface and the last step's contacts: the same
+  // contacts at any thread count and any sharing.
   const dem::ParticleStore &p = view.particles;
   const std::size_t owned = p.size();
   const std::int64_t n_groups = static_cast<std::int64_t>(groups_.size()) - 1;
@@ -289,13 +291,13 @@ void MembraneContacts::search(const dem::ParticleView &view) {
       hit.velocity = vec(hit.plane ? surface_.velocity(*hit.plane, hit.point.xi)
                                    : surface_.velocity(hit.point.cell, hit.point.xi));
     }
-    const std::uint32_t q = record_touch(view, id, best);
-    winner_[static_cast<std::size_t>(g)] = q;
-    if (q == no_row)
+    record_touch(view, id, best);
+    winner_[static_cast<std::size_t>(g)] = best;
+    if (best == no_row)
       continue;
     // The winner's contact, and its force with the run's law where the DEM lends it (on this
     // thread: the group's history is its particle's alone); how its reaction will spread.
-    const RowHit &b = hits_[q];
+    const RowHit &b = hits_[best];
     spread(b.point, spread_[static_cast<std::size_t>(g)]);
     dem::ExternalContact &c = contact_[static_cast<std::size_t>(g)];
     c.row = b.row;
@@ -332,7 +334,7 @@ void MembraneContacts::spread(const fem::ClosestPoint &point, Spread &out) const
   out.radial = Tensor<1, 3>({at[0] / rho, at[1] / rho, 0.0});
 }
 
-std::uint32_t MembraneContacts::record_touch(const dem::ParticleView &view, std::int64_t id, std::uint32_t best) {
+void MembraneContacts::record_touch(const dem::ParticleView &view, std::int64_t id, std::uint32_t best) {
   const dem::ParticleStore &p = view.particles;
   Touch &t = touch_[static_cast<std::size_t>(id)];
   if (best == no_row) {
@@ -341,7 +343,7 @@ std::uint32_t MembraneContacts::record_touch(const dem::ParticleView &view, std:
       t.turn = -1;
       histories_[static_cast<std::size_t>(id)].setZero();
     }
-    return no_row;
+    return;
   }
   const RowHit &b = hits_[best];
   const int turn = b.row < p.size() ? 0 : view.image_turn[b.row - p.size()];
@@ -362,7 +364,6 @@ std::uint32_t MembraneContacts::record_touch(const dem::ParticleView &view, std:
   t.cell = b.point.cell;
   t.xi = b.point.xi;
   t.turn = turn;
-  return best;
 }
 
 void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalContact *> &contacts,
@@ -381,6 +382,7 @@ void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalCo
   band_radial_force_ = 0.0;
   const bool band = !band_weight_.empty();
   for (std::size_t q = 0; q < contacts.size(); ++q) {
+    assert(contacts[q] >= contact_.data() && contacts[q] < contact_.data() + contact_.size()); // find_contacts'
     const std::size_t g = static_cast<std::size_t>(contacts[q] - contact_.data());
     const Spread &s = spread_[g];
     const dem::Vec3 &F = reactions[q].force;

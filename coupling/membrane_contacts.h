@@ -144,7 +144,7 @@ private:
     unsigned long interval = 0;
   };
   /// The nearest point of a row's candidate cells, and where it touches: what the contact is
-  /// made of (found in the parallel search, so that merging the rows is bookkeeping only).
+  /// made of (found in the parallel search, so that choosing a particle's row is bookkeeping only).
   struct RowHit {
     std::uint32_t row = 0;
     fem::ClosestPoint point;
@@ -157,14 +157,14 @@ private:
   /// The nearest point of candidate q's cells (the row of particle `id`, seen through `turn`);
   /// keeps where it found each cell's nearest point (slot_xi_: candidate q's entries only).
   RowHit nearest(const dem::ParticleView &view, std::uint32_t q, std::int64_t id, int turn);
-  /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
-  /// surface into the sphere at centre x.
   /// Particle `id`'s contact through its candidate `best` (no_row: none): updates its Touch
-  /// record with it, or ends its contact; returns `best`.
-  std::uint32_t record_touch(const dem::ParticleView &view, std::int64_t id, std::uint32_t best);
+  /// record with it, or ends its contact.
+  void record_touch(const dem::ParticleView &view, std::int64_t id, std::uint32_t best);
   /// How the reaction of a contact at `point` spreads over its cell's nodes (Spread).
   struct Spread;
   void spread(const fem::ClosestPoint &point, Spread &out) const;
+  /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
+  /// surface into the sphere at centre x.
   static double overlap(const RowHit &hit, double radius);
   static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
   Touch &touch(std::int64_t id);

@@ -40,13 +40,13 @@
 //    wall time on one thread while the other waited.)
 //    The view shows the owned rows [0, size()) and the image rows [size(), n_rows()) with the
 //    owner row and the turn k of each image (an image row is the owner turned by R^k); the body
-//    appends one ExternalContact per *physical* contact with overlap > 0 (a particle near a
-//    periodic plane touches the body's turned copy as its image row: report that contact on one
-//    row only), each pointing at its tangential force history (on the particle, in the row's
-//    frame), which the body keeps and zeroes when a contact ends.  DemSystem computes each force
-//    with the run's contact law (ContactLaw::force, as for the walls: R* = r, m* = m; unless the
-//    body evaluated it in 2), adds it to
-//    the row (an image's force is folded to its owner with the others), watches the overlap,
+//    points at one ExternalContact of its own per *physical* contact with overlap > 0 (a
+//    particle near a periodic plane touches the body's turned copy as its image row: report
+//    that contact on one row only), each pointing at its tangential force history (on the
+//    particle, in the row's frame), which the body keeps and zeroes when a contact ends.
+//    DemSystem computes each force with the run's contact law (ContactLaw::force, as for the
+//    walls: R* = r, m* = m; unless the body evaluated it in 2), adds it to the row (an image's
+//    force is folded to its owner with the others), watches the overlap,
 //    records the contact (stress moments) and books its work in the energy tally; reactions[q]
 //    is the force on the particle of contacts[q] (N, the row's frame): the body takes minus it,
 //    with the contact's stiffnesses (a coupling scheme linearises the contacts with them).

@@ -297,6 +297,49 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
   EXPECT_LT((*history - h).norm(), 1e-15) << history->transpose();
 }
 
+// A contact that ends forgets its tangential force: the sphere that comes back starts with
+// none.  Two ways to end: the particle's rows clear of the surface at a step (still a
+// candidate), and the particle no candidate at a rebuild.  The control: a contact that goes on
+// keeps its force as the DEM left it.
+TEST(MembraneContacts, AContactThatEndsForgetsItsTangentialForce) {
+  BulgedWedge scene;
+  auto &[m, q, mc, wedge] = scene;
+  const double z = 0.55 * H, psi = 0.3; // rad: inside the wedge, away from the seam and the edges
+  const auto at = [&](double rho) {
+    Scene s;
+    s.particles.add(dem::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
+    return s;
+  };
+  const Scene touching = at(R + bulge(psi, z) - r + overlap0), clear = at(R + bulge(psi, z) - r - 0.1e-3),
+              far = at(0.5 * R); // clear by 0.1 mm (within the 1 mm skin), and far inside
+  const dem::Vec3 h(0.0, 0.2, 0.1); // N, as the DEM would leave it
+  const auto step = [&](const Scene &s) {
+    const dem::ParticleView view{s.particles, nullptr, nullptr, wedge, 1e-7};
+    std::vector<const dem::ExternalContact *> contacts;
+    evaluate(mc, view, contacts);
+    std::vector<dem::ExternalReaction> reactions;
+    for (const dem::ExternalContact *c : contacts)
+      reactions.push_back({-1.0 * c->contact.normal, 1e5, 1e5});
+    mc.receive_reactions(contacts, reactions);
+    return contacts.empty() ? nullptr : contacts.front()->history;
+  };
+  rebuilt(mc, wedge, touching);
+  dem::Vec3 *history = step(touching);
+  ASSERT_NE(history, nullptr);
+  *history = h;
+  ASSERT_EQ(step(touching), history); // the control: the contact goes on with its force
+  EXPECT_EQ(*history, h);
+  EXPECT_EQ(step(clear), nullptr); // off the surface, still a candidate
+  ASSERT_EQ(step(touching), history);
+  EXPECT_EQ(*history, dem::Vec3::Zero()) << history->transpose();
+  *history = h;
+  rebuilt(mc, wedge, far); // no candidate at this rebuild
+  EXPECT_EQ(step(far), nullptr);
+  rebuilt(mc, wedge, touching);
+  ASSERT_NE((history = step(touching)), nullptr);
+  EXPECT_EQ(*history, dem::Vec3::Zero()) << history->transpose();
+}
+
 // The contact linearised for the membrane's Newton (take_loads): its normal spring is
 // k_n + gamma_n / T (the membrane moving to its new state over the next interval T changes the
 // contact's mean viscous force by gamma_n Delta / T), its tangential one k_t, and it is relaxed

@@ -232,3 +232,28 @@ TEST(ConstantTorqueRolling, TorqueAndItsCap) {
   }
   EXPECT_LT(k.I_eff * 1e-6 / dt, limit); // the second case was capped
 }
+
+// The linearisation force() returns with the force (ContactResult's stiffnesses, what an
+// external body's coupling linearises the contact with) against the Hertz-Mindlin formulas,
+// S_n = dF_n/d(delta) = 2 E* sqrt(R* delta), k_t = 8 G* sqrt(R* delta), gamma = eta sqrt(m* S_n),
+// to round-off (1e-12 relative), and bit for bit against the law's own functions, which the
+// external contacts asked before.
+TEST(ContactLaw, ForceReturnsItsLinearisation) {
+  const PairConstants c = PairConstantsTable(scenes::one_material(scenes::steel(), 0.3, 0.6),
+                                             HertzMindlinLaw::normal_exponent, false)(0, 0);
+  ASSERT_GT(c.damping, 0.0);
+  HeldContact held(c, 2e-6);
+  ContactKinematics &k = held.k;
+  k.v_rel = Vec3(0.01, 0.0, -0.02);
+  Vec3 ft = Vec3::Zero();
+  NoEnergyTally none;
+  const ContactResult res = HertzMindlinLaw::force(c, k, 1e-7, ft, none);
+  const double root = std::sqrt(k.R_eff * k.overlap), S_n = 2.0 * c.E_eff * root;
+  EXPECT_NEAR(res.normal_stiffness, S_n, 1e-12 * S_n);
+  EXPECT_NEAR(res.tangential_stiffness, held.kt, 1e-12 * held.kt);
+  const double gamma = c.damping * std::sqrt(k.m_eff * S_n);
+  EXPECT_NEAR(res.normal_damping, gamma, 1e-12 * gamma);
+  EXPECT_EQ(res.normal_stiffness, HertzMindlinLaw::elastic_normal(c, k.overlap, k.R_eff).stiffness);
+  EXPECT_EQ(res.tangential_stiffness, HertzMindlinLaw::tangential_stiffness(c, k.overlap, k.R_eff));
+  EXPECT_EQ(res.normal_damping, HertzMindlinLaw::normal_damping(c, res.normal_stiffness, k.m_eff));
+}
