@@ -417,7 +417,6 @@ ContactLoads MembraneContacts::take_loads(double interval) {
   // stress (the tiny specimen's mean ratio over 1-3% strain 1.395 / 1.426 / 1.480 / 1.562 for
   // m = 1 / 2 / 4 / 16 with v_n only; 1.357 / 1.362 / 1.372 / 1.390 with v).
   const dealii::Vector<double> &u = membrane_.displacement();
-  double N[9];
   loads.springs.reserve(n_contacts_);
   // The membrane moves to its new state at the speed Delta / T over the next interval T, and
   // the viscous normal force -gamma_n v_n answers that speed: the interval's mean contact force
@@ -449,11 +448,11 @@ ContactLoads MembraneContacts::take_loads(double interval) {
     for (unsigned int i = 0; i < 3; ++i)
       for (unsigned int j = 0; j < 3; ++j)
         s.stiffness[i][j] = (normal - k.tangential) * n[i] * n[j] + (i == j ? k.tangential : 0.0);
-    const unsigned int nb = surface_.shape_values(s.xi, N);
+    const Spread &spread = spread_[g]; // the shape values at the point, made in the search
     s.anchor = Tensor<1, 3>();
-    for (unsigned int b = 0; b < nb; ++b)
+    for (unsigned int b = 0; b < spread.nodes; ++b)
       for (unsigned int i = 0; i < 3; ++i)
-        s.anchor[i] += N[b] * u[membrane_.dof(s.cell, b, i)];
+        s.anchor[i] += spread.N[b] * u[membrane_.dof(s.cell, b, i)];
     const Touch &t = touch_[static_cast<std::size_t>(group_id_[g])];
     if (t.interval == taken_ && t.time > 0.0) {
       for (unsigned int i = 0; i < 3; ++i)

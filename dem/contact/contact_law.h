@@ -134,16 +134,6 @@ struct ContactLaw {
   static NormalResponse elastic_normal(const PairConstants &c, double overlap, double R_eff) {
     return Normal::response(c, overlap, R_eff);
   }
-  /// The normal damping coefficient gamma (N s/m) at the elastic normal stiffness S_n (N/m),
-  /// F_d = -gamma v_n: a scheme that linearises a contact against a moving body answers its
-  /// velocity with it.
-  static double normal_damping(const PairConstants &c, double normal_stiffness, double m_eff) {
-    return Damping::coefficient(c, normal_stiffness, m_eff);
-  }
-  /// The tangential spring stiffness k_t (N/m) at an overlap, for schemes that linearise a contact.
-  static double tangential_stiffness(const PairConstants &c, double overlap, double R_eff) {
-    return Tangential::stiffness(c, Normal::response(c, overlap, R_eff));
-  }
 
   /// Force on body i (N) and the torques (N m).  `ft` is the tangential force history on i,
   /// already rotated into the current tangent plane; it is updated with the increment

@@ -236,8 +236,8 @@ TEST(ConstantTorqueRolling, TorqueAndItsCap) {
 // The linearisation force() returns with the force (ContactResult's stiffnesses, what an
 // external body's coupling linearises the contact with) against the Hertz-Mindlin formulas,
 // S_n = dF_n/d(delta) = 2 E* sqrt(R* delta), k_t = 8 G* sqrt(R* delta), gamma = eta sqrt(m* S_n),
-// to round-off (1e-12 relative), and bit for bit against the law's own functions, which the
-// external contacts asked before.
+// to round-off (1e-12 relative), and the stiffness bit for bit against the walls' elastic
+// normal response (the stress servos' stiffness).
 TEST(ContactLaw, ForceReturnsItsLinearisation) {
   const PairConstants c = PairConstantsTable(scenes::one_material(scenes::steel(), 0.3, 0.6),
                                              HertzMindlinLaw::normal_exponent, false)(0, 0);
@@ -254,6 +254,4 @@ TEST(ContactLaw, ForceReturnsItsLinearisation) {
   const double gamma = c.damping * std::sqrt(k.m_eff * S_n);
   EXPECT_NEAR(res.normal_damping, gamma, 1e-12 * gamma);
   EXPECT_EQ(res.normal_stiffness, HertzMindlinLaw::elastic_normal(c, k.overlap, k.R_eff).stiffness);
-  EXPECT_EQ(res.tangential_stiffness, HertzMindlinLaw::tangential_stiffness(c, k.overlap, k.R_eff));
-  EXPECT_EQ(res.normal_damping, HertzMindlinLaw::normal_damping(c, res.normal_stiffness, k.m_eff));
 }
