@@ -295,6 +295,11 @@ void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
                     "DEM steps between exchanges of loads and geometry; 0 = automatic: a twentieth of the period "
                     "2 pi sqrt(m/k) of the lightest particle on the stiffest membrane contact, capped by the "
                     "scheme's stable interval.");
+  prm.declare_entry("Contact hold", std::to_string(d.contact_hold), Patterns::Integer(0),
+                    "DEM steps the particle-membrane contacts' forces are held between their evaluations (the "
+                    "particles' own contacts are evaluated every step); 0 = automatic: a sixtieth of the period "
+                    "2 pi sqrt(m/k) above, and at most zeta T / (2 pi) (zeta the contacts' least damping ratio: a held "
+                    "force lags by half the hold), never more than the interval; 1 = every step.");
   prm.declare_entry("Resolve tolerance", dealii::Utilities::to_string(d.resolve_tolerance), Patterns::Double(0, 1),
                     "The stabilised scheme keeps the membrane as it is while it balances its new loads to this "
                     "(out-of-balance nodal force over the largest nodal load) and the platens did not move.");
@@ -326,6 +331,7 @@ void CouplingSectionParameters::parse_parameters(ParameterHandler &prm) {
   values.scheme = prm.get("Scheme") == "explicit" ? coupling::SchemeKind::explicit_dynamic
                                                   : coupling::SchemeKind::stabilised;
   values.interval = static_cast<unsigned int>(prm.get_integer("Interval"));
+  values.contact_hold = static_cast<unsigned int>(prm.get_integer("Contact hold"));
   values.resolve_tolerance = prm.get_double("Resolve tolerance");
   values.max_motion_fraction = prm.get_double("Maximum motion fraction");
   values.approach_speed = prm.get_double("Membrane speed limit");

@@ -441,15 +441,16 @@ void TriaxialRun::write_summary() const {
     const double r_min = *std::min_element(radii.begin(), radii.begin() + sys_->particles().size());
     membrane_s = membrane_->membrane_seconds();
     coupling_s = membrane_->coupling_seconds() + t.external;
-    char text[640];
+    char text[768];
     std::snprintf(text, sizeof text,
                   "{\"type\": \"membrane\", \"cells\": %u, \"dofs\": %u, \"scheme\": \"%s\", "
-                  "\"interval_steps\": %u, \"exchanges\": %lu, \"solves\": %lu, \"held_at_speed_limit\": %lu, \"contacts\": %zu, "
+                  "\"interval_steps\": %u, \"contact_hold_steps\": %u, \"exchanges\": %lu, \"solves\": %lu, \"held_at_speed_limit\": %lu, \"contacts\": %zu, "
                   "\"max_overlap_over_radius\": %.6g, \"mean_overlap_over_radius\": %.6g, "
                   "\"radial_stress_whole_membrane\": %.9g, \"membrane_axial_strain\": %.9g, "
                   "\"membrane_axial_stress\": %.9g, \"astm_membrane_correction\": %.9g}",
                   m.n_cells(), static_cast<unsigned int>(m.n_dofs()), membrane_->scheme().name(),
-                  membrane_->interval(), membrane_->exchanges(), membrane_->solves(), membrane_->held_exchanges(),
+                  membrane_->interval(), membrane_->contacts().hold_steps(), membrane_->exchanges(), membrane_->solves(),
+                  membrane_->held_exchanges(),
                   membrane_->contacts().n_contacts(), membrane_->contacts().max_overlap() / r_min,
                   membrane_->contacts().mean_overlap() / r_min, membrane_->radial_stress_all(),
                   membrane_->membrane_axial_strain(), membrane_->membrane_axial_stress(), astm_correction());
@@ -531,10 +532,12 @@ void TriaxialRun::print_timing() const {
                 "4 E t eps / D: %.1f Pa)\n",
                 membrane_->membrane_axial_stress(), 100.0 * membrane_->membrane_axial_strain(), astm_correction());
   if (membrane_)
-    std::printf("membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps; %lu re-solved "
-                "with their fastest nodes held at Coupling/Membrane speed limit)\n",
+    std::printf("membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps, the membrane "
+                "contacts evaluated every %u; %lu re-solved with their fastest nodes held at Coupling/Membrane speed "
+                "limit)\n",
                 100.0 * (membrane_s + coupling_s) / (t_setup_ + t_preparation_ + t_consolidation_ + t_shear_),
-                membrane_->exchanges(), membrane_->interval(), membrane_->held_exchanges());
+                membrane_->exchanges(), membrane_->interval(), membrane_->contacts().hold_steps(),
+                membrane_->held_exchanges());
 }
 
 void TriaxialRun::run() {

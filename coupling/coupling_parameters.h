@@ -5,11 +5,24 @@ namespace coupling {
 
 enum class SchemeKind { stabilised, explicit_dynamic };
 
+/// The automatic hold of the membrane contacts' forces (CouplingParameters::contact_hold): at
+/// most this fraction of the same period (the physical specimen: 4 steps of its ~260, which
+/// moves the means over 1-3% strain by <= 1.4e-3 against evaluating every step, a round-off
+/// control 1.5e-4, and cuts the contacts' time by 63%; README, "The membrane test") ...
+inline constexpr double automatic_hold_fraction = 1.0 / 60.0;
+/// ... and at most zeta T / (2 pi), zeta the contacts' least damping ratio: the held force lags
+/// by half the hold, which takes omega h dt / 4 off the damping ratio, here at most zeta / 4.
+inline constexpr double automatic_hold_damping_share = 0.25;
+
 struct CouplingParameters {
   SchemeKind scheme = SchemeKind::stabilised;
   /// DEM steps per exchange; 0 = automatic: a twentieth of the period of a particle on a
   /// membrane contact, 2 pi sqrt(m / k_n), capped by the scheme's stable interval.
   unsigned int interval = 0;
+  /// DEM steps the membrane contacts' forces are held between their evaluations (the
+  /// particle-membrane contacts only; the particles' own every step); 0 = automatic (see
+  /// automatic_hold_fraction), at most the interval; 1 = every step.
+  unsigned int contact_hold = 0;
   /// The stabilised scheme re-solves the membrane only when it is out of balance with its new
   /// loads by more than this (relative to the largest nodal load, max norm) or the platens moved.
   double resolve_tolerance = 1e-3;

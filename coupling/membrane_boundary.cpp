@@ -268,21 +268,43 @@ void MembraneBoundary::update() {
   surface_->set_time(steps_in_interval_ * sys_.time_step());
 }
 
-unsigned int MembraneBoundary::choose_interval() const {
-  if (parameters_.interval > 0)
-    return parameters_.interval;
+double MembraneBoundary::contact_period() const {
+  // 2 pi sqrt(m/k) of the lightest particle on the stiffest contact of the last evaluation.
   const double k = contacts_->max_stiffness();
   if (!(k > 0.0))
-    return interval_; // no contact yet: as before
-  // A twentieth of the period 2 pi sqrt(m/k) of the lightest particle on the stiffest contact.
+    return 0.0;
   double m = std::numeric_limits<double>::infinity();
   const dem::ParticleStore &p = sys_.particles();
   for (std::size_t i = 0; i < p.size(); ++i)
     m = std::min(m, p.m[i]);
-  const double accurate = 2.0 * M_PI * std::sqrt(m / k) / 20.0;
-  const double stable = scheme_->stable_interval(*membrane_, k);
+  return 2.0 * M_PI * std::sqrt(m / k);
+}
+
+unsigned int MembraneBoundary::choose_interval() const {
+  if (parameters_.interval > 0)
+    return parameters_.interval;
+  const double period = contact_period();
+  if (!(period > 0.0))
+    return interval_; // no contact yet: as before
+  // A twentieth of the contact period, capped by the scheme's stable interval.
+  const double accurate = period / 20.0;
+  const double stable = scheme_->stable_interval(*membrane_, contacts_->max_stiffness());
   const double steps = std::floor(std::min(accurate, stable) / sys_.time_step());
   return static_cast<unsigned int>(std::clamp(steps, 1.0, 1e6));
+}
+
+unsigned int MembraneBoundary::choose_hold() const {
+  if (parameters_.contact_hold > 0)
+    return std::min(parameters_.contact_hold, interval_);
+  const double period = contact_period();
+  if (!(period > 0.0))
+    return 1;
+  // A held force lags its contact by half the hold h: the damping ratio loses omega h dt / 4,
+  // kept within automatic_hold_damping_share of the contacts' least damping ratio zeta.
+  const double zeta = contacts_->min_damping_ratio();
+  const double damped = 4.0 * automatic_hold_damping_share * zeta * period / (2.0 * M_PI);
+  const double steps = std::floor(std::min(automatic_hold_fraction * period, damped) / sys_.time_step());
+  return static_cast<unsigned int>(std::clamp(steps, 1.0, static_cast<double>(interval_)));
 }
 
 void MembraneBoundary::exchange() {
@@ -304,6 +326,7 @@ void MembraneBoundary::exchange() {
     return;
   }
   interval_ = choose_interval();
+  contacts_->set_hold_steps(choose_hold());
   ContactLoads gathered = contacts_->take_loads(interval_ * dt);
   fem::MembraneLoads loads;
   loads.pressure = pressure_;

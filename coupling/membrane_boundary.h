@@ -132,7 +132,12 @@ private:
   /// The measures at the present step of the interval.
   Measures now() const { return m0_.interpolate(m1_, static_cast<double>(steps_in_interval_) / interval_); }
   /// The interval for the contacts now (automatic) or the one set.
+  /// 2 pi sqrt(m/k), the lightest particle on the stiffest contact of the last evaluation (s;
+  /// 0 without contacts).
+  double contact_period() const;
   unsigned int choose_interval() const;
+  /// The steps the contacts' forces are held (CouplingParameters::contact_hold or automatic).
+  unsigned int choose_hold() const;
   /// Throws dem::NumericalInstability with the step, time and `what`.
   [[noreturn]] void fail(const std::string &what) const;
   void watch_oscillation(double total_load);

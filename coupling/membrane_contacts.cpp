@@ -20,6 +20,7 @@ MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::Sur
                                    double skin)
     : membrane_(membrane), surface_(surface), material_(material), skin_(skin) {
   impulse_.reinit(membrane_.n_dofs());
+  held_forces_.reinit(membrane_.n_dofs());
   corners_.resize(membrane_.triangulation().n_vertices());
   neighbour_.resize(membrane_.n_cells());
   vertex_.resize(membrane_.n_cells());
@@ -303,6 +304,7 @@ void MembraneContacts::search(const dem::ParticleView &view) {
     // thread: the group's history is its particle's alone); how its reaction will spread.
     const RowHit &b = hits_[best];
     spread(b.point, spread_[static_cast<std::size_t>(g)]);
+    spread_[static_cast<std::size_t>(g)].mass = p.m[b.row];
     dem::ExternalContact &c = contact_[static_cast<std::size_t>(g)];
     c.row = b.row;
     c.contact.normal = b.normal;
@@ -363,8 +365,8 @@ void MembraneContacts::record_touch(const dem::ParticleView &view, std::int64_t 
   }
   if (t.interval != taken_)
     t.travel.setZero(), t.time = 0.0, t.interval = taken_;
-  t.travel += p.v[b.row] * view.dt;
-  t.time += view.dt;
+  t.travel += p.v[b.row] * view.window; // the velocity of the step for the window it stands for
+  t.time += view.window;
   t.cell = b.point.cell;
   t.xi = b.point.xi;
   t.turn = turn;
@@ -381,10 +383,15 @@ void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalCo
   // contacts take for the cells beyond, or lacked those that contacts beyond take for it: with
   // about one contact a cell the tiny test specimen's middle band read -5.5% .. +8.0% of
   // sigma_3 over five packings.)
+  add_held_impulse(); // the last evaluation's forces, for the steps they were held
   n_contacts_ = contacts.size();
   radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   band_radial_force_ = 0.0;
+  min_damping_ratio2_ = std::numeric_limits<double>::infinity();
   const bool band = !band_weight_.empty();
+  const bool held = hold_ > 1;
+  if (held)
+    held_forces_ = 0.0;
   for (std::size_t q = 0; q < contacts.size(); ++q) {
     assert(contacts[q] >= contact_.data() && contacts[q] < contact_.data() + contact_.size()); // find_contacts'
     const std::size_t g = static_cast<std::size_t>(contacts[q] - contact_.data());
@@ -393,6 +400,10 @@ void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalCo
     for (unsigned int b = 0; b < s.nodes; ++b)
       for (unsigned int i = 0; i < 3; ++i)
         impulse_[membrane_.dof(s.cell, b, i)] -= s.N[b] * F[i] * dt_;
+    if (held)
+      for (unsigned int b = 0; b < s.nodes; ++b)
+        for (unsigned int i = 0; i < 3; ++i)
+          held_forces_[membrane_.dof(s.cell, b, i)] -= s.N[b] * F[i];
     const double radial = -(F[0] * s.radial[0] + F[1] * s.radial[1]);
     radial_force_ += radial;
     if (band)
@@ -401,11 +412,23 @@ void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalCo
     sum_overlap_ += contacts[q]->contact.overlap;
     stiffness_[g] = {reactions[q].normal_stiffness, reactions[q].tangential_stiffness, reactions[q].normal_damping};
     max_stiffness_ = std::max(max_stiffness_, reactions[q].normal_stiffness);
+    const double gamma = reactions[q].normal_damping, k = reactions[q].normal_stiffness;
+    if (k > 0.0)
+      min_damping_ratio2_ = std::min(min_damping_ratio2_, gamma * gamma / (4.0 * k * s.mass));
   }
   elapsed_ += dt_;
 }
 
+void MembraneContacts::add_held_impulse() {
+  if (held_steps_ == 0)
+    return;
+  impulse_.add(held_steps_ * dt_, held_forces_);
+  elapsed_ += held_steps_ * dt_;
+  held_steps_ = 0;
+}
+
 ContactLoads MembraneContacts::take_loads(double interval) {
+  add_held_impulse(); // up to now; the rest of their hold counts for the next interval
   ContactLoads loads;
   loads.elapsed = elapsed_;
   loads.nodal_forces = impulse_;

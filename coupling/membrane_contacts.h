@@ -71,7 +71,10 @@
 #include "fem/surface_queries.h"
 
 #include <array>
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace coupling {
@@ -98,6 +101,8 @@ public:
   void find_contacts(const dem::ParticleView &view, std::vector<const dem::ExternalContact *> &contacts) override;
   void receive_reactions(const std::vector<const dem::ExternalContact *> &contacts,
                          const std::vector<dem::ExternalReaction> &reactions) override;
+  unsigned int hold_steps() const override { return hold_; }
+  void hold_step() override { ++held_steps_; }
 
   // --- the coupling's side ---------------------------------------------------------------
   /// The surface moved (an exchange updated it): by at most `distance` (m) over the coming
@@ -107,6 +112,14 @@ public:
   /// The averaged loads since the last call, and the springs of the last evaluation for a
   /// membrane that moves over the next `interval` (s); restarts the accumulation.
   ContactLoads take_loads(double interval);
+  /// Evaluate the contacts every `steps` DEM steps, their forces held in between (dem::
+  /// ExternalBoundary::hold_steps; 1: every step).  The reactions count for every step they
+  /// act: the averaged loads stay impulse / time.
+  void set_hold_steps(unsigned int steps) { hold_ = std::max(1u, steps); }
+  /// The least damping ratio zeta = gamma_n / (2 sqrt(k_n m)) of the last evaluation's
+  /// contacts (+inf without contacts): holding a contact's force over h steps lags it by h dt / 2,
+  /// which takes omega h dt / 4 off its damping ratio.
+  double min_damping_ratio() const { return std::sqrt(min_damping_ratio2_); }
   /// The time the loads have been gathered over since the last take_loads (s).
   double gathered_time() const { return elapsed_; }
   /// Sum over the contacts of the last evaluation of the force on the membrane along e_r, the
@@ -227,6 +240,7 @@ private:
     unsigned int cell = 0;
     double band_share = 0.0;     // sum_b N_b w_b of the band's node weights (0 without a band)
     dealii::Tensor<1, 3> radial; // e_r at the point
+    double mass = 0.0;           // the particle's (kg): the contact's damping ratio
   };
   std::vector<Spread> spread_; // per group, its winner's
   std::vector<RowHit> hits_;         // per candidate: its nearest point this step
@@ -247,6 +261,13 @@ private:
   std::size_t n_contacts_ = 0;       // of the last evaluation
   dealii::Vector<double> impulse_;    // N s per raw dof
   double elapsed_ = 0.0, dt_ = 0.0;
+  // Holding (set_hold_steps): the last evaluation's nodal forces per raw dof (N; made only when
+  // held, so that evaluating every step adds the same bits as before), and the steps they were
+  // held since, added to the impulse at the next evaluation or take_loads.
+  unsigned int hold_ = 1, held_steps_ = 0;
+  dealii::Vector<double> held_forces_;
+  double min_damping_ratio2_ = std::numeric_limits<double>::infinity();
+  void add_held_impulse();
   unsigned long taken_ = 0; // intervals taken (take_loads)
   double radial_force_ = 0.0, max_overlap_ = 0.0, sum_overlap_ = 0.0, max_stiffness_ = 0.0;
   std::vector<double> band_weight_; // set_band_weights

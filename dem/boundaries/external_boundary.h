@@ -50,7 +50,23 @@
 //    records the contact (stress moments) and books its work in the energy tally; reactions[q]
 //    is the force on the particle of contacts[q] (N, the row's frame): the body takes minus it,
 //    with the contact's stiffnesses (a coupling scheme linearises the contacts with them).
-// Virtual calls: four per body per step, one per thread, and one per contact evaluated.
+//  * holding (hold_steps() > 1): a body whose contacts are far softer than the particles' own
+//    (the membrane's penalty, ~50x softer than steel on steel: its contact period ~260 DEM
+//    steps in the physical specimen) need not be evaluated every step.  Before each evaluation
+//    DemSystem asks every body hold_steps() and evaluates them all again after the least of
+//    those steps, or at the first force evaluation after a neighbour rebuild (the rows are new);
+//    in between it adds each contact's force and torque of the last evaluation to its row
+//    unchanged (held), records the contacts and books their elastic energy as they were, and
+//    tells each body hold_step() instead of the three calls above.  view.window is then the time
+//    since the last evaluation (the held steps and this one): the tangential spring's increment
+//    and the dissipation and work of the evaluation cover it (the law is called with it); the
+//    body keeps count of the steps its reactions acted (its own and the held ones).  Held rather
+//    than applied as one impulse of the whole window: an impulse makes the velocities the law
+//    sees lag it (the physical specimen's sigma_radial -0.7% per held step, measured), a held force
+//    lags the contact by half the window only, a loss of damping ratio pi h / (2 T_c) (T_c the
+//    contact period, h the window) that the holding rule must keep small against the law's.
+// Virtual calls: four per body per step, one per thread, and one per contact evaluated
+// (holding: one a step, hold_step, between evaluations).
 #include "dem/contact/energy_tally.h"
 #include "dem/particles/particle_store.h"
 #include "dem/periodic/periodic_wedge.h"
@@ -106,6 +122,9 @@ struct ParticleView {
   const int *image_turn;              ///< its turn k: image = R^k owner
   const PeriodicWedge &wedge;
   double dt;                          ///< s
+  /// The time since the bodies' last evaluation (s): dt unless they hold their forces
+  /// (ExternalBoundary::hold_steps), then the steps since, this one counted, times dt.
+  double window;
   const ExternalForceLaw *law = nullptr; ///< the run's contact law (DemSystem's evaluations), or null
 };
 
@@ -134,6 +153,11 @@ public:
   virtual void find_contacts(const ParticleView &view, std::vector<const ExternalContact *> &contacts) = 0;
   virtual void receive_reactions(const std::vector<const ExternalContact *> &contacts,
                                  const std::vector<ExternalReaction> &reactions) = 0;
+  /// How many steps, this evaluation's included, its forces may act before the body is
+  /// evaluated again (asked before each evaluation); 1: every step.
+  virtual unsigned int hold_steps() const { return 1; }
+  /// A step on which the body's forces of its last evaluation were held, not evaluated.
+  virtual void hold_step() {}
 };
 
 } // namespace dem

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <type_traits>
 #include <cmath>
 #include <sstream>
@@ -189,6 +190,7 @@ void DemSystem::check_input_packing() const {
 }
 
 void DemSystem::rebuild() {
+  external_held_valid_ = false; // the held forces' rows are renumbered
   const bool periodic = wedge_.periodic();
   if (periodic) {
     carry_.save(list_, p_, images_, wedge_);
@@ -309,40 +311,68 @@ template <class Law> void DemSystem::compute_forces_with() {
 }
 
 // The force evaluation, phase by phase: reset, pair forces with the external boundaries'
-// searches (threaded), mirror pairs, built-in surfaces, external boundaries' contacts, fold
-// images, local damping, overlap check.  Images take part
+// searches (threaded), mirror pairs, built-in surfaces, external boundaries' contacts (or
+// their held forces), fold images, local damping, overlap check.  Images take part
 // in every contact phase before they are folded, so that a force on an image row, whoever
 // computed it, reaches its owner turned back.
 template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tally) {
   OverlapWatch watch;
   ContactRecord *record = reset_forces();
+  // The external boundaries are evaluated together: after the least number of steps any of
+  // them may hold its forces, and at the first evaluation after a rebuild (external_boundary.h).
+  const bool external = !externals_.empty();
+  const bool evaluate = external && (!external_held_valid_ || external_since_ >= external_hold_);
+  const double window = evaluate ? external_since_ * dt_ : dt_;
   // Timed only when there is an external boundary: no clock read per step without one.
-  const RunExternalLaw<Law, Tally> law(p_, pair_constants_, dt_);
-  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, &law};
-  if (!externals_.empty()) {
+  const RunExternalLaw<Law, Tally> law(p_, pair_constants_, window);
+  const ParticleView view{p_, images_.owner().data(), images_.turn().data(), wedge_, dt_, window, &law};
+  unsigned int hold = std::numeric_limits<unsigned int>::max();
+  if (evaluate) {
     const auto begin_start = std::chrono::steady_clock::now();
-    for (const auto &b : externals_)
+    for (const auto &b : externals_) {
+      hold = std::min(hold, std::max(1u, b->hold_steps()));
       b->begin_evaluation(view);
+    }
     times_.external += PhaseClock::since(begin_start);
   }
-  pair_phase<Law>(tally, watch, record, view);
+  pair_phase<Law>(tally, watch, record, view, evaluate);
   const bool periodic = p_.n_rows() > p_.size();
   if (periodic)
     mirror_pair_forces<Law>(p_, pair_constants_, list_, dt_, tally, watch, record);
   for_each_surface([&](auto &surface, std::size_t index) {
     surface_forces<Law>(p_, pair_constants_, surface, index, dt_, tally, watch, record);
   });
-  const auto external_start = externals_.empty() ? std::chrono::steady_clock::time_point()
-                                                 : std::chrono::steady_clock::now();
-  for (std::size_t k = 0; k < externals_.size(); ++k) {
-    ExternalBoundary &b = *externals_[k];
-    external_contacts_.clear();
-    b.find_contacts(view, external_contacts_);
-    external_forces(p_, external_contacts_, law, b.material(), n_builtin_surfaces() + k, external_reactions_, tally,
-                    watch, record);
-    b.receive_reactions(external_contacts_, external_reactions_);
+  const auto external_start = external ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point();
+  if (evaluate) {
+    held_external_.clear();
+    for (std::size_t k = 0; k < externals_.size(); ++k) {
+      ExternalBoundary &b = *externals_[k];
+      external_contacts_.clear();
+      b.find_contacts(view, external_contacts_);
+      const std::size_t index = n_builtin_surfaces() + k;
+      external_forces(p_, external_contacts_, law, b.material(), index, external_reactions_, tally, watch, record);
+      if (hold > 1)
+        for (std::size_t q = 0; q < external_contacts_.size(); ++q) {
+          const ExternalContact &c = *external_contacts_[q];
+          // A body that holds its forces evaluates them in its search (the torques are kept).
+          const ExternalEvaluation *e = c.evaluated;
+          if (!e)
+            throw std::logic_error("an external boundary holding its forces must evaluate its contacts in its search");
+          HeldExternalForce &h = held_external_.emplace_back();
+          h.row = c.row, h.index = index, h.contact = c.contact, h.force = e->reaction.force;
+          h.torque = e->torque + e->couple;
+          h.elastic_normal = e->energy.elastic_normal, h.elastic_tangential = e->energy.elastic_tangential;
+        }
+      b.receive_reactions(external_contacts_, external_reactions_);
+    }
+    external_hold_ = hold, external_since_ = 1, external_held_valid_ = true;
+  } else if (external) {
+    apply_held_external_forces(tally, watch, record);
+    for (const auto &b : externals_)
+      b->hold_step();
+    ++external_since_;
   }
-  if (!externals_.empty())
+  if (external)
     times_.external += PhaseClock::since(external_start);
   if (periodic) {
     const auto images_start = std::chrono::steady_clock::now();
@@ -352,6 +382,20 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
   if (settings_.local_damping > 0.0)
     apply_local_damping();
   check_overlaps(watch);
+}
+
+template <class Tally>
+void DemSystem::apply_held_external_forces(Tally &tally, OverlapWatch &watch, ContactRecord *record) {
+  // As evaluated: the force and torque on the row, the overlap watched, the contact recorded,
+  // its elastic energy (the state it was evaluated in; the window's dissipation and work were
+  // booked then).
+  for (const HeldExternalForce &h : held_external_) {
+    p_.f[h.row] += h.force;
+    p_.t[h.row] += h.torque;
+    tally.normal(h.elastic_normal);
+    tally.tangential(h.elastic_tangential);
+    note_surface_contact(h.row, p_.r[h.row], h.contact, h.force, h.index, watch, record);
+  }
 }
 
 ContactRecord *DemSystem::reset_forces() {
@@ -401,7 +445,8 @@ void DemSystem::external_searches(const ParticleView &view, double &seconds) {
 }
 
 template <class Law, class Tally>
-void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record, const ParticleView &view) {
+void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record, const ParticleView &view,
+                           bool search) {
   const std::size_t n = p_.size(), rows = p_.n_rows();
   const int threads = settings_.threads;
   // The external boundaries' searches run in this phase, after each thread's pairs (see
@@ -410,7 +455,8 @@ void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *rec
   thread_search_seconds_.assign(threads, 0.0);
   if (threads == 1) {
     pair_forces<Law>(p_, pair_constants_, list_, 0, n, dt_, p_.f.data(), p_.t.data(), tally, watch, record);
-    external_searches(view, thread_search_seconds_[0]);
+    if (search)
+      external_searches(view, thread_search_seconds_[0]);
     times_.external += thread_search_seconds_[0];
     return;
   }
@@ -449,7 +495,8 @@ void DemSystem::pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *rec
     }();
     pair_forces<Law>(p_, pair_constants_, list_, thread_bounds_[k], thread_bounds_[k + 1], dt_, F, T, own_tally,
                      watches_[k], own_record);
-    external_searches(view, thread_search_seconds_[k]);
+    if (search)
+      external_searches(view, thread_search_seconds_[k]);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(rows); ++i)

@@ -169,7 +169,7 @@ private:
   // The phases of a force evaluation (compute_forces_impl).
   ContactRecord *reset_forces();
   template <class Law, class Tally>
-  void pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record, const ParticleView &view);
+  void pair_phase(Tally &tally, OverlapWatch &watch, ContactRecord *record, const ParticleView &view, bool search);
   /// The external boundaries' shared searches, by the calling thread; its time in them (s).
   void external_searches(const ParticleView &view, double &seconds);
   void apply_local_damping();
@@ -212,6 +212,20 @@ private:
   std::vector<std::shared_ptr<ExternalBoundary>> externals_;
   std::vector<const ExternalContact *> external_contacts_; // of the boundary being evaluated (its own)
   std::vector<ExternalReaction> external_reactions_;
+  // The external boundaries' forces held between their evaluations (ExternalBoundary::
+  // hold_steps): each contact's row, surface (recorded) and force, as evaluated.
+  struct HeldExternalForce {
+    std::uint32_t row;
+    std::size_t index; // the surface index of the record
+    SurfaceContact contact;
+    Vec3 force, torque;
+    double elastic_normal, elastic_tangential; // J
+  };
+  std::vector<HeldExternalForce> held_external_;
+  unsigned int external_since_ = 1;  // steps since the boundaries' last evaluation, this one counted
+  unsigned int external_hold_ = 1;   // the steps the last evaluation's forces may act
+  bool external_held_valid_ = false; // no rebuild since the last evaluation (the rows are its rows)
+  template <class Tally> void apply_held_external_forces(Tally &tally, OverlapWatch &watch, ContactRecord *record);
   bool record_contacts_ = false;
   ContactRecord record_;
   std::vector<ContactRecord> thread_records_;

@@ -196,6 +196,51 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
   EXPECT_NE(pvd.find("membrane_00000.vtu"), std::string::npos) << pvd;
 }
 
+// The membrane contacts' forces held between evaluations (Coupling/Contact hold, automatic)
+// against their evaluation at every step (Contact hold = 1): the tiny case with steel-stiff
+// spheres (E = 200 GPa, so that its contact period spans ~260 DEM steps, as in the physical
+// specimen: the automatic hold is 4), sheared to 3%.  The means over 1-3% strain: measured
+// |difference| 2.9e-4 (ratio), 2.8e-4 (sigma_axial), 1e-5 (sigma_radial), 6e-4 (eps_v), a
+// round-off control (the latex's modulus x (1 + 7e-13)) 1e-5 .. 3e-5.  Tolerances 2e-3 (eps_v 4e-3):
+// above the holding's own effect, below its defects (the forces applied as one impulse of the
+// window: the physical specimen's sigma_radial -2.0% at 4 steps; a held step not counted in the
+// loads takes a quarter of the contacts' load off the membrane).
+TEST(TriaxialCli, MembraneContactsHeldAsEvaluatedEveryStep) {
+  const std::string prm = write_file("membrane_hold.prm", tiny_case);
+  const std::string common = " --set \"Lateral boundary/Type=membrane\" --set \"Particles/Young's modulus=200e9\""
+                             " --set \"Loading/Final axial strain=0.03\" --set \"Output/Membrane snapshot rows=0\"";
+  std::map<std::string, double> means[2];
+  for (int k = 0; k < 2; ++k) {
+    const fs::path out = work_dir() / (k == 0 ? "every_step" : "held");
+    fs::remove_all(out);
+    std::string log;
+    ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() + common +
+                           (k == 0 ? " --set \"Coupling/Contact hold=1\"" : ""),
+                       log),
+              0)
+        << log;
+    const std::string summary = read_text(out / "summary.json");
+    EXPECT_EQ(summary_number(summary, "contact_hold_steps"), k == 0 ? 1.0 : 4.0) << summary;
+    std::string header;
+    int n = 0;
+    for (const auto &row : read_history(out / "history.csv", header)) {
+      const double strain = std::stod(row.at("axial_strain"));
+      if (row.at("stage") != "shear" || strain < 0.01 || strain > 0.03)
+        continue;
+      ++n;
+      for (const char *column : {"stress_ratio", "sigma_axial", "sigma_radial", "volumetric_strain"})
+        means[k][column] += std::stod(row.at(column));
+    }
+    ASSERT_GT(n, 100);
+    for (auto &[column, sum] : means[k])
+      sum /= n;
+  }
+  for (const char *column : {"stress_ratio", "sigma_axial", "sigma_radial"})
+    EXPECT_NEAR(means[1][column], means[0][column], 2e-3 * std::abs(means[0][column])) << column;
+  EXPECT_NEAR(means[1]["volumetric_strain"], means[0]["volumetric_strain"],
+              4e-3 * std::abs(means[0]["volumetric_strain"]));
+}
+
 namespace {
 // Runs the tiny case under the membrane with `sets` (--set options) into `name`_out and
 // expects the run stopped as a numerical instability (exit 3) whose message contains `what`.

@@ -110,7 +110,7 @@ void evaluate(coupling::MembraneContacts &mc, const dem::ParticleView &view, std
 Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, double psi, double z) {
   Scene s = sphere_at(wedge, psi, z);
   rebuilt(mc, wedge, s);
-  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7, 1e-7};
   std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
   Sample out{contacts.size(), 0.0, dem::Vec3::Zero()};
@@ -196,7 +196,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     // A sphere through its image (k odd: near phi = theta) or its owner; a tangential force too.
     Scene s = sphere_at(wedge, k % 2 ? -0.05 - 0.01 * k : 0.3 + 0.1 * k, 0.2 * H + 0.1 * k * H);
     rebuilt(mc, wedge, s);
-    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7, 1e-7};
     std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
@@ -234,7 +234,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   // (not the last step's): forces 1, 2 and 6 N give 3 N.
   Scene s = sphere_at(wedge, 0.4, 0.5 * H);
   rebuilt(mc, wedge, s);
-  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7, 1e-7};
   for (const double f : {1.0, 2.0, 6.0}) {
     std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
@@ -243,18 +243,50 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   }
   const coupling::ContactLoads loads = mc.take_loads(1e-7);
   EXPECT_NEAR(loads.elapsed, 3e-7, 1e-21);
-  double magnitude2 = 0.0;
-  for (unsigned int i = 0; i < 3; ++i) {
-    double component = 0.0;
-    for (dealii::types::global_dof_index d = i; d < m.n_dofs(); d += 3)
-      component += loads.nodal_forces[d];
-    magnitude2 += component * component;
-  }
+  const auto magnitude = [&](const coupling::ContactLoads &l) { // |sum of the nodal loads| (N)
+    double m2 = 0.0;
+    for (unsigned int i = 0; i < 3; ++i) {
+      double component = 0.0;
+      for (dealii::types::global_dof_index d = i; d < m.n_dofs(); d += 3)
+        component += l.nodal_forces[d];
+      m2 += component * component;
+    }
+    return std::sqrt(m2);
+  };
   // 1e-13: the three steps' normals differ at ~1e-7 rad (the first contact's point converged to
   // the search's xi tolerance, the next steps' Gauss-Newton steps, SurfaceQueries::follow, take
   // up the rest), which shortens the sum by ~1e-14 relative; a load of the last step or the sum
   // would be off by 3 or 6 N.
-  EXPECT_NEAR(std::sqrt(magnitude2), 3.0, 1e-13);
+  EXPECT_NEAR(magnitude(loads), 3.0, 1e-13);
+
+  // Held (set_hold_steps): a reaction counts for every step it acts, its own and the held ones,
+  // and the steps held past an exchange count for the next interval.  1 N for 3 steps and 4 N
+  // for 2 give 11/5 N over 5 steps; then 5 N for 2 steps until the exchange (5 N), held one
+  // step more and 1 N for one step after it (3 N).  Counted once per evaluation, they would
+  // read 2.5, 5 and 1 N.
+  mc.set_hold_steps(3);
+  const auto evaluate_with = [&](double f, int held) {
+    std::vector<const dem::ExternalContact *> contacts;
+    evaluate(mc, view, contacts);
+    ASSERT_EQ(contacts.size(), 1u);
+    mc.receive_reactions(contacts, {dem::ExternalReaction{f * contacts[0]->contact.normal, 1e5, 0.0}});
+    for (int k = 0; k < held; ++k)
+      mc.hold_step();
+  };
+  evaluate_with(1.0, 2);
+  evaluate_with(4.0, 1);
+  coupling::ContactLoads held = mc.take_loads(1e-7);
+  EXPECT_NEAR(held.elapsed, 5e-7, 1e-21);
+  EXPECT_NEAR(magnitude(held), 11.0 / 5.0, 1e-13);
+  evaluate_with(5.0, 1);
+  held = mc.take_loads(1e-7);
+  EXPECT_NEAR(held.elapsed, 2e-7, 1e-21);
+  EXPECT_NEAR(magnitude(held), 5.0, 1e-13);
+  mc.hold_step();
+  evaluate_with(1.0, 0);
+  held = mc.take_loads(1e-7);
+  EXPECT_NEAR(held.elapsed, 2e-7, 1e-21);
+  EXPECT_NEAR(magnitude(held), 3.0, 1e-13);
 }
 
 // A sphere whose nearest point crosses the seam between two rebuilds (its owner row drifts
@@ -278,7 +310,7 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
     return s;
   };
   const auto touch_at = [&](const Scene &s, std::uint32_t row) {
-    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7, 1e-7};
     std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     EXPECT_EQ(contacts.size(), 1u);
@@ -314,7 +346,7 @@ TEST(MembraneContacts, AContactThatEndsForgetsItsTangentialForce) {
               far = at(0.5 * R); // clear by 0.1 mm (within the 1 mm skin), and far inside
   const dem::Vec3 h(0.0, 0.2, 0.1); // N, as the DEM would leave it
   const auto step = [&](const Scene &s) {
-    const dem::ParticleView view{s.particles, nullptr, nullptr, wedge, 1e-7};
+    const dem::ParticleView view{s.particles, nullptr, nullptr, wedge, 1e-7, 1e-7};
     std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     std::vector<dem::ExternalReaction> reactions;
@@ -355,7 +387,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   dem::Vec3 inward = dem::Vec3::Zero();
   for (const dem::Vec3 &v : velocities) {
     s.particles.v[0] = v;
-    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
+    const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt, dt};
     std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
@@ -392,7 +424,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   EXPECT_LT((spring.anchor - uh - shift).norm(), 1e-12 * uh.norm());
   // The next interval starts afresh: a sphere at rest gives an anchor at u_h.
   s.particles.v[0].setZero();
-  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt};
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt, dt};
   std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
   mc.receive_reactions(contacts, {dem::ExternalReaction{2.0 * inward, kn, kt, gamma}});
@@ -428,7 +460,7 @@ struct Seen {
   Point<2> xi;
 };
 Seen seen(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, const Scene &s) {
-  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7};
+  const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7, 1e-7};
   std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
   Seen out;

@@ -15,6 +15,10 @@
 //     by the packing under a moving platen): the same trajectories, indenter forces and energy
 //     books bit for bit over 2,000 steps, every row searched at every step, both threads
 //     taking part.
+//  4. The same pair-phase body holding its forces for 3 steps (hold_steps): evaluated every 3rd
+//     step and at the first evaluation after each rebuild, each evaluation's window the steps
+//     since the last one (their sum the run's time), and on every held step the rows carry the
+//     forces of the last evaluation as recorded then, bit for bit.
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
 #include "dem/packing/wedge_region.h"
@@ -170,6 +174,7 @@ public:
   LoopIndenter(const Vec3 &centre, double radius, Mode mode)
       : HookIndenter(centre, radius, Vec3::Zero(), 0), mode_(mode) {}
   void begin_evaluation(const ParticleView &view) override {
+    windows.push_back(view.window);
     const std::uint32_t rows = view.particles.n_rows();
     overlaps_.assign(rows, 0.0);
     searched_by_.assign(rows, -1);
@@ -183,6 +188,11 @@ public:
     if (mode_ != Mode::serial)
       overlaps_of_rows(view);
   }
+  /// Holding its forces `steps` steps (1: not at all); the windows of its evaluations (s).
+  void set_hold(unsigned int steps) { hold_ = steps; }
+  unsigned int hold_steps() const override { return hold_; }
+  void hold_step() override { ++held_; }
+  long held_steps() const { return held_; }
   void collect(const ParticleView &view, std::vector<ExternalContact> &out) override {
     if (mode_ == Mode::serial)
       overlaps_of_rows(view);
@@ -199,6 +209,7 @@ public:
   }
   /// Rows searched by thread 0 and by the others, over the run.
   const std::array<long, 2> &rows_by_thread() const { return by_thread_; }
+  std::vector<double> windows; // view.window of every evaluation (s)
   /// Contacts whose forces thread 0 and the others evaluated, over the run.
   const std::array<long, 2> &forces_by_thread() const { return forces_by_thread_; }
 
@@ -223,6 +234,8 @@ private:
   std::vector<ExternalContact> contacts_;
   std::vector<ExternalEvaluation> evaluations_;
   std::array<long, 2> by_thread_{0, 0}, forces_by_thread_{0, 0};
+  unsigned int hold_ = 1;
+  long held_ = 0;
 };
 
 /// A packing in the 90 degree wedge of radius 6 mm, height 6 mm.
@@ -233,6 +246,28 @@ Packing wedge_packing(int n, unsigned seed) {
   spec.target_porosity = 0.45;
   spec.seed = seed;
   return PackingGenerator(spec).run();
+}
+
+DemSettings two_threads_in_the_wedge() {
+  DemSettings s;
+  s.wedge_sectors = 4;
+  s.threads = 2;
+  return s;
+}
+
+/// The packing's spheres clear of the indenter at c0 (in every copy), in the cylinder of radius
+/// R, pressed on by a top platen moving down at 2 m/s from z = H.
+void press_on_indenter(DemSystem &sys, const Packing &pack, const Vec3 &c0, double R, double H) {
+  for (std::size_t i = 0; i < pack.radii.size(); ++i) {
+    bool clear = true;
+    for (int k = 0; k < 4; ++k)
+      clear = clear && (PeriodicWedge(4).rotation(k) * pack.centres[i] - c0).norm() > r + pack.radii[i];
+    if (clear)
+      sys.add_particle(pack.centres[i], pack.radii[i], 0);
+  }
+  const std::size_t bottom = sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
+  const std::size_t top = sys.add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
+  sys.set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
 }
 
 } // namespace
@@ -298,9 +333,7 @@ TEST(ExternalBoundary, HookPlatenEqualsTheBuiltInPlaten) {
 TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
   const double R = 12 * r, H = 12 * r;
   const Packing pack = wedge_packing(4, 5);
-  DemSettings s;
-  s.wedge_sectors = 4;
-  s.threads = 2;
+  DemSettings s = two_threads_in_the_wedge();
   s.track_energy = true;
   const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
   using Mode = LoopIndenter::Mode;
@@ -312,16 +345,7 @@ TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
     bodies.push_back(std::make_shared<LoopIndenter>(c0, r, mode));
     DemSystem &sys = *systems.back();
     sys.add_external_boundary(bodies.back());
-    for (std::size_t i = 0; i < pack.radii.size(); ++i) {
-      bool clear = true; // of the indenter in every copy
-      for (int k = 0; k < 4; ++k)
-        clear = clear && (PeriodicWedge(4).rotation(k) * pack.centres[i] - c0).norm() > r + pack.radii[i];
-      if (clear)
-        sys.add_particle(pack.centres[i], pack.radii[i], 0);
-    }
-    const std::size_t bottom = sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
-    const std::size_t top = sys.add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
-    sys.set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
+    press_on_indenter(sys, pack, c0, R, H);
     sys.initialize();
   }
   int touching = 0;
@@ -463,4 +487,71 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
   EXPECT_GE(blocks_in_contact, 4);
   EXPECT_GT(images_touching, 0.0); // image rows did touch the indenter
   EXPECT_GT(in_wedge.neighbour_rebuilds(), 1u);
+}
+
+TEST(ExternalBoundary, HeldForcesActAsEvaluatedBetweenEvaluations) {
+  const double R = 12 * r, H = 12 * r;
+  const Packing pack = wedge_packing(4, 5);
+  const DemSettings s = two_threads_in_the_wedge();
+  const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
+  const Vec3 c0(0.5 * R, 0.0, 0.3 * H);
+  DemSystem sys(mats, s);
+  auto body = std::make_shared<LoopIndenter>(c0, r, LoopIndenter::Mode::pair_phase_forces);
+  const unsigned int hold = 3;
+  body->set_hold(hold);
+  sys.add_external_boundary(body);
+  press_on_indenter(sys, pack, c0, R, H);
+  sys.set_record_contacts(true);
+  sys.initialize();
+  const std::uint32_t index = static_cast<std::uint32_t>(sys.n_walls() + 1); // the body's: after the walls and the cylinder
+  const auto body_contacts = [&] {
+    std::vector<RecordedContact> out;
+    for (const RecordedContact &c : sys.recorded_contacts())
+      if (c.wall && c.j == index)
+        out.push_back(c);
+    return out;
+  };
+  const int steps = 2000;
+  std::vector<RecordedContact> evaluated;
+  const std::size_t initial = body->windows.size(); // initialize()'s evaluation
+  std::size_t evaluations = initial, forced = 0, held_with_contacts = 0;
+  std::uint64_t rebuilds = sys.neighbour_rebuilds();
+  unsigned int since = 0;
+  int last_evaluated = 0; // steps up to and including the last evaluation
+  for (int step = 0; step < steps; ++step) {
+    sys.step();
+    const bool rebuilt = sys.neighbour_rebuilds() != rebuilds;
+    rebuilds = sys.neighbour_rebuilds();
+    ++since;
+    if (body->windows.size() > evaluations) { // evaluated at this step
+      ASSERT_EQ(body->windows.size(), evaluations + 1);
+      ASSERT_TRUE(since == hold || rebuilt || evaluations == 0) << "step " << step << ": " << since << " steps since";
+      forced += since < hold;
+      EXPECT_DOUBLE_EQ(body->windows.back(), since * sys.time_step()) << "step " << step;
+      evaluations = body->windows.size();
+      evaluated = body_contacts();
+      since = 0;
+      last_evaluated = step + 1;
+    } else { // held: the last evaluation's contacts and forces, as they were
+      ASSERT_LT(since, hold) << "step " << step;
+      const std::vector<RecordedContact> now = body_contacts();
+      ASSERT_EQ(now.size(), evaluated.size()) << "step " << step;
+      for (std::size_t q = 0; q < now.size(); ++q) {
+        EXPECT_EQ(now[q].i, evaluated[q].i);
+        EXPECT_EQ(now[q].force, evaluated[q].force) << "step " << step;
+        EXPECT_EQ(now[q].normal, evaluated[q].normal);
+      }
+      held_with_contacts += !now.empty();
+    }
+  }
+  // Every step is an evaluation or a held step, and the windows add up to the run's time.
+  EXPECT_EQ(static_cast<long>(body->windows.size() - initial) + body->held_steps(), steps);
+  double total = 0.0;
+  for (const double w : body->windows)
+    total += w;
+  EXPECT_NEAR(total, (last_evaluated + static_cast<double>(initial)) * sys.time_step(), 1e-12 * steps * sys.time_step());
+  EXPECT_GT(held_with_contacts, 300u); // the indenter was pressed on while held
+  EXPECT_GT(forced, 0u);               // rebuilds cut some holds short
+  EXPECT_GT(body->forces_by_thread()[0], 50); // both threads evaluated
+  EXPECT_GT(body->forces_by_thread()[1], 50);
 }
