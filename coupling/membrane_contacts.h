@@ -121,7 +121,7 @@ public:
   /// which takes omega h dt / 4 off its damping ratio.
   double min_damping_ratio() const { return std::sqrt(min_damping_ratio2_); }
   /// The time the loads have been gathered over since the last take_loads (s).
-  double gathered_time() const { return elapsed_; }
+  double gathered_time() const { return elapsed_ + held_steps_ * dt_; } // the held steps not yet added too
   /// Sum over the contacts of the last evaluation of the force on the membrane along e_r, the
   /// horizontal unit vector away from the axis at the contact point (N): what a lateral stress
   /// gauge reads (along the membrane's normal instead, the tiny test specimen's shear read 0.2%

@@ -65,6 +65,11 @@
 //    sees lag it (the physical specimen's sigma_radial -0.7% per held step, measured), a held force
 //    lags the contact by half the window only, a loss of damping ratio pi h / (2 T_c) (T_c the
 //    contact period, h the window) that the holding rule must keep small against the law's.
+//    What holding gives up, at O(h dt): a contact made between evaluations acts from the next
+//    one (its first tangential increment covers the window); the overlap watch and the record
+//    see the evaluation's state; the energy books close to O(F' v h dt), the window's work being
+//    booked with the new force.  With rolling resistance in the run nothing is held (its couple
+//    is capped to stop a spin within one step).
 // Virtual calls: four per body per step, one per thread, and one per contact evaluated
 // (holding: one a step, hold_step, between evaluations).
 #include "dem/contact/energy_tally.h"

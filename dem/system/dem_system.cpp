@@ -329,8 +329,10 @@ template <class Law, class Tally> void DemSystem::compute_forces_impl(Tally &tal
   unsigned int hold = std::numeric_limits<unsigned int>::max();
   if (evaluate) {
     const auto begin_start = std::chrono::steady_clock::now();
+    // Not held with rolling resistance: its couple is capped to stop a spin within one step
+    // (contact_law.h), and held for more it would turn the spin back.
     for (const auto &b : externals_) {
-      hold = std::min(hold, std::max(1u, b->hold_steps()));
+      hold = rolling_ ? 1u : std::min(hold, std::max(1u, b->hold_steps()));
       b->begin_evaluation(view);
     }
     times_.external += PhaseClock::since(begin_start);
