@@ -7,8 +7,9 @@ enum class SchemeKind { stabilised, explicit_dynamic };
 
 /// The automatic hold of the membrane contacts' forces (CouplingParameters::contact_hold): at
 /// most this fraction of the same period (the physical specimen: 4 steps of its ~260, which
-/// moves the means over 1-3% strain by <= 1.4e-3 against evaluating every step, a round-off
-/// control 1.5e-4, and cuts the contacts' time by 63%; README, "The membrane test") ...
+/// moves the default example's means over 1-3% strain by <= 3.3e-4, eps_v 1.8e-3, against
+/// evaluating every step, a round-off control <= 4.5e-4, and cuts the contacts' time by ~63%;
+/// README, "The membrane test") ...
 inline constexpr double automatic_hold_fraction = 1.0 / 60.0;
 /// ... and at most zeta T / (2 pi), zeta the contacts' least damping ratio: the held force lags
 /// by half the hold, which takes omega h dt / 4 off the damping ratio, here at most zeta / 4.

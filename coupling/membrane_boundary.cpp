@@ -280,10 +280,9 @@ double MembraneBoundary::contact_period() const {
   return 2.0 * M_PI * std::sqrt(m / k);
 }
 
-unsigned int MembraneBoundary::choose_interval() const {
+unsigned int MembraneBoundary::choose_interval(double period) const {
   if (parameters_.interval > 0)
     return parameters_.interval;
-  const double period = contact_period();
   if (!(period > 0.0))
     return interval_; // no contact yet: as before
   // A twentieth of the contact period, capped by the scheme's stable interval.
@@ -293,10 +292,9 @@ unsigned int MembraneBoundary::choose_interval() const {
   return static_cast<unsigned int>(std::clamp(steps, 1.0, 1e6));
 }
 
-unsigned int MembraneBoundary::choose_hold() const {
+unsigned int MembraneBoundary::choose_hold(double period) const {
   if (parameters_.contact_hold > 0)
     return std::min(parameters_.contact_hold, interval_);
-  const double period = contact_period();
   if (!(period > 0.0))
     return 1;
   // A held force lags its contact by half the hold h: the damping ratio loses omega h dt / 4,
@@ -325,8 +323,9 @@ void MembraneBoundary::exchange() {
     coupling_seconds_ += seconds_since(start);
     return;
   }
-  interval_ = choose_interval();
-  contacts_->set_hold_steps(choose_hold());
+  const double period = contact_period();
+  interval_ = choose_interval(period);
+  contacts_->set_hold_steps(choose_hold(period));
   ContactLoads gathered = contacts_->take_loads(interval_ * dt);
   fem::MembraneLoads loads;
   loads.pressure = pressure_;

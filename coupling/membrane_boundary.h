@@ -135,9 +135,10 @@ private:
   /// 2 pi sqrt(m/k), the lightest particle on the stiffest contact of the last evaluation (s;
   /// 0 without contacts).
   double contact_period() const;
-  unsigned int choose_interval() const;
-  /// The steps the contacts' forces are held (CouplingParameters::contact_hold or automatic).
-  unsigned int choose_hold() const;
+  /// The interval and the contacts' hold (CouplingParameters::interval, contact_hold, or
+  /// automatic from `period`, contact_period()).
+  unsigned int choose_interval(double period) const;
+  unsigned int choose_hold(double period) const;
   /// Throws dem::NumericalInstability with the step, time and `what`.
   [[noreturn]] void fail(const std::string &what) const;
   void watch_oscillation(double total_load);
