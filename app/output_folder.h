@@ -1,9 +1,9 @@
 #pragma once
 // The output folder of a run (--output), checked before any work.  A folder that already holds
-// results is refused unless --overwrite is given: results were silently overwritten, and a
-// failed rerun left a new history.csv beside the old summary.json.  A folder that cannot be
-// created or written (under a regular file, in /proc, read-only) used to fail only after the
-// packing generation.
+// results is refused unless --overwrite is given: else results would be overwritten silently,
+// and a failed rerun would leave a new history.csv beside the old summary.json.  A folder that
+// cannot be created or written (under a regular file, in /proc, read-only) is refused here, not
+// after the packing generation.
 #include <string>
 #include <vector>
 

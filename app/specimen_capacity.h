@@ -1,7 +1,8 @@
 #pragma once
-// Whether the specimen can be made at all, checked before any work.  A wedge too narrow for the
-// largest sphere used to fail deep inside the packing generator, blaming the porosity; a huge
-// specimen (R = H = 10 m of d = 5 mm balls: ~7e9 spheres) used to start generating.
+// Whether the specimen can be made at all, checked before any work.  Unchecked, a wedge too
+// narrow for the largest sphere would fail deep inside the packing generator, blaming the
+// porosity, and a huge specimen (R = H = 10 m of d = 5 mm balls: ~7e9 spheres) would start
+// generating.
 //
 // A sphere of radius r in the wedge of angle theta (n = 360/theta sectors, n >= 2) lies at
 // distance 2 rho sin(theta/2) from its own periodic image, rho its distance from the axis; clear

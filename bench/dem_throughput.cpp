@@ -1,5 +1,5 @@
 // Throughput of the DEM engine on a dense, gravity-settled random packing of Hertz-Mindlin
-// spheres in a box with frictional walls (the scene of the issue that set the target):
+// spheres in a box with frictional walls (the scene the throughput target is set on):
 //   d = 5 mm, rho = 7800 kg/m^3, E = 70 GPa, nu = 0.3, mu = 0.3, e = 0.5, dt = 0.2 T_R,
 //   neighbour skin 0.1 d.
 // Usage: dem_throughput --particles N --steps S [--threads T] [--settle-steps K] [--seed X]

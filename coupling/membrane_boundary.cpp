@@ -284,7 +284,7 @@ unsigned int MembraneBoundary::choose_interval(double period) const {
   if (parameters_.interval > 0)
     return parameters_.interval;
   if (!(period > 0.0))
-    return interval_; // no contact yet: as before
+    return interval_; // no contact yet: the interval unchanged
   // A twentieth of the contact period, capped by the scheme's stable interval.
   const double accurate = period / 20.0;
   const double stable = scheme_->stable_interval(*membrane_, contacts_->max_stiffness());

@@ -3,42 +3,42 @@
 // deformed, curved membrane surface (fem::SurfaceQueries), their tangential histories, and
 // the reactions gathered for the membrane as nodal impulses.
 //
-// One contact per particle: the closest point of the whole surface near the sphere.  At every
-// neighbour rebuild each row (owned and image) whose sphere could reach the surface before
-// the next rebuild gets its candidate cells (boxes within r + skin, SurfaceQueries::
-// cells_near); each step the closest point is searched in the cell of the last step's contact
-// first, by one Gauss-Newton step from its reference point (SurfaceQueries::follow), and in
-// every candidate when that point lies on the cell's boundary (the minimum lies beyond it), or
-// near an edge across which a nearer point can lie, or there is no last contact: each cell
-// from its own nearest point of the last step by one Gauss-Newton step where the row searched
-// it then, else from the sphere's chart (the physical specimen's shear sends ~110 rows a step
-// there, two cells each left after the box pruning, nearest(); from the chart each took
-// several evaluations, its search to convergence).  Near an edge: the surface has kinks at
-// the edges (u_h is only continuous there); for a sphere at distance d from a cell, its foot
-// at e from an edge whose kink is alpha, the cell across
-// holds a nearer point only where e < d tan(alpha / 2) (two flat facets: the concave side's
-// foot is at e sin(alpha) + d cos(alpha), nearer than d below that e; the convex side's
-// never).  Within twice that (alpha the larger kink of the edge's two vertices, measured at
-// each exchange; the factor for the facets' curvature) every candidate is searched; an edge
-// on the mesh's boundary has nothing across.  A sphere on an edge or a vertex thus gets one
-// contact, its distance continuous across it.  (Within 2 r sin(alpha) of any edge, alpha the
-// cell's largest kink, as before: the kinks grow as the membrane drapes and wrinkles, and by
-// 10% strain the physical specimen sent ~220 rows a step, 1,700 cells, to the full search.
-// A variant that searched only the cells across the near edges, checked against the full
-// search over every candidate in a diagnostic run, found no nearer point in 1.7e6 checks over
-// the tiny specimen's run and 1.2e8 over the physical one's to 6% strain, but moved the tiny
-// specimen's mean ratio by +0.2% through the cell its contacts on an edge were given; see the
-// issue's notes.)
+// One contact per particle: the closest point of the whole surface near the sphere.
+//
+// Candidates: at every neighbour rebuild each row (owned and image) whose sphere could reach
+// the surface before the next rebuild gets the cells whose boxes lie within r + skin
+// (SurfaceQueries::cells_near).  Each step the closest point is searched in the cell of the
+// last step's contact first, by one Gauss-Newton step from its reference point
+// (SurfaceQueries::follow).  Every candidate is searched when that point lies on the cell's
+// boundary (the minimum lies beyond it), or near an edge across which a nearer point can lie,
+// or there is no last contact: each cell by one Gauss-Newton step from its own nearest point of
+// the last step where the row searched it then, else from the sphere's chart to convergence
+// (nearest(); several evaluations a cell, and the physical specimen's shear sends ~110 rows a
+// step to this search, two cells each after the box pruning).
+//
+// Near an edge: u_h is only continuous across the edges, so the surface has kinks there.  For a
+// sphere at distance d from a cell, its foot at e from an edge whose kink is alpha, the cell
+// across holds a nearer point only where e < d tan(alpha / 2) (two flat facets: the concave
+// side's foot is at e sin(alpha) + d cos(alpha), nearer than d below that e; the convex side's
+// never).  Within 2 d tan(alpha / 2) (alpha the larger kink of the edge's two vertices, measured
+// at each exchange; the factor 2 for the facets' curvature) every candidate is searched; an
+// edge on the mesh's boundary has nothing across.  A sphere on an edge or a vertex thus gets one
+// contact, its distance continuous across it.  The bound is per edge, not per cell: the kinks
+// grow as the membrane drapes and wrinkles, and a cell-wide bound (2 r sin(alpha) of any edge,
+// alpha the cell's largest kink) sent ~220 rows a step, 1,700 cells, of the physical specimen at
+// 10% strain to the full search.  Every candidate, not only the cells across the near edges: a
+// contact on an edge must not depend on which cell is searched first (the cell it is given
+// moved the tiny specimen's mean stress ratio by 0.2%).
 //
 // Candidates clear of the surface are not searched every step.  A row found at a gap g (m)
 // from the surface, with its centre at x_0, cannot touch it while
 //   |x - x_0| + (surface travel since) < g,
 // the distance to a surface being 1-Lipschitz in the point and changing by at most how far
 // the surface's points move (SurfaceQueries::max_point_motion, added up over the exchanges;
-// a search within an interval counts the surface's travel from that interval's start).  So each step costs a closest
-// point only for the rows in or near contact; the others cost a squared distance.  The
-// contacts found are the same (the tiny test specimen's history.csv identical byte for byte,
-// its contact search 3.5x faster).
+// a search within an interval counts the surface's travel from that interval's start).  So
+// each step costs a closest point only for the rows in or near contact, the others a squared
+// distance; the contacts found are those of a search of every row (3.5x cheaper on the tiny
+// specimen).
 //
 // The periodic seam: the mesh covers the wedge only.  A particle near the plane phi = 0 meets
 // the part of the membrane across it as the mesh near phi = theta, through its image row (the
@@ -249,9 +249,9 @@ private:
   std::vector<Touch> touch_;           // by particle id
   // By particle id: the tangential force on the particle of its contact, mesh frame (N).  The
   // contacts point at these (ExternalContact::history), so they must not move between the
-  // search and the contact law.  (Apart from touch_ since the contact law ran serially: in one
-  // record with the touch's fields each of its reads fetched a cache line the other thread had
-  // just written, 3% of the physical specimen's wall time.)
+  // search and the contact law.  Apart from touch_: in one record with the touch's fields each
+  // read of the contact law (serial) fetched a cache line a search thread had just written (3%
+  // of the physical specimen's wall time).
   std::vector<dem::Vec3> histories_;
   struct Stiffness {
     double normal, tangential; // k_n, k_t (N/m)
@@ -262,7 +262,7 @@ private:
   dealii::Vector<double> impulse_;    // N s per raw dof
   double elapsed_ = 0.0, dt_ = 0.0;
   // Holding (set_hold_steps): the last evaluation's nodal forces per raw dof (N; made only when
-  // held, so that evaluating every step adds the same bits as before), and the steps they were
+  // held, so that evaluating every step adds the same bits as not holding), and the steps they were
   // held since, added to the impulse at the next evaluation or take_loads.
   unsigned int hold_ = 1, held_steps_ = 0;
   dealii::Vector<double> held_forces_;

@@ -42,12 +42,11 @@
 // residual compression at 0.1% of what the plain neo-Hookean carries and multiplies the
 // tangent's condition number by ~1e3, harmless for the direct LU; a Newton step that turns a
 // wrinkled point taut overshoots by up to 1/eps, which the line search's halvings absorb
-// (Membrane/Newton/Maximum line search halvings).  Measured on the shortened sleeve of the
-// unit tests (TensionField.ShortenedSleeve...; 4 x 8 Q2 cells, 5-10% shortening, eight
-// pressures and load-step counts, Newton allowed 40 iterations and 30 halvings per load
-// step): eps = 1e-2 stalled Newton in two cases on a near-singular
-// tangent (full steps of ~1 m; presumably the 10x larger residual compression buckling the
-// sheet), eps = 1e-4 in five (overshoots of 1e4, stalled line searches); 1e-3 converged in all
+// (Membrane/Newton/Maximum line search halvings).  eps lies between two failures on the
+// shortened sleeve of the unit tests (TensionField.ShortenedSleeve...; 4 x 8 Q2 cells, 5-10%
+// shortening, eight pressures and load-step counts, 40 Newton iterations and 30 halvings per
+// load step): eps = 1e-2 stalls Newton in two cases on a near-singular tangent (full steps of
+// ~1 m), eps = 1e-4 in five (overshoots of 1e4, stalled line searches); 1e-3 converges in all
 // eight, with at most 16 halvings.
 //
 // Thickness stretch of the relaxed state: taut l3 = 1/(l1 l2); wrinkled l3 = l1^-1/2 (the

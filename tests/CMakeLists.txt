@@ -80,5 +80,5 @@ endfunction()
 
 wedge_add_app_test(test_app_packing_hdf5 app/test_packing_hdf5.cpp unit)
 wedge_add_app_test(test_app_triaxial_cli app/test_triaxial_cli.cpp regression)
-# The inputs and outputs of `triaxial run` (issue 8): short runs of the program.
+# The inputs and outputs of `triaxial run`: short runs of the program.
 wedge_add_app_test(test_app_triaxial_inputs app/test_triaxial_inputs.cpp regression)

@@ -1,4 +1,4 @@
-// The inputs and outputs of `triaxial run` checked before any work (issue 8): every bad input
+// The inputs and outputs of `triaxial run` checked before any work: every bad input
 // stops with exit code 2 naming the file and line (or the --set override) and "Section/Entry"
 // with its range; the output folder and file names; threads; progress; SIGINT / SIGTERM.
 #include "triaxial_cli.h"
@@ -196,7 +196,8 @@ TEST(TriaxialInputs, WedgeAngleAndNumberOfSectorsTogetherAreRefused) {
   EXPECT_EQ(app::read_parameters(one, {"Geometry/Number of sectors=6"}).geometry.n_sectors(), 6u);
 }
 
-// Formerly: the packing generator blamed the porosity and suggested raising "max_iterations".
+// Named before the packing generator, whose error would blame the porosity and suggest raising
+// "max_iterations".
 TEST(TriaxialInputs, WedgeTooNarrowForTheSpheresNamesGeometry) {
   const std::string sectors =
       write_file("sectors.prm", "subsection Geometry\n  set Number of sectors = 360\nend\n");

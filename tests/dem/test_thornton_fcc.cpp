@@ -13,7 +13,7 @@
 // number goes from 9.95 to 9.32 only (spheres at the outline lose a contact), checked below.
 // At R = 10.2, 14.6 or 16.5 r the same consolidation collapses part of the array (Z 4.6-6.7):
 // the sheared specimen is then no longer the array of the theory and the peak ratio falls
-// 14-18% below it (measured while writing this test).  Measured here,
+// 14-18% below it.  In this test the
 // interior stress averages (particle stress moments away from the walls) read 6-10% below the
 // theory: the deformation is not homogeneous, and the boundary averages are what the
 // seed paper and the laboratory report.

@@ -83,7 +83,7 @@ TEST(CriticalTimeStep, LinearLawPairMatchesTheReducedMassLimit) {
   const double measured = 0.5 * (lo + hi), exact = 2.0 * std::sqrt(m / (2 * k + k_wall));
   std::printf("critical step: predicted %.6e s, measured %.6e s, exact chain limit %.6e s\n", predicted, measured,
               exact);
-  // The boundary is sharp to ~1e-4 (see stable()); the old 2 sqrt(m/k) is 41% off.
+  // The boundary is sharp to ~1e-4 (see stable()); the single-spring 2 sqrt(m/k) is 41% off.
   EXPECT_NEAR(measured / exact, 1.0, 2e-4);
   EXPECT_NEAR(measured / predicted, 1.0, 2e-4);
   // The automatic step (factor 0.2) is stable with a margin of 5.

@@ -496,7 +496,8 @@ TEST(PointForces, ConserveForceAndMoment) {
 // ------------------------------------------------------------ tangent and Newton rate
 // K v against the central difference (r(u + h v) - r(u - h v)) / 2h at a strongly deformed
 // state with follower pressure, on a periodic wedge, for every material.  The difference
-// quotient has truncation error ~h^2 |r'''| ~ 1e-10 relative; 1e-6 is the bound.  The
+// quotient has truncation error ~h^2 |r'''| ~ 1e-10 relative; 1e-6 is far above it and far
+// below the O(1) error of a wrong tangent term.  The
 // state (bulge, twist, and the platens holding u_z = 0 against the field's 3% stretch) is taut
 // at some quadrature points and wrinkled at others (counted below for the tension field).
 TEST(MembraneTangent, MatchesFiniteDifferences) {

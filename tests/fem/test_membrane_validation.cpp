@@ -30,7 +30,7 @@ double inflate(Membrane &m, double lambda, unsigned int load_steps) {
 } // namespace
 
 // Long tube, ends sliding radially, fixed axially: p = (mu t0 / R0)(1 - lambda^-4).  The
-// issue's bound is 0.5% up to lambda = 1.5 (Q2, 8 cells per quarter).  Refining Q1 reduces
+// required accuracy is 0.5% up to lambda = 1.5 (Q2, 8 cells per quarter).  Refining Q1 reduces
 // the error at the rate of the interpolation of the circle, h^2.
 TEST(TubeInflation, HoopStretchMatchesAnalyticSolution) {
   for (double lambda : {1.1, 1.3, 1.5}) {
@@ -98,7 +98,7 @@ TEST(PeriodicWedge, EqualsTheClosedTube) {
 // Dynamic relaxation with the explicit stepper reaches the Newton equilibrium: sealed tube
 // inflated to ~1.2, damping near critical for the fundamental mode.  The run stops when the
 // out-of-balance force is 1e-6 of the initial one, which bounds the displacement error far
-// below the 0.1%.
+// below the required 0.1%.
 TEST(ExplicitDynamics, ReachesTheQuasiStaticEquilibrium) {
   MembraneParameters p = scenes::tube(4, 4, 8, 1, EdgeCondition::sealed);
   MembraneLoads loads;
