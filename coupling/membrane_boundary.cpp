@@ -20,6 +20,51 @@ namespace coupling {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The coupling's safety thresholds.
+namespace limits {
+// The support floor: a node carries its share of the vacuum p A_node within this fraction of
+// the smallest particle radius, k* = p A_node / (0.1 r): unsupported, it moves by at most 0.1 r
+// an exchange.
+constexpr double floor_travel = 0.1;
+// The membrane rests on the specimen once its contacts carry this share of the vacuum's load
+// p A; below, it approaches it (the speed limit sets its motion, and the overlaps start at 0).
+constexpr double resting_share = 0.5;
+// The interval (DEM steps) while the membrane keeps its shape (a mould, or no vacuum yet) and
+// none is set: nothing is exchanged, so only the cost of the exchanges counts.
+constexpr unsigned int shape_kept_interval = 100;
+// The automatic interval: the contact period over this many intervals, so that a contact's
+// oscillation is sampled ~20 times a period.
+constexpr double intervals_per_period = 20.0;
+// The specimen outruns the speed limit: the contacts carry more than 1.25 p A_r at the limit
+// 50 exchanges in a row.  At the default limit they carry at most 1.03 p A_r (the tiny
+// specimen's whole run; the physical specimen's middle rows 1.02, its whole membrane 1.006 at
+// 10% strain); a limit below the specimen's speed read 1.26 at 0.4% strain (sigma_radial
+// 148 kPa for sigma_3 = 80 kPa at 0.02 m/s).
+constexpr double outrun_load_ratio = 1.25;
+constexpr unsigned int outrun_exchanges = 50;
+// Too long an interval: the membrane moves by more than max_motion_fraction of the deepest
+// overlap 5 exchanges in a row (a single one happens as it reaches the specimen), or once by 10
+// times as much (an interval that long may see few exchanges in all).
+constexpr unsigned int too_fast_exchanges = 5;
+constexpr double too_fast_once_factor = 10.0;
+// Nodes held at the speed limit: at most one free node in 10 (a local event: most of the
+// membrane outrunning the limit is the membrane settling, scaled back whole; on Thornton's FCC
+// array 34 of 36 nodes outran it at once, and held each on its own they left the lateral stress
+// 37-500% off sigma_3), by springs 1e3 times the stiffest contact or support floor (the node
+// within ~1e-3 of its free motion of the limit, a few nm, while the rest finds its balance).
+constexpr std::size_t held_nodes_divisor = 10;
+constexpr double held_node_stiffness_factor = 1e3;
+// A growing oscillation of the exchanged loads: over blocks of 20 exchanges, the increments'
+// rms grows by more than 2x 4 blocks in a row (16x over 80 exchanges: noise has a steady rms, a
+// loading ramp's changes grow by far less), they alternate (lag-1 autocorrelation below -0.3;
+// white noise's increments have -0.5), and the last block's rms exceeds 25% of the load.
+constexpr std::size_t oscillation_block = 20;
+constexpr double oscillation_growth = 2.0;
+constexpr unsigned int oscillation_blocks = 4;
+constexpr double oscillation_correlation = -0.3;
+constexpr double oscillation_share = 0.25;
+} // namespace limits
 } // namespace
 
 MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen,
@@ -140,10 +185,11 @@ MembraneBoundary::MembraneBoundary(dem::DemSystem &sys, std::size_t bottom_plate
 }
 
 void MembraneBoundary::add_support_floor(fem::MembraneLoads &loads) const {
-  // A node whose contacts hold it with less than k* = p A_node / (0.1 r) (the stiffness that
-  // carries its share of the vacuum within a tenth of a particle radius) gets a spring of the
-  // difference, relaxed where it is: a node no particle supports, or whose contacts have just
-  // begun (a Hertz contact's stiffness 2 E* sqrt(r delta) vanishes with the overlap), then moves
+  // A node whose contacts hold it with less than k* = p A_node / (0.1 r) (limits::floor_travel:
+  // the stiffness that carries its share of the vacuum within a tenth of a particle radius) gets
+  // a spring of the difference, relaxed where it is: a node no particle supports, or whose
+  // contacts have just begun (a Hertz contact's stiffness 2 E* sqrt(r delta) vanishes with the
+  // overlap), then moves
   // by at most 0.1 r per exchange instead of collapsing under the pressure (a membrane under
   // pressure without support has no equilibrium).  Consolidated, the contacts hold every node
   // far above k* (each ~1e5-1e6 N/m against k* ~ 3e4 N/m for 5 mm balls at 80 kPa): no floor,
@@ -172,7 +218,7 @@ void MembraneBoundary::add_support_floor(fem::MembraneLoads &loads) const {
   const bool every = parameters_.support_every_node;
   for (const FreeNode &n : nodes_) {
     const double area = m.lumped_mass()[n.dof] / rho_t; // int N_I dA (m^2)
-    const double needed = pressure_ * area / (0.1 * r_min_);
+    const double needed = pressure_ * area / (limits::floor_travel * r_min_);
     if (!every && support[n.dof] >= needed)
       continue;
     fem::PointSpring s;
@@ -286,7 +332,7 @@ unsigned int MembraneBoundary::choose_interval(double period) const {
   if (!(period > 0.0))
     return interval_; // no contact yet: the interval unchanged
   // A twentieth of the contact period, capped by the scheme's stable interval.
-  const double accurate = period / 20.0;
+  const double accurate = period / limits::intervals_per_period;
   const double stable = scheme_->stable_interval(*membrane_, contacts_->max_stiffness());
   const double steps = std::floor(std::min(accurate, stable) / sys_.time_step());
   return static_cast<unsigned int>(std::clamp(steps, 1.0, 1e6));
@@ -307,26 +353,53 @@ unsigned int MembraneBoundary::choose_hold(double period) const {
 
 void MembraneBoundary::exchange() {
   const auto start = Clock::now();
-  const double dt = sys_.time_step();
   started_ = true;
   steps_in_interval_ = 0;
   ++exchanges_;
-  const dealii::Vector<double> &u = membrane_->displacement();
   if (fixed_ || pressure_ == 0.0 || contacts_->gathered_time() == 0.0) {
-    contacts_->take_loads(dt); // dropped
-    // A mould, or no vacuum yet, or no contact loads gathered yet (the first step under the
-    // vacuum): the membrane keeps its shape; it is first solved with the loads of an interval.
-    interval_ = fixed_ || pressure_ == 0.0 ? (parameters_.interval > 0 ? parameters_.interval : 100) : 1;
-    surface_->update(u, u, interval_ * dt);
-    contacts_->surface_moved(0.0, sys_.settings().threads);
-    m0_ = m1_;
+    keep_shape();
     coupling_seconds_ += seconds_since(start);
     return;
   }
+  fem::MembraneLoads loads = gather_loads();
+  double total = 0.0;
+  for (const double f : loads.nodal_forces)
+    total += f * f;
+  u_previous_ = membrane_->displacement();
+  const bool resting = contacts_->radial_force() >= limits::resting_share * pressure_ * area();
+  const double limit = parameters_.approach_speed * interval_ * sys_.time_step();
+  const auto solve = Clock::now();
+  const double largest = solve_within_limit(loads, limit, resting);
+  const double membrane_time = seconds_since(solve);
+  membrane_seconds_ += membrane_time;
+  const double radial_motion = scale_back(largest, limit);
+  check_outrun(largest > limit);
+  check_interval(move_surface(loads, radial_motion), resting);
+  watch_oscillation(std::sqrt(total));
+  close_interval();
+  coupling_seconds_ += seconds_since(start) - membrane_time;
+}
+
+void MembraneBoundary::keep_shape() {
+  // A mould, or no vacuum yet, or no contact loads gathered yet (the first step under the
+  // vacuum): the loads are dropped and the membrane keeps its shape; it is first solved with
+  // the loads of an interval.
+  const double dt = sys_.time_step();
+  contacts_->take_loads(dt);
+  interval_ = fixed_ || pressure_ == 0.0
+                  ? (parameters_.interval > 0 ? parameters_.interval : limits::shape_kept_interval)
+                  : 1;
+  const dealii::Vector<double> &u = membrane_->displacement();
+  surface_->update(u, u, interval_ * dt);
+  contacts_->surface_moved(0.0, sys_.settings().threads);
+  m0_ = m1_;
+}
+
+fem::MembraneLoads MembraneBoundary::gather_loads() {
   const double period = contact_period();
   interval_ = choose_interval(period);
   contacts_->set_hold_steps(choose_hold(period));
-  ContactLoads gathered = contacts_->take_loads(interval_ * dt);
+  ContactLoads gathered = contacts_->take_loads(interval_ * sys_.time_step());
   fem::MembraneLoads loads;
   loads.pressure = pressure_;
   loads.bottom_displacement = sys_.wall(bottom_).point().z() - z_bottom0_;
@@ -334,30 +407,18 @@ void MembraneBoundary::exchange() {
   loads.nodal_forces = std::move(gathered.nodal_forces);
   loads.springs = std::move(gathered.springs);
   add_support_floor(loads);
-  double total = 0.0;
-  for (const double f : loads.nodal_forces)
-    total += f * f;
-  u_previous_ = u;
+  return loads;
+}
 
-  // Resting: the contacts carry at least half the vacuum's load p A (the membrane lies on the
-  // specimen; before, it approaches it).
-  const bool resting = contacts_->radial_force() >= 0.5 * pressure_ * area();
-  const auto solve = Clock::now();
-  advance(loads);
-  const double limit = parameters_.approach_speed * interval_ * dt;
+double MembraneBoundary::solve_within_limit(fem::MembraneLoads &loads, double limit, bool resting) {
   // The speed limit, on the radial motion (towards or away from the axis).  Resting on the
   // specimen, the nodes that would move faster are held radially at the limit and the membrane
   // re-solved around them: a node whose particles moved off (held only by the support floor,
-  // up to 0.1 r an interval) must not slow the rest.  (Scaling the whole increment by its
-  // limit / motion instead, the physical specimen's membrane lagged its bulging specimen at
-  // 4.2% axial strain for 80 exchanges in a row, ~half speed: the contact forces on it rose
-  // by 12%, sigma_radial read 85.7 instead of 80.3 kPa and sigma_axial 161 instead of 142 kPa
-  // for one output row, the run's reported peak.)  Whatever motion is still above the limit,
-  // and all of it while the membrane approaches, is scaled back whole, so that the membrane
-  // moves along the path of its solution.  (Its radial parts alone scaled back left the others
-  // whole: the membrane drawn onto Thornton's FCC array moved 11.6 um in one interval of 13
-  // steps, its radial part capped at 1.2 um, a state far from any equilibrium that the
-  // instability check below stopped.)  The platens' values are restored.
+  // up to 0.1 r an interval) must not slow the rest.  Scaling the whole increment back instead
+  // makes the membrane lag its bulging specimen: the physical specimen's, at 4.2% axial strain,
+  // at ~half speed for 80 exchanges, its contact forces 12% up and sigma_axial 161 instead of
+  // 142 kPa for one output row, the run's reported peak.
+  advance(loads);
   double largest = largest_radial_motion();
   if (resting && scheme_->repeatable() && largest > limit && hold_fast_nodes(loads, limit)) {
     membrane_->displacement() = u_previous_;
@@ -365,71 +426,79 @@ void MembraneBoundary::exchange() {
     ++held_exchanges_;
     largest = largest_radial_motion();
   }
-  const double membrane_time = seconds_since(solve);
-  membrane_seconds_ += membrane_time;
+  return largest;
+}
 
-  double radial_motion = 0.0; // the largest node motion towards or away from the axis (m)
-  {
-    dealii::Vector<double> &u_new = membrane_->displacement();
-    if (largest > limit) {
-      const double s = limit / largest;
-      for (dealii::types::global_dof_index k = 0; k < u_new.size(); ++k)
-        u_new[k] = u_previous_[k] + s * (u_new[k] - u_previous_[k]);
-      membrane_->constraints().distribute(u_new); // the platen values and the periodic images exactly
-    }
-    radial_motion = std::min(largest, limit);
-    // A speed limit below the specimen's own speed: the membrane, scaled back, cannot follow
-    // the bulging specimen, which presses into it; its contacts then carry more than the
-    // vacuum's load p A_r (the tiny test specimen at 0.02 m/s: sigma_radial 148 kPa for
-    // sigma_3 = 80 kPa, silently; stopped here at 0.4% strain with 1.26 p A_r).  Stopped after
-    // 50 such exchanges in a row with the contacts above 1.25 p A_r: at the default limit they
-    // carry at most 1.03 of it (the tiny specimen's whole run; the physical specimen's middle
-    // rows 1.02 on every row, its whole membrane 1.006 at 10%); approaching, less than 1.
-    const double carried = contacts_->radial_force() / (pressure_ * area());
-    outrun_ = largest > limit && carried > 1.25 ? outrun_ + 1 : 0;
-    if (outrun_ >= 50) {
-      std::ostringstream s;
-      s << "the membrane cannot follow the specimen at Coupling/Membrane speed limit = " << parameters_.approach_speed
-        << " m/s: scaled back to it " << outrun_ << " exchanges in a row, the specimen pressing on it with " << carried
-        << " times the vacuum's load (raise Coupling/Membrane speed limit)";
-      fail(s.str());
-    }
+double MembraneBoundary::scale_back(double largest, double limit) {
+  // Whatever motion is still above the limit, and all of it while the membrane approaches, is
+  // scaled back whole, so that the membrane moves along the path of its solution: scaling back
+  // the radial parts alone leaves the others whole (on Thornton's FCC array 11.6 um of motion in
+  // one interval of 13 steps, 1.2 um of it radial: a state far from any equilibrium).  The
+  // platens' values are restored.
+  if (largest > limit) {
+    dealii::Vector<double> &u = membrane_->displacement();
+    const double s = limit / largest;
+    for (dealii::types::global_dof_index k = 0; k < u.size(); ++k)
+      u[k] = u_previous_[k] + s * (u[k] - u_previous_[k]);
+    membrane_->constraints().distribute(u); // the platen values and the periodic images exactly
   }
-  surface_->update(u_previous_, membrane_->displacement(), interval_ * dt);
+  return std::min(largest, limit);
+}
+
+void MembraneBoundary::check_outrun(bool scaled_back) {
+  // A speed limit below the specimen's own speed: the membrane, scaled back, cannot follow the
+  // bulging specimen, which presses into it; its contacts then carry more than the vacuum's
+  // load p A_r, silently.
+  const double carried = contacts_->radial_force() / (pressure_ * area());
+  outrun_ = scaled_back && carried > limits::outrun_load_ratio ? outrun_ + 1 : 0;
+  if (outrun_ >= limits::outrun_exchanges) {
+    std::ostringstream s;
+    s << "the membrane cannot follow the specimen at Coupling/Membrane speed limit = " << parameters_.approach_speed
+      << " m/s: scaled back to it " << outrun_ << " exchanges in a row, the specimen pressing on it with " << carried
+      << " times the vacuum's load (raise Coupling/Membrane speed limit)";
+    fail(s.str());
+  }
+}
+
+double MembraneBoundary::move_surface(const fem::MembraneLoads &loads, double radial_motion) {
+  surface_->update(u_previous_, membrane_->displacement(), interval_ * sys_.time_step());
   // The motion the contacts must follow: towards or away from the particles (radial), and the
   // sealed edges' with the platens, which drag the membrane along the specimen.  Not the whole
   // motion: along its surface a wrinkled membrane (nearly without stiffness in its plane) may
   // slide fast under the contacts' friction without threatening them (the physical specimen's
-  // moved 11.7 um in 12 DEM steps at 9% axial strain, its radial motion within the speed
-  // limit, and the whole motion's check stopped the run).
+  // moved 11.7 um in 12 DEM steps at 9% axial strain, its radial motion within the speed limit).
   const double motion = std::max(radial_motion, std::max(std::abs(loads.top_displacement - top_w_),
                                                          std::abs(loads.bottom_displacement - bottom_w_)));
   top_w_ = loads.top_displacement, bottom_w_ = loads.bottom_displacement;
   contacts_->surface_moved(surface_->max_point_motion(), sys_.settings().threads);
-  // Too long an interval: five exchanges in a row moving the membrane by more than the fraction
-  // of the deepest contact's overlap (a single one happens as the membrane reaches the specimen).
-  // Only once the membrane rests on the specimen (its contacts carry at least half the vacuum's
-  // load p A): while it approaches, the speed limit sets its motion and the first contacts'
-  // overlaps start from zero (the membrane mounted just touching the FCC array was stopped at
-  // its first exchange: 12 um of motion against an overlap of 8e-10 m).
+  return motion;
+}
+
+void MembraneBoundary::check_interval(double motion, bool resting) {
+  // Too long an interval: the membrane moves too far for the contact forces to follow.  Only
+  // once the membrane rests on the specimen: while it approaches, the speed limit sets its
+  // motion and the first contacts' overlaps start from zero (the membrane mounted just touching
+  // the FCC array moves 12 um at its first exchange against an overlap of 8e-10 m).
   const double overlap = contacts_->max_overlap();
   too_fast_ = resting && motion > parameters_.max_motion_fraction * overlap ? too_fast_ + 1 : 0;
-  // ... or once by ten times as much (an interval that long may see few exchanges in all).
-  if (too_fast_ >= 5 || (resting && motion > 10.0 * parameters_.max_motion_fraction * overlap)) {
+  if (too_fast_ >= limits::too_fast_exchanges ||
+      (resting && motion > limits::too_fast_once_factor * parameters_.max_motion_fraction * overlap)) {
     std::ostringstream s;
     s << "the coupling interval of " << interval_ << " DEM steps is too long: the membrane moved " << motion
       << " m in one interval, more than " << parameters_.max_motion_fraction << " of the largest contact overlap ("
-      << overlap << " m; five exchanges in a row, or once by ten times that); the contact forces cannot follow it "
-      << "(shorten Coupling/Interval, "
-      << "or use 0 = automatic)";
+      << overlap << " m; " << limits::too_fast_exchanges << " exchanges in a row, or once by "
+      << limits::too_fast_once_factor << " times that); the contact forces cannot follow it "
+      << "(shorten Coupling/Interval, or use 0 = automatic)";
     fail(s.str());
   }
-  watch_oscillation(std::sqrt(total));
+}
+
+void MembraneBoundary::close_interval() {
+  // The measures at the new interval's ends: where the last one ended, and the solved state.
   m0_ = m1_;
-  surface_->set_time(interval_ * dt);
+  surface_->set_time(interval_ * sys_.time_step());
   m1_ = measure();
   surface_->set_time(0.0);
-  coupling_seconds_ += seconds_since(start) - membrane_time;
 }
 
 void MembraneBoundary::advance(const fem::MembraneLoads &loads) {
@@ -462,27 +531,21 @@ double MembraneBoundary::largest_radial_motion() const {
 
 bool MembraneBoundary::hold_fast_nodes(fem::MembraneLoads &loads, double limit) const {
   // A radial spring k e_r e_r on each free node that moved by more than `limit` towards or
-  // away from the axis, relaxed at its last position moved by the limit that way.  k: 1e3 times
-  // the stiffest contact or support floor (p A_node / (0.1 r)), so that the node stays within
-  // ~1e-3 of its load's free motion of the limit (a few nm) while the rest of the membrane
-  // finds its balance around it.  Only for a few nodes (at most a tenth of them): a local
-  // event.  Most of the membrane outrunning the limit is the membrane still settling onto the
-  // specimen, which moves along its solution's path (scaled back whole): on Thornton's FCC
-  // array 34 of its 36 nodes outrun it at once, and held each on its own they left the
-  // array's lateral stress 37-500% off sigma_3 (its drift in shear).
+  // away from the axis, relaxed at its last position moved by the limit that way; k and how
+  // many nodes: limits::held_node_stiffness_factor, held_nodes_divisor.
   const fem::Membrane &m = *membrane_;
   std::vector<std::pair<const FreeNode *, double>> fast; // the node and its radial motion (m)
   for (const FreeNode &n : nodes_)
     if (const double dr = radial_motion(n.dof); std::abs(dr) > limit)
       fast.emplace_back(&n, dr);
-  if (fast.empty() || 10 * fast.size() > nodes_.size())
+  if (fast.empty() || limits::held_nodes_divisor * fast.size() > nodes_.size())
     return false;
   const auto &points = m.fe().base_element(0).get_unit_support_points();
   const auto &X = m.support_points();
   const double rho_t = m.parameters().material.density * m.parameters().material.thickness;
   for (const auto &[n, dr] : fast) {
-    const double floor = pressure_ * m.lumped_mass()[n->dof] / rho_t / (0.1 * r_min_);
-    const double k = 1e3 * std::max(contacts_->max_stiffness(), floor);
+    const double floor = pressure_ * m.lumped_mass()[n->dof] / rho_t / (limits::floor_travel * r_min_);
+    const double k = limits::held_node_stiffness_factor * std::max(contacts_->max_stiffness(), floor);
     const double rho = std::hypot(X[n->dof][0], X[n->dof][1]);
     const dealii::Tensor<1, 3> e({X[n->dof][0] / rho, X[n->dof][1] / rho, 0.0});
     fem::PointSpring s;
@@ -500,11 +563,8 @@ bool MembraneBoundary::hold_fast_nodes(fem::MembraneLoads &loads, double limit) 
 
 void MembraneBoundary::watch_oscillation(double total_load) {
   // A growing oscillation of the exchanged loads, told from their noise and from the start of a
-  // loading: over blocks of 20 exchanges, the increments' rms doubles four blocks in a row (16x
-  // over 80 exchanges; noise has a steady rms, a loading ramp's changes grow by far less), they
-  // alternate (lag-1 autocorrelation below -0.3; white noise's increments have -0.5), and the
-  // last block's rms exceeds 25% of the load.
-  constexpr std::size_t block = 20;
+  // loading (the limits::oscillation_* thresholds).
+  constexpr std::size_t block = limits::oscillation_block;
   loads_history_.push_back(total_load);
   if (loads_history_.size() < block + 1)
     return;
@@ -518,13 +578,15 @@ void MembraneBoundary::watch_oscillation(double total_load) {
   }
   loads_history_.erase(loads_history_.begin(), loads_history_.end() - 1); // the next block starts here
   const double rms = std::sqrt(sum2 / block), correlation = sum2 > 0.0 ? lag / sum2 : 0.0;
-  growth_ = previous_rms_ > 0.0 && rms > 2.0 * previous_rms_ && correlation < -0.3 ? growth_ + 1 : 0;
+  const bool grew = previous_rms_ > 0.0 && rms > limits::oscillation_growth * previous_rms_ &&
+                    correlation < limits::oscillation_correlation;
+  growth_ = grew ? growth_ + 1 : 0;
   previous_rms_ = rms;
-  if (growth_ >= 4 && rms > 0.25 * mean) {
+  if (growth_ >= limits::oscillation_blocks && rms > limits::oscillation_share * mean) {
     std::ostringstream s;
     s << "the loads exchanged with the membrane oscillate with a growing amplitude (rms of their changes " << rms
-      << " N, " << 100.0 * rms / mean << "% of the load, doubling four blocks of " << block << " exchanges in a row; "
-      << scheme_->name() << " scheme, interval " << interval_
+      << " N, " << 100.0 * rms / mean << "% of the load, growing " << limits::oscillation_growth << "x "
+      << growth_ << " blocks of " << block << " exchanges in a row; " << scheme_->name() << " scheme, interval " << interval_
       << " DEM steps): the coupling is unstable (shorten Coupling/Interval or use Coupling/Scheme = stabilised)";
     fail(s.str());
   }

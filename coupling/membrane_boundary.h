@@ -118,7 +118,29 @@ public:
   double membrane_axial_strain() const { return 1.0 - height() / (z_top0_ - z_bottom0_); }
 
 private:
+  /// One exchange, in the steps below: the loads gathered over the interval go to the scheme,
+  /// its solution is held to the speed limit, the surface moves to it over the next interval,
+  /// and the coupling's safety checks run (any of them may stop the run, see fail()).
   void exchange();
+  /// The membrane keeps its shape (a mould, no vacuum, or no loads gathered yet).
+  void keep_shape();
+  /// The next interval and hold, and the loads of the last one: the contacts', the vacuum,
+  /// the platens' displacements and the support floor.
+  fem::MembraneLoads gather_loads();
+  /// Solves under `loads` (from u_previous_), re-solving with the fast nodes held at `limit`
+  /// when the membrane rests on the specimen; the largest radial motion then (m).
+  double solve_within_limit(fem::MembraneLoads &loads, double limit, bool resting);
+  /// Scales the increment back whole to `limit` if `largest` exceeds it; the radial motion left.
+  double scale_back(double largest, double limit);
+  /// Stops the run if the specimen presses on a membrane scaled back too long.
+  void check_outrun(bool scaled_back);
+  /// Moves the surface to the solution over the next interval; the motion the contacts follow
+  /// (the radial one and the platens', m).
+  double move_surface(const fem::MembraneLoads &loads, double radial_motion);
+  /// Stops the run if the membrane moves too far for the contacts (the interval too long).
+  void check_interval(double motion, bool resting);
+  /// The measures at the ends of the next interval.
+  void close_interval();
   /// What the membrane encloses and offers at one state (the ends of an interval; the values
   /// in between are interpolated linearly, as the surface moves).
   struct Measures {
@@ -170,7 +192,7 @@ private:
   bool started_ = false;
   unsigned long exchanges_ = 0, solves_ = 0;
   unsigned long held_exchanges_ = 0; // exchanges re-solved with nodes held at the speed limit
-  unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (see exchange())
+  unsigned int too_fast_ = 0; // exchanges in a row moving the membrane too far (check_interval)
   unsigned int outrun_ = 0;   // exchanges in a row at the speed limit with the specimen pressing on it
   Measures m0_, m1_; // at the start and the end of the interval
   std::vector<double> cell_volume_, cell_area_; // measure()'s per-cell shares
