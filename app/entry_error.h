@@ -8,10 +8,10 @@
 
 namespace app {
 
-class EntryError : public dem::InputError {
+class EntryError : public common::InputError {
 public:
   EntryError(std::string entry, const std::string &message)
-      : dem::InputError(message), entry_(std::move(entry)) {}
+      : common::InputError(message), entry_(std::move(entry)) {}
   /// "Section/Entry", as ParameterFile::origin() takes it.
   const std::string &entry() const { return entry_; }
 
@@ -24,8 +24,8 @@ private:
 inline void require_entry(bool ok, const std::string &entry, double value, const std::string &range,
                           const std::string &quantity = "") {
   try {
-    dem::require(ok, quantity.empty() ? entry : quantity, value, range);
-  } catch (const dem::InputError &e) {
+    common::require(ok, quantity.empty() ? entry : quantity, value, range);
+  } catch (const common::InputError &e) {
     throw EntryError(entry, e.what());
   }
 }

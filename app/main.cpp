@@ -95,10 +95,10 @@ int main(int argc, char **argv) {
       return run(argc, argv);
     std::fprintf(stderr, "triaxial: unknown command '%s'\n%s", command.c_str(), usage);
     return 2;
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     std::fprintf(stderr, "triaxial: input error: %s\n", e.what());
     return 2;
-  } catch (const dem::NumericalInstability &e) {
+  } catch (const common::NumericalInstability &e) {
     std::fprintf(stderr, "triaxial: numerical instability: %s\n", e.what());
     return 3;
   } catch (const std::exception &e) {

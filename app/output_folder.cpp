@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 namespace {
 [[noreturn]] void refuse(const std::string &path, const std::string &why) {
-  throw dem::InputError("output folder '" + path + "' (--output) " + why);
+  throw common::InputError("output folder '" + path + "' (--output) " + why);
 }
 
 std::string join(const std::vector<std::string> &names) {

@@ -15,7 +15,7 @@ public:
   /// created and written (the missing folders are created, a temporary file is written and
   /// removed, then the folders created are removed again, so that an input error found later
   /// leaves nothing behind).  `outputs`: the file names the program writes in it.  Throws
-  /// dem::InputError naming the folder.
+  /// common::InputError naming the folder.
   OutputFolder(std::string path, std::vector<std::string> outputs, bool overwrite);
 
   const std::string &path() const { return path_; }

@@ -12,7 +12,7 @@ bool ends_with(const std::string &s, const std::string &end) {
   return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
 }
 void refuse(const std::string &path) {
-  throw dem::InputError("packing file '" + path + "': must end in .csv, .h5 or .hdf5");
+  throw common::InputError("packing file '" + path + "': must end in .csv, .h5 or .hdf5");
 }
 } // namespace
 

@@ -9,9 +9,9 @@ namespace app {
 enum class PackingFormat { csv, hdf5, unknown };
 
 PackingFormat packing_format(const std::string &path);
-/// Reads a .csv or .h5/.hdf5 packing; throws dem::InputError for another ending or a bad file.
+/// Reads a .csv or .h5/.hdf5 packing; throws common::InputError for another ending or a bad file.
 dem::PackingData read_packing_file(const std::string &path);
-/// Writes a .csv or .h5/.hdf5 packing atomically; throws dem::InputError for another ending.
+/// Writes a .csv or .h5/.hdf5 packing atomically; throws common::InputError for another ending.
 void write_packing_file(const std::string &path, const dem::PackingData &packing);
 /// Where particle i (0-based) is stored, for messages: "data line i+1" of a CSV file (the
 /// header not counted), "row i of /positions" of an HDF5 file.

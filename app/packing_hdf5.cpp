@@ -37,7 +37,7 @@ std::vector<double> read_dataset(hid_t file, const std::string &path, const char
   present = H5Lexists(file, name, H5P_DEFAULT) > 0;
   if (!present) {
     if (required)
-      throw dem::InputError(path + ": dataset '/" + name + "' is missing");
+      throw common::InputError(path + ": dataset '/" + name + "' is missing");
     return {};
   }
   const Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
@@ -47,20 +47,20 @@ std::vector<double> read_dataset(hid_t file, const std::string &path, const char
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
   const int want_rank = columns == 1 ? 1 : 2;
   if (rank != want_rank || (columns > 1 && dims[1] != static_cast<hsize_t>(columns)))
-    throw dem::InputError(path + ": dataset '/" + name + "' must be " +
+    throw common::InputError(path + ": dataset '/" + name + "' must be " +
                           (columns == 1 ? std::string("N") : "N x " + std::to_string(columns)) + " (has rank " +
                           std::to_string(rank) + ")");
   std::vector<double> values(dims[0] * columns);
   if (!values.empty() &&
       H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
-    throw dem::InputError(path + ": dataset '/" + name + "' cannot be read as double");
+    throw common::InputError(path + ": dataset '/" + name + "' cannot be read as double");
   return values;
 }
 
-std::vector<dem::Vec3> rows_of_three(const std::vector<double> &v) {
-  std::vector<dem::Vec3> out(v.size() / 3);
+std::vector<common::Vec3> rows_of_three(const std::vector<double> &v) {
+  std::vector<common::Vec3> out(v.size() / 3);
   for (std::size_t i = 0; i < out.size(); ++i)
-    out[i] = dem::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
+    out[i] = common::Vec3(v[3 * i], v[3 * i + 1], v[3 * i + 2]);
   return out;
 }
 
@@ -75,10 +75,10 @@ void write_dataset(hid_t file, const std::string &path, const char *name, const 
     throw std::runtime_error("cannot write dataset '/" + std::string(name) + "' of '" + path + "'");
 }
 
-std::vector<double> flatten(const std::vector<dem::Vec3> &v) {
+std::vector<double> flatten(const std::vector<common::Vec3> &v) {
   std::vector<double> out;
   out.reserve(3 * v.size());
-  for (const dem::Vec3 &x : v)
+  for (const common::Vec3 &x : v)
     out.insert(out.end(), {x.x(), x.y(), x.z()});
   return out;
 }
@@ -89,10 +89,10 @@ dem::PackingData read_packing_hdf5(const std::string &path) {
   // Errors are reported by the exceptions below, not by HDF5's own printout to stderr.
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0)
-    throw dem::InputError("packing file '" + path + "' does not exist or is not an HDF5 file");
+    throw common::InputError("packing file '" + path + "' does not exist or is not an HDF5 file");
   const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid())
-    throw dem::InputError("cannot open packing file '" + path + "'");
+    throw common::InputError("cannot open packing file '" + path + "'");
   bool present = false, has_velocities = false, has_spins = false;
   dem::PackingData p;
   p.positions = rows_of_three(read_dataset(file.get(), path, "positions", 3, true, present));
@@ -100,7 +100,7 @@ dem::PackingData read_packing_hdf5(const std::string &path) {
   p.velocities = rows_of_three(read_dataset(file.get(), path, "velocities", 3, false, has_velocities));
   p.spins = rows_of_three(read_dataset(file.get(), path, "spins", 3, false, has_spins));
   if (has_velocities != has_spins)
-    throw dem::InputError(path + ": datasets '/velocities' and '/spins' must be given together");
+    throw common::InputError(path + ": datasets '/velocities' and '/spins' must be given together");
   p.validate(path);
   return p;
 }

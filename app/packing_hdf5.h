@@ -9,10 +9,10 @@
 
 namespace app {
 
-/// Reads a packing; throws dem::InputError naming the file and the dataset of the first
+/// Reads a packing; throws common::InputError naming the file and the dataset of the first
 /// problem: a missing dataset, wrong dimensions, non-finite values, r <= 0.
 dem::PackingData read_packing_hdf5(const std::string &path);
-/// Writes a packing atomically (dem::write_atomically); invalid data throws dem::InputError
+/// Writes a packing atomically (dem::write_atomically); invalid data throws common::InputError
 /// before anything is written.
 void write_packing_hdf5(const std::string &path, const dem::PackingData &packing);
 

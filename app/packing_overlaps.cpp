@@ -31,7 +31,7 @@ void check_packing_overlaps(const std::string &path, const dem::PackingData &p, 
   const auto index = [&](double x) { return static_cast<std::int64_t>(std::floor(x / cell)); };
   std::unordered_map<std::uint64_t, std::vector<std::size_t>> cells;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const dem::Vec3 &x = p.positions[i];
+    const common::Vec3 &x = p.positions[i];
     const std::int64_t ci = index(x.x()), cj = index(x.y()), ck = index(x.z());
     // Every earlier sphere within 2 r_max lies in one of the 27 cells around this one.
     for (std::int64_t a = ci - 1; a <= ci + 1; ++a)
@@ -53,7 +53,7 @@ void check_packing_overlaps(const std::string &path, const dem::PackingData &p, 
               << (distance == 0.0 ? "have the same centre" : "overlap") << ": overlap "
               << 100.0 * overlap / smaller << "% of the smaller radius, above the " << 100.0 * limit
               << "% an input packing may have; remove the duplicate or move them apart";
-            throw dem::InputError(s.str());
+            throw common::InputError(s.str());
           }
         }
     cells[cell_key(ci, cj, ck)].push_back(i);

@@ -9,7 +9,7 @@
 
 namespace app {
 
-/// Throws dem::InputError naming `path`, both particles and their rows (packing_row) for the
+/// Throws common::InputError naming `path`, both particles and their rows (packing_row) for the
 /// first pair whose overlap r_i + r_j - |x_i - x_j| exceeds limit * min(r_i, r_j) (limit: the
 /// DEM's input_overlap_limit, a fraction of the smaller radius).  Cell grid of cell size 2 r_max:
 /// O(N).

@@ -39,7 +39,7 @@ ParameterFile::ParameterFile(const std::string &path) : path_(path), prm_(ends_w
     return;
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw dem::InputError("parameter file '" + path + "' cannot be opened");
+    throw common::InputError("parameter file '" + path + "' cannot be opened");
   std::stringstream content;
   content << in.rdbuf();
   text_ = content.str();
@@ -85,7 +85,7 @@ ParameterFile::ParameterFile(const std::string &path) : path_(path), prm_(ends_w
       entry += trim(statement.substr(4, statement.find('=') - 4));
       const auto [it, fresh] = lines.emplace(entry, first);
       if (!fresh)
-        throw dem::InputError(path + ":" + std::to_string(first) + ": " + entry +
+        throw common::InputError(path + ":" + std::to_string(first) + ": " + entry +
                               " is set a second time (first on line " + std::to_string(it->second) +
                               "): keep one of them");
       origins_[entry] = path + ":" + std::to_string(first);

@@ -18,7 +18,7 @@ namespace app {
 
 class ParameterFile {
 public:
-  /// Reads and scans `path`; throws dem::InputError if it cannot be read or sets an entry twice.
+  /// Reads and scans `path`; throws common::InputError if it cannot be read or sets an entry twice.
   explicit ParameterFile(const std::string &path);
 
   const std::string &path() const { return path_; }

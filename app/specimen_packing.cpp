@@ -34,12 +34,12 @@ dem::PackingData generated(const TriaxialParameters &prm, const std::shared_ptr<
   dem::Packing packing;
   try {
     packing = dem::PackingGenerator(spec).run();
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     // The generator speaks of its own spec ("target porosity"); the user set Particles entries.
     std::ostringstream s;
     s << "Particles/Source = generation at Particles/Porosity = " << prm.particles.porosity
       << " in the Geometry wedge failed: " << e.what();
-    throw dem::InputError(s.str());
+    throw common::InputError(s.str());
   }
   dem::PackingData p;
   p.positions = packing.centres;
@@ -56,13 +56,13 @@ dem::PackingData lattice(const TriaxialParameters &prm, const dem::WedgeRegion &
   const double r = 0.5 * prm.particles.diameters.front(), theta = prm.geometry.wedge_angle();
   const unsigned int n = prm.geometry.n_sectors();
   if (n != 1 && n != 2 && n != 4)
-    throw dem::InputError("Particles/Source = lattice needs Geometry/Number of sectors 1, 2 or 4 (an FCC lattice is "
+    throw common::InputError("Particles/Source = lattice needs Geometry/Number of sectors 1, 2 or 4 (an FCC lattice is "
                           "periodic under quarter turns about its cube axis only); it is " +
                           std::to_string(n));
   const double eps = 1e-9 * r;
   dem::PackingData p;
-  for (const dem::Vec3 &x : dem::FccLattice(r).fill_box(region.lower_corner(), region.upper_corner(),
-                                                        dem::Vec3(0, 0, region.lower_corner().z() + r))) {
+  for (const common::Vec3 &x : dem::FccLattice(r).fill_box(region.lower_corner(), region.upper_corner(),
+                                                        common::Vec3(0, 0, region.lower_corner().z() + r))) {
     const double phi = std::atan2(x.y(), x.x()), rho = std::hypot(x.x(), x.y());
     const bool inside_wedge = n == 1 || (phi >= -eps && phi < theta - eps);
     const bool clear_of_images = n == 1 || 2.0 * rho * std::sin(0.5 * theta) >= 2.0 * r - eps;
@@ -83,10 +83,10 @@ dem::PackingData from_file(const std::string &path, const GeometryParameters &ge
   const double R = geometry.radius, H = geometry.height;
   const double allowance = dem::DemSettings().input_overlap_limit;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    const dem::Vec3 &x = p.positions[i];
+    const common::Vec3 &x = p.positions[i];
     const double r = p.radii[i], eps = allowance * r;
     if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
-      throw dem::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) +
+      throw common::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) +
                             ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
                             std::to_string(x.z()) +
                             ") m crosses the cylinder or a platen of the specimen (Geometry)");

@@ -17,7 +17,7 @@ double mould_height(const TriaxialParameters &prm);
 /// The size distribution of Particles (classes by number or mass, or a uniform range).
 dem::SizeDistribution size_distribution(const ParticleParameters &p);
 
-/// Throws dem::InputError naming the entry (or the file and the particle) when the packing
+/// Throws common::InputError naming the entry (or the file and the particle) when the packing
 /// cannot be made or does not fit the specimen.
 dem::PackingData specimen_packing(const TriaxialParameters &prm);
 

@@ -23,7 +23,7 @@
 namespace app {
 
 using dealii::ParameterHandler;
-using dem::InputError;
+using common::InputError;
 namespace Patterns = dealii::Patterns;
 
 namespace {
@@ -262,7 +262,7 @@ void MembraneSectionParameters::validate() const {
     material.validate();
     newton.validate();
     explicit_dynamics.validate();
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     const std::string what = e.what();
     throw EntryError(what.substr(0, what.find(" = ")), what);
   }

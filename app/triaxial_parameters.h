@@ -2,7 +2,7 @@
 // The parameters of `triaxial run`, one struct per ParameterHandler section.  Each declares its
 // entries (ranges in the patterns, documentation in the declaration: `print-parameters` prints
 // them) and parses them back; validate() checks what a pattern cannot (consistency between
-// entries) and throws dem::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
+// entries) and throws common::InputError naming "Section/Entry".  Only triaxial_parameters.cpp
 // includes deal.II.
 #include "coupling/coupling_parameters.h"
 #include "dem/system/dem_settings.h"
@@ -211,7 +211,7 @@ struct TriaxialParameters {
 };
 
 /// Reads a parameter file (.prm, or .json), then applies the overrides "Section/Entry=value" in
-/// order.  An unknown entry or a value out of range throws dem::InputError naming the file (or
+/// order.  An unknown entry or a value out of range throws common::InputError naming the file (or
 /// the override), the line and the entry; so does a failed validate().
 TriaxialParameters read_parameters(const std::string &file, const std::vector<std::string> &overrides);
 /// Every entry with its default, pattern and documentation, as a valid .prm input file.

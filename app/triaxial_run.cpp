@@ -55,7 +55,7 @@ TriaxialRun::~TriaxialRun() {
 void TriaxialRun::make_specimen() {
   const dem::PackingData packing = specimen_packing(prm_);
   if (packing.size() == 0)
-    throw dem::InputError("the specimen (Geometry, Particles) holds no particle");
+    throw common::InputError("the specimen (Geometry, Particles) holds no particle");
 
   dem::MaterialTable mats;
   const ParticleParameters &pp = prm_.particles;
@@ -94,15 +94,15 @@ void TriaxialRun::make_specimen() {
   sys_ = std::make_unique<dem::DemSystem>(mats, settings);
   for (std::size_t i = 0; i < packing.size(); ++i) {
     sys_->add_particle(packing.positions[i], packing.radii[i], ball,
-                       packing.has_motion() ? packing.velocities[i] : dem::Vec3::Zero(),
-                       packing.has_motion() ? packing.spins[i] : dem::Vec3::Zero());
+                       packing.has_motion() ? packing.velocities[i] : common::Vec3::Zero(),
+                       packing.has_motion() ? packing.spins[i] : common::Vec3::Zero());
     solid_volume_ += 4.0 / 3.0 * M_PI * std::pow(packing.radii[i], 3);
   }
 
   // The walls start as the consolidation wants them; prepare() changes them for its stage.
   const double R = prm_.geometry.radius, H = mould_height(prm_), sigma3 = prm_.loading.confining_stress;
-  bottom_ = sys_->add_wall(dem::PlaneWall::fixed(dem::Vec3::Zero(), dem::Vec3::UnitZ(), platen));
-  top_ = sys_->add_wall(dem::PlaneWall::servo(dem::Vec3(0, 0, H), -dem::Vec3::UnitZ(), platen,
+  bottom_ = sys_->add_wall(dem::PlaneWall::fixed(common::Vec3::Zero(), common::Vec3::UnitZ(), platen));
+  top_ = sys_->add_wall(dem::PlaneWall::servo(common::Vec3(0, 0, H), -common::Vec3::UnitZ(), platen,
                                               0.5 * sys_->wedge().angle() * R * R, servo(sigma3)));
   // The rigid cylinder, or the mould the membrane's specimen is made in.
   sys_->set_cylinder_wall(prm_.lateral.type == LateralKind::rigid_cylinder
@@ -111,12 +111,12 @@ void TriaxialRun::make_specimen() {
                           bottom_, top_);
   try {
     sys_->initialize();
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     // Overlaps across the periodic planes (packing_overlaps.h): the DEM numbers the particles in
     // file order.
     if (prm_.particles.source != PackingSource::file)
       throw;
-    throw dem::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
+    throw common::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
                           packing_row_rule(prm_.particles.file) + ")");
   }
   cylinder_ = std::make_unique<coupling::RigidCylinder>(*sys_, servo(sigma3));
@@ -184,15 +184,15 @@ std::array<double, 4> TriaxialRun::love_weber() const {
   // a band's sum is unbiased for a uniform stress (the spheres it cuts are in or out in
   // proportion to their volume inside, on average).
   const coupling::MeasuredBand band = lateral_->measured_band();
-  const std::vector<dem::Mat3> moments = sys_->particle_stress_moments();
+  const std::vector<common::Mat3> moments = sys_->particle_stress_moments();
   const dem::ParticleStore &p = sys_->particles();
-  dem::Mat3 all = dem::Mat3::Zero(), in_band = dem::Mat3::Zero();
+  common::Mat3 all = common::Mat3::Zero(), in_band = common::Mat3::Zero();
   for (std::size_t i = 0; i < moments.size(); ++i) {
     all += moments[i];
     if (p.x[i].z() >= band.z_low && p.x[i].z() < band.z_high)
       in_band += moments[i];
   }
-  const dem::Mat3 s = sys_->wedge().cylinder_average(all) / volume(),
+  const common::Mat3 s = sys_->wedge().cylinder_average(all) / volume(),
                   b = sys_->wedge().cylinder_average(in_band) / band.volume;
   return {s(2, 2), 0.5 * (s(0, 0) + s(1, 1)), b(2, 2), 0.5 * (b(0, 0) + b(1, 1))};
 }
@@ -300,7 +300,7 @@ void TriaxialRun::prepare() {
                              ": porosity " + fmt(w.porosity) + ", sigma_axial " +
                              fmt(w.axial) + " Pa, unbalanced force ratio " + fmt(w.unbalanced));
   if (to_target && outcome == coupling::TriaxialStages::Outcome::rest)
-    throw dem::InputError("Preparation/Target porosity = " + fmt(p.target_porosity) +
+    throw common::InputError("Preparation/Target porosity = " + fmt(p.target_porosity) +
                           " is denser than this preparation reaches: the packing came to rest at porosity " +
                           fmt(w.porosity) + " with Preparation/Friction = " + fmt(p.friction) +
                           " under " + fmt(stress) +
@@ -417,7 +417,7 @@ void TriaxialRun::write_final_packing() const {
   dem::PackingData out;
   for (const std::size_t i : order) {
     // The turn that maps the centre into the wedge also turns its velocity and spin.
-    const dem::Mat3 &q = sys_->wedge().rotation(sys_->wedge().turn_into(ps.x[i]));
+    const common::Mat3 &q = sys_->wedge().rotation(sys_->wedge().turn_into(ps.x[i]));
     out.positions.push_back(q * ps.x[i]);
     out.radii.push_back(ps.r[i]);
     out.velocities.push_back(q * ps.v[i]);

@@ -60,12 +60,12 @@ namespace app {
 
 class TriaxialRun : public coupling::StageObserver {
 public:
-  /// Builds the specimen (throws dem::InputError for a bad packing), then prepares the output
+  /// Builds the specimen (throws common::InputError for a bad packing), then prepares the output
   /// folder (checked already: OutputFolder).
   TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output);
   ~TriaxialRun() override;
   /// Consolidates, shears and writes the outputs; prints progress and the timing report.
-  /// Throws dem::NumericalInstability, or std::runtime_error if consolidation fails.  SIGINT
+  /// Throws common::NumericalInstability, or std::runtime_error if consolidation fails.  SIGINT
   /// or SIGTERM stops the stepping after the current history row; the outputs are then those
   /// of the state reached, summary.json marked "interrupted" (interrupt.h).
   void run();

@@ -1,11 +1,12 @@
 #pragma once
-// Errors raised by the DEM engine.  Every message names the quantity, its value and the
-// allowed range, so that a user can fix the input without reading the code.
+// The project's errors, raised by every module (dem, fem, coupling, app), so that a program
+// catches one type for each kind of failure.  Every input message names the quantity, its value
+// and the allowed range, so that a user can fix the input without reading the code.
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
-namespace dem {
+namespace common {
 
 /// Invalid user input: a parameter out of range or an inconsistent packing.
 class InputError : public std::runtime_error {
@@ -29,4 +30,4 @@ inline void require(bool ok, const std::string &quantity, double value, const st
   throw InputError(s.str());
 }
 
-} // namespace dem
+} // namespace common

@@ -595,7 +595,7 @@ void MembraneBoundary::watch_oscillation(double total_load) {
 void MembraneBoundary::fail(const std::string &what) const {
   std::ostringstream s;
   s << "numerical instability at step " << sys_.steps_done() << " (t = " << sys_.time() << " s): " << what;
-  throw dem::NumericalInstability(s.str());
+  throw common::NumericalInstability(s.str());
 }
 
 } // namespace coupling

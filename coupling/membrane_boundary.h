@@ -34,7 +34,7 @@
 //                   (SurfaceQueries::enclosed_volume, linear in time between exchanges)
 //   platen_area   = volume / H               (the mean cross-section, the laboratory's area
 //                                            correction A0 (1 - eps_v) / (1 - eps_a))
-// Failures stop the run with dem::NumericalInstability naming the step and time (exit 3 in
+// Failures stop the run with common::NumericalInstability naming the step and time (exit 3 in
 // `triaxial`): the membrane's Newton failing, a non-finite membrane state, the exchanged loads
 // oscillating with a growing amplitude (watch_oscillation), or the membrane moving (radially, or
 // its edges with the platens) in one interval by more than
@@ -161,7 +161,7 @@ private:
   /// automatic from `period`, contact_period()).
   unsigned int choose_interval(double period) const;
   unsigned int choose_hold(double period) const;
-  /// Throws dem::NumericalInstability with the step, time and `what`.
+  /// Throws common::NumericalInstability with the step, time and `what`.
   [[noreturn]] void fail(const std::string &what) const;
   void watch_oscillation(double total_load);
   /// The scheme advances the membrane under `loads` (failures named with the step and time).

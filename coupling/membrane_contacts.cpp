@@ -12,8 +12,8 @@ using dealii::Point;
 using dealii::Tensor;
 
 namespace {
-Point<3> point(const dem::Vec3 &x) { return Point<3>(x[0], x[1], x[2]); }
-dem::Vec3 vec(const Tensor<1, 3> &t) { return dem::Vec3(t[0], t[1], t[2]); }
+Point<3> point(const common::Vec3 &x) { return Point<3>(x[0], x[1], x[2]); }
+common::Vec3 vec(const Tensor<1, 3> &t) { return common::Vec3(t[0], t[1], t[2]); }
 } // namespace
 
 MembraneContacts::MembraneContacts(const fem::Membrane &membrane, const fem::SurfaceQueries &surface, int material,
@@ -76,7 +76,7 @@ void MembraneContacts::measure_kinks(int threads) {
 MembraneContacts::Touch &MembraneContacts::touch(std::int64_t id) {
   if (static_cast<std::size_t>(id) >= touch_.size()) {
     touch_.resize(static_cast<std::size_t>(id) + 1);
-    histories_.resize(touch_.size(), dem::Vec3::Zero());
+    histories_.resize(touch_.size(), common::Vec3::Zero());
   }
   return touch_[static_cast<std::size_t>(id)];
 }
@@ -121,7 +121,7 @@ void MembraneContacts::build_candidates(const dem::ParticleView &view) {
   group_id_.clear();
   for (const std::uint32_t row : order) {
     const double reach = p.r[row] + skin_;
-    const dem::Vec3 &x = p.x[row];
+    const common::Vec3 &x = p.x[row];
     if (std::hypot(x[0], x[1]) + reach < inner)
       continue;
     const std::vector<unsigned int> near = surface_.cells_near(point(x), reach);
@@ -230,7 +230,7 @@ double MembraneContacts::overlap(const RowHit &hit, double radius) {
   return hit.point.signed_distance <= 0.0 ? radius - hit.point.distance : radius + hit.point.distance;
 }
 
-dem::Vec3 MembraneContacts::inward_normal(const RowHit &hit, const dem::Vec3 &x) {
+common::Vec3 MembraneContacts::inward_normal(const RowHit &hit, const common::Vec3 &x) {
   // From the closest point to the centre: the surface's normal where the point lies inside a
   // cell, the direction to the edge or vertex where the sphere touches a kink (continuous as
   // the sphere rolls over it); the inward surface normal for a centre beyond the surface.
@@ -359,7 +359,7 @@ void MembraneContacts::record_touch(const dem::ParticleView &view, std::int64_t 
   // plane is radial at the other, and the contact law projects it away: the wedge then lost
   // the friction of a sphere sliding over the seam that the full cylinder keeps.)
   if (t.turn >= 0 && t.turn != turn) {
-    dem::Vec3 &history = histories_[static_cast<std::size_t>(id)];
+    common::Vec3 &history = histories_[static_cast<std::size_t>(id)];
     history = view.wedge.rotation(turn - t.turn) * history;
     t.travel = view.wedge.rotation(turn - t.turn) * t.travel;
   }
@@ -396,7 +396,7 @@ void MembraneContacts::receive_reactions(const std::vector<const dem::ExternalCo
     assert(contacts[q] >= contact_.data() && contacts[q] < contact_.data() + contact_.size()); // find_contacts'
     const std::size_t g = static_cast<std::size_t>(contacts[q] - contact_.data());
     const Spread &s = spread_[g];
-    const dem::Vec3 &F = reactions[q].force;
+    const common::Vec3 &F = reactions[q].force;
     for (unsigned int b = 0; b < s.nodes; ++b)
       for (unsigned int i = 0; i < 3; ++i)
         impulse_[membrane_.dof(s.cell, b, i)] -= s.N[b] * F[i] * dt_;

@@ -152,7 +152,7 @@ private:
     int turn = -1; ///< k of the row it was seen through (0: the owner); -1: no contact
     /// The particle's velocity integrated over the steps of interval `interval` it touched in
     /// (m), and their time (s): its mean velocity, which the springs' anchors follow.
-    dem::Vec3 travel = dem::Vec3::Zero();
+    common::Vec3 travel = common::Vec3::Zero();
     double time = 0.0;
     unsigned long interval = 0;
   };
@@ -161,8 +161,8 @@ private:
   struct RowHit {
     std::uint32_t row = 0;
     fem::ClosestPoint point;
-    dem::Vec3 normal = dem::Vec3::Zero();   ///< from the surface into the sphere
-    dem::Vec3 velocity = dem::Vec3::Zero(); ///< the surface's at the point (m/s)
+    common::Vec3 normal = common::Vec3::Zero();   ///< from the surface into the sphere
+    common::Vec3 velocity = common::Vec3::Zero(); ///< the surface's at the point (m/s)
     double overlap = 0.0;                   ///< m, > 0 in contact
     const fem::TangentPlane *plane = nullptr; ///< the point was found on this plane (velocity from it)
   };
@@ -179,7 +179,7 @@ private:
   /// The overlap (m) of a sphere of `radius` with its closest point, and the normal from the
   /// surface into the sphere at centre x.
   static double overlap(const RowHit &hit, double radius);
-  static dem::Vec3 inward_normal(const RowHit &hit, const dem::Vec3 &x);
+  static common::Vec3 inward_normal(const RowHit &hit, const common::Vec3 &x);
   Touch &touch(std::int64_t id);
   /// Per vertex, tan(alpha / 2), alpha the largest angle between the normals of the cells
   /// meeting there.
@@ -219,7 +219,7 @@ private:
   /// to the surface (m) and travel_ at the start of that interval.  gap <= 0: search at the
   /// next step.
   struct Clearance {
-    dem::Vec3 x = dem::Vec3::Zero();
+    common::Vec3 x = common::Vec3::Zero();
     double gap = 0.0, travel = 0.0;
   };
   std::vector<Clearance> clearance_; // per candidate
@@ -252,7 +252,7 @@ private:
   // search and the contact law.  Apart from touch_: in one record with the touch's fields each
   // read of the contact law (serial) fetched a cache line a search thread had just written (3%
   // of the physical specimen's wall time).
-  std::vector<dem::Vec3> histories_;
+  std::vector<common::Vec3> histories_;
   struct Stiffness {
     double normal, tangential; // k_n, k_t (N/m)
     double damping;            // gamma_n (N s/m)

@@ -106,7 +106,7 @@ bool TriaxialStages::consolidate(double sigma3, bool lateral_servo, double shear
     return std::abs(w.axial / sigma3 - 1.0) < tol && bottom_held && radial_held &&
            w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate && extra;
   }, last);
-  sys_.wall(bottom_).set_velocity(dem::Vec3::Zero()); // the shear's pedestal
+  sys_.wall(bottom_).set_velocity(common::Vec3::Zero()); // the shear's pedestal
   return done;
 }
 
@@ -125,7 +125,7 @@ std::uint64_t TriaxialStages::shear(double rate, double ramp_strain, double fina
   const std::uint64_t steps = shear_steps(rate, ramp_strain, final_strain);
   const double v = rate * height(), dt = sys_.time_step(), t_ramp = dem::ramp_time(ramp_strain, rate);
   for (std::uint64_t k = 0; k < steps; ++k) {
-    sys_.wall(top_).set_velocity(dem::Vec3(0, 0, -dem::ramp_speed(static_cast<double>(k) * dt, t_ramp, v)));
+    sys_.wall(top_).set_velocity(common::Vec3(0, 0, -dem::ramp_speed(static_cast<double>(k) * dt, t_ramp, v)));
     step(Stage::shear, false, k + 1 == steps);
   }
   return steps;

@@ -8,8 +8,8 @@
 
 namespace fem {
 
-using dem::InputError;
-using dem::require;
+using common::InputError;
+using common::require;
 
 /// The Newton iteration (or its line search) failed: never reported as "converged".
 class ConvergenceError : public std::runtime_error {

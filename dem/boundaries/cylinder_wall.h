@@ -8,7 +8,7 @@
 // would give 1/R* = 1/r - 1/R, an error of r/R in R* (1/R* of a concave surface), i.e. below
 // 1/20 for a specimen 20 radii wide; all other contacts use the same law (ContactLaw::force).
 #include "dem/boundaries/plane_wall.h"
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cmath>
 #include <cstdint>

@@ -1,6 +1,6 @@
 #include "dem/boundaries/plane_wall.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 // stress servo that moves along its normal to bring the normal stress it carries to a target.
 // The force the particles exert on it is recorded.
 #include "dem/boundaries/stress_servo.h"
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cstdint>
 #include <string>

@@ -1,6 +1,6 @@
 #include "dem/boundaries/stress_servo.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <algorithm>
 

@@ -8,7 +8,7 @@
 // and receives the reactions of its contacts (SurfaceReaction).  The built-in surfaces are
 // classes with these members, iterated by one templated kernel (surface_forces in
 // contact_forces.h): no virtual call per contact.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 namespace dem {
 

@@ -8,7 +8,7 @@
 #include "dem/contact/normal_linear.h"
 #include "dem/contact/tangential_linear.h"
 #include "dem/contact/tangential_mindlin.h"
-#include "common/vec3.h"
+#include "dem/common_names.h"
 #include "dem/contact/viscous_damping.h"
 
 #include <cmath>

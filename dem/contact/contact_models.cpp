@@ -1,6 +1,6 @@
 #include "dem/contact/contact_models.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 namespace dem {
 

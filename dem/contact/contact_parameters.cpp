@@ -1,6 +1,6 @@
 #include "dem/contact/contact_parameters.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 #include "dem/contact/restitution.h"
 
 namespace dem {

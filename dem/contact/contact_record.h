@@ -2,7 +2,7 @@
 // The contacts of one force evaluation with their forces, kept only on request (stress
 // averages, contact-force statistics): a run that does not ask stores nothing, and the force
 // kernels pay one predictable branch per contact.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cstdint>
 #include <vector>

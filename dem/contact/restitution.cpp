@@ -1,6 +1,6 @@
 #include "dem/contact/restitution.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <cmath>
 

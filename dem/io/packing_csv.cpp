@@ -1,7 +1,7 @@
 #include "dem/io/packing_csv.h"
 
 #include "dem/io/atomic_file.h"
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <cerrno>
 #include <cmath>

@@ -1,6 +1,6 @@
 #include "dem/io/packing_data.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #pragma once
 // The particles of a packing as stored in a file: centres and radii, optionally velocities and
 // spins (each then one per particle).  Read back by a run as its initial state.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <string>
 #include <vector>

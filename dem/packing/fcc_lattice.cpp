@@ -1,6 +1,6 @@
 #include "dem/packing/fcc_lattice.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <Eigen/Geometry>
 

@@ -4,7 +4,7 @@
 // (a/2,a/2,0), twelve neighbours at 2 r, solid fraction pi/(3 sqrt 2) = 0.7405 (the densest
 // packing of equal spheres).  The lattice can be rotated about z: at pi/4 the cube axis stays
 // vertical and the face diagonals of the vertical faces lie along x and y.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cmath>
 #include <vector>

@@ -7,7 +7,7 @@
 // through periodic_images(): the generator treats the images of a sphere near a periodic
 // boundary as extra obstacles, and project_inside() maps a sphere that crossed a periodic
 // boundary back into the fundamental domain.  The box and the cylinder have no images.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <random>
 #include <vector>

@@ -1,6 +1,6 @@
 #include "dem/packing/size_distribution.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 #include "dem/packing/uniform01.h"
 
 #include <algorithm>

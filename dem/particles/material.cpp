@@ -2,7 +2,7 @@
 
 #include "dem/contact/restitution.h"
 
-#include "common/error.h"
+#include "dem/common_names.h"
 
 #include <cmath>
 

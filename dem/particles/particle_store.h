@@ -6,7 +6,7 @@
 // after the owned ones: rows [0, size()) are the owned particles, rows [size(), n_rows()) their
 // images, which carry their owner's id.  Loops over particles use size(); only the force
 // kernels, which write reactions into image rows, see n_rows().
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cstdint>
 #include <vector>

@@ -4,7 +4,7 @@
 // boundary, the second is inclined at theta.  Copy k of the domain is the wedge turned by
 // R^k = R_z(k theta); a particle near the axis or a boundary can touch several copies of a
 // neighbour, and of itself.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <vector>
 

@@ -6,7 +6,7 @@
 // 26 neighbours; points outside the grid's box fall into its boundary cells, so they are still
 // found.
 #include "dem/search/cell_grid.h"
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <algorithm>
 #include <cstdint>

@@ -3,7 +3,7 @@
 // cell order (for memory locality) and to find candidate neighbours in adjacent cells.
 // The cell edge is at least the largest interaction distance 2 r_max + skin, so every pair
 // within reach lies in the same or an adjacent cell, whatever the size distribution.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cstdint>
 #include <vector>

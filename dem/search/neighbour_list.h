@@ -4,7 +4,7 @@
 // the skin since the build.  Each pair carries the tangential force history of its contact
 // (force on i, global frame); a rebuild carries histories over to the new list.
 #include "dem/search/cell_grid.h"
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 #include <cstdint>
 #include <vector>

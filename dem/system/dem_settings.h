@@ -1,6 +1,6 @@
 #pragma once
 // Run-wide settings of the DEM engine, validated by DemSystem.
-#include "common/vec3.h"
+#include "dem/common_names.h"
 
 namespace dem {
 

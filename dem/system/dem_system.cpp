@@ -2,7 +2,7 @@
 
 #include "dem/contact/contact_forces.h"
 #include "dem/contact/contact_models.h"
-#include "common/error.h"
+#include "dem/common_names.h"
 #include "dem/particles/integrator.h"
 #include "dem/system/time_step.h"
 

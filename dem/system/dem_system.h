@@ -21,7 +21,7 @@
 #include "dem/system/energy_book.h"
 #include "dem/contact/energy_tally.h"
 #include "dem/boundaries/external_boundary.h"
-#include "common/error.h"
+#include "dem/common_names.h"
 #include "dem/particles/material.h"
 #include "dem/search/neighbour_list.h"
 #include "dem/contact/overlap_watch.h"

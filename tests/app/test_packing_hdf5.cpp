@@ -12,7 +12,7 @@
 #include <unistd.h>
 
 using dem::PackingData;
-using dem::Vec3;
+using common::Vec3;
 
 namespace {
 

@@ -28,7 +28,7 @@ using namespace triaxial_cli;
 std::string input_error(const std::string &path, const std::vector<std::string> &overrides = {}) {
   try {
     app::read_parameters(path, overrides);
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     return e.what();
   }
   ADD_FAILURE() << "no error for " << path;
@@ -260,14 +260,14 @@ TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
 
   // HDF5 rows; an overlap above the limit, one below.
   dem::PackingData p;
-  p.positions = {dem::Vec3(0.01, 0.005, 0.003), dem::Vec3(0.0129, 0.005, 0.003),
-                 dem::Vec3(0.01, 0.01, 0.003)};
+  p.positions = {common::Vec3(0.01, 0.005, 0.003), common::Vec3(0.0129, 0.005, 0.003),
+                 common::Vec3(0.01, 0.01, 0.003)};
   p.radii = {0.0015, 0.0015, 0.0015};
   const std::string h5 = (work_dir() / "overlap.h5").string();
   try {
     app::check_packing_overlaps(h5, p, 0.02);
     ADD_FAILURE() << "no error";
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     EXPECT_TRUE(contains(e.what(), h5 + ": particles 0 (row 0 of /positions) and 1 (row 1 of /positions)"))
         << e.what();
     EXPECT_TRUE(contains(e.what(), "overlap 6.667% of the smaller radius")) << e.what();

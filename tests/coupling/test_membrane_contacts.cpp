@@ -79,7 +79,7 @@ Scene sphere_at(const dem::PeriodicWedge &wedge, double psi, double z) {
   const double phi = psi < 0.0 ? psi + theta : psi;
   Scene s;
   s.owner_angle = phi;
-  s.particles.add(dem::Vec3(rho * std::cos(phi), rho * std::sin(phi), z), r, 7800.0, 0, 0);
+  s.particles.add(common::Vec3(rho * std::cos(phi), rho * std::sin(phi), z), r, 7800.0, 0, 0);
   const int k = phi < 0.5 * theta ? 1 : wedge.sectors() - 1; // the image across the nearer plane
   s.particles.append_image(0, wedge.rotation(k));
   s.owner = {0};
@@ -90,7 +90,7 @@ Scene sphere_at(const dem::PeriodicWedge &wedge, double psi, double z) {
 struct Sample {
   std::size_t contacts;
   double overlap;
-  dem::Vec3 normal; // in the physical frame (the sphere at psi)
+  common::Vec3 normal; // in the physical frame (the sphere at psi)
 };
 
 /// As the DEM does after a rebuild (the sphere moved by more than the skin): new candidates.
@@ -113,15 +113,15 @@ Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, do
   const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, 1e-7, 1e-7};
   std::vector<const dem::ExternalContact *> contacts;
   evaluate(mc, view, contacts);
-  Sample out{contacts.size(), 0.0, dem::Vec3::Zero()};
+  Sample out{contacts.size(), 0.0, common::Vec3::Zero()};
   if (contacts.empty())
     return out;
   const dem::ExternalContact &c = *contacts.front();
-  const dem::Vec3 &x = s.particles.x[c.row];
+  const common::Vec3 &x = s.particles.x[c.row];
   // Turn the normal from the row's frame to the frame where the sphere is at psi.
   const double turn = psi - std::atan2(x[1], x[0]);
   out.overlap = c.contact.overlap;
-  out.normal = Eigen::AngleAxisd(turn, dem::Vec3::UnitZ()) * c.contact.normal;
+  out.normal = Eigen::AngleAxisd(turn, common::Vec3::UnitZ()) * c.contact.normal;
   // Reactions handed back as the DEM would, so that the boundary's bookkeeping runs too.
   mc.receive_reactions(contacts, {dem::ExternalReaction{-1.0 * c.contact.normal, 1e5, 0.0}});
   return out;
@@ -135,7 +135,7 @@ Sample touch(coupling::MembraneContacts &mc, const dem::PeriodicWedge &wedge, do
 double walk(const char *what, double psi0, double psi1, double z0, double z1, int n) {
   BulgedWedge scene;
   auto &[m, q, mc, wedge] = scene;
-  Sample last{0, 0.0, dem::Vec3::Zero()};
+  Sample last{0, 0.0, common::Vec3::Zero()};
   double worst = 0.0, worst_t = 0.0, worst_turn = 0.0;
   for (int k = 0; k <= n; ++k) {
     const double t = static_cast<double>(k) / n;
@@ -143,7 +143,7 @@ double walk(const char *what, double psi0, double psi1, double z0, double z1, in
     EXPECT_EQ(s.contacts, 1u) << what << " at t = " << t;
     EXPECT_GT(s.overlap, 0.5 * overlap0) << what << " at t = " << t;
     if (k > 0 && s.contacts == 1 && last.contacts == 1) {
-      const dem::Vec3 F = std::pow(s.overlap, 1.5) * s.normal, F_last = std::pow(last.overlap, 1.5) * last.normal;
+      const common::Vec3 F = std::pow(s.overlap, 1.5) * s.normal, F_last = std::pow(last.overlap, 1.5) * last.normal;
       const double step = (F - F_last).norm() / F_last.norm();
       if (step > worst)
         worst = step, worst_t = t;
@@ -189,7 +189,7 @@ TEST(MembraneContacts, OneContactContinuousAcrossThePeriodicSeam) {
 TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
   BulgedWedge scene;
   auto &[m, q, mc, wedge] = scene;
-  dem::Vec3 sum = dem::Vec3::Zero(), total = dem::Vec3::Zero();
+  common::Vec3 sum = common::Vec3::Zero(), total = common::Vec3::Zero();
   double moment = 0.0, Mz = 0.0;
   const int steps = 7;
   for (int k = 0; k < steps; ++k) {
@@ -200,7 +200,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     std::vector<const dem::ExternalContact *> contacts;
     evaluate(mc, view, contacts);
     ASSERT_EQ(contacts.size(), 1u);
-    const dem::Vec3 F = 2.0 * contacts[0]->contact.normal + dem::Vec3(0.3, -0.2, 0.5 + 0.1 * k); // on the particle
+    const common::Vec3 F = 2.0 * contacts[0]->contact.normal + common::Vec3(0.3, -0.2, 0.5 + 0.1 * k); // on the particle
     mc.receive_reactions(contacts, {dem::ExternalReaction{F, 1e5, 0.0}});
     // One step's loads: the mean over one step is the step's reaction; the contact's point is
     // its spring's.
@@ -220,7 +220,7 @@ TEST(MembraneContacts, ReactionsReachTheNodesConserved) {
     for (dealii::types::global_dof_index d = 0; d < m.n_dofs(); d += 3) {
       const Point<3> x = m.support_points()[d] + Point<3>(m.displacement()[d], m.displacement()[d + 1],
                                                           m.displacement()[d + 2]);
-      total += dem::Vec3(loads.nodal_forces[d], loads.nodal_forces[d + 1], loads.nodal_forces[d + 2]);
+      total += common::Vec3(loads.nodal_forces[d], loads.nodal_forces[d + 1], loads.nodal_forces[d + 2]);
       Mz += x[0] * loads.nodal_forces[d + 1] - x[1] * loads.nodal_forces[d];
     }
   }
@@ -303,7 +303,7 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
   const auto at = [&](double psi) {
     Scene s;
     const double rho = R + bulge(psi, z) - r + overlap0;
-    s.particles.add(dem::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
+    s.particles.add(common::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
     s.particles.append_image(0, wedge.rotation(1));
     s.owner = {0};
     s.turn = {1};
@@ -320,8 +320,8 @@ TEST(MembraneContacts, TangentialForceTurnsWithTheRowAcrossTheSeam) {
   };
   const Scene inside = at(delta), across = at(-delta);
   rebuilt(mc, wedge, inside); // the candidates of both rows; no rebuild after this
-  dem::Vec3 *history = touch_at(inside, 0);
-  const dem::Vec3 h(0.0, 0.2, 0.1); // N: along e_phi and e_z at phi = 0, as the DEM left it
+  common::Vec3 *history = touch_at(inside, 0);
+  const common::Vec3 h(0.0, 0.2, 0.1); // N: along e_phi and e_z at phi = 0, as the DEM left it
   *history = h;
   history = touch_at(across, 1);
   EXPECT_LT((*history - wedge.rotation(1) * h).norm(), 1e-15) << history->transpose();
@@ -339,12 +339,12 @@ TEST(MembraneContacts, AContactThatEndsForgetsItsTangentialForce) {
   const double z = 0.55 * H, psi = 0.3; // rad: inside the wedge, away from the seam and the edges
   const auto at = [&](double rho) {
     Scene s;
-    s.particles.add(dem::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
+    s.particles.add(common::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
     return s;
   };
   const Scene touching = at(R + bulge(psi, z) - r + overlap0), clear = at(R + bulge(psi, z) - r - 0.1e-3),
               far = at(0.5 * R); // clear by 0.1 mm (within the 1 mm skin), and far inside
-  const dem::Vec3 h(0.0, 0.2, 0.1); // N, as the DEM would leave it
+  const common::Vec3 h(0.0, 0.2, 0.1); // N, as the DEM would leave it
   const auto step = [&](const Scene &s) {
     const dem::ParticleView view{s.particles, nullptr, nullptr, wedge, 1e-7, 1e-7};
     std::vector<const dem::ExternalContact *> contacts;
@@ -356,20 +356,20 @@ TEST(MembraneContacts, AContactThatEndsForgetsItsTangentialForce) {
     return contacts.empty() ? nullptr : contacts.front()->history;
   };
   rebuilt(mc, wedge, touching);
-  dem::Vec3 *history = step(touching);
+  common::Vec3 *history = step(touching);
   ASSERT_NE(history, nullptr);
   *history = h;
   ASSERT_EQ(step(touching), history); // the control: the contact goes on with its force
   EXPECT_EQ(*history, h);
   EXPECT_EQ(step(clear), nullptr); // off the surface, still a candidate
   ASSERT_EQ(step(touching), history);
-  EXPECT_EQ(*history, dem::Vec3::Zero()) << history->transpose();
+  EXPECT_EQ(*history, common::Vec3::Zero()) << history->transpose();
   *history = h;
   rebuilt(mc, wedge, far); // no candidate at this rebuild
   EXPECT_EQ(step(far), nullptr);
   rebuilt(mc, wedge, touching);
   ASSERT_NE((history = step(touching)), nullptr);
-  EXPECT_EQ(*history, dem::Vec3::Zero()) << history->transpose();
+  EXPECT_EQ(*history, common::Vec3::Zero()) << history->transpose();
 }
 
 // The contact linearised for the membrane's Newton (take_loads): its normal spring is
@@ -383,9 +383,9 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   Scene s = sphere_at(wedge, 0.4, 0.5 * H);
   rebuilt(mc, wedge, s);
   const double dt = 1e-7, T = 4e-7, kn = 1e5, kt = 2e4, gamma = 3.0; // s, s, N/m, N/m, N s/m
-  const dem::Vec3 velocities[3] = {{0.01, 0.02, 0.005}, {0.03, -0.01, 0.0}, {-0.01, 0.02, 0.01}}; // m/s
-  dem::Vec3 inward = dem::Vec3::Zero();
-  for (const dem::Vec3 &v : velocities) {
+  const common::Vec3 velocities[3] = {{0.01, 0.02, 0.005}, {0.03, -0.01, 0.0}, {-0.01, 0.02, 0.01}}; // m/s
+  common::Vec3 inward = common::Vec3::Zero();
+  for (const common::Vec3 &v : velocities) {
     s.particles.v[0] = v;
     const dem::ParticleView view{s.particles, s.owner.data(), s.turn.data(), wedge, dt, dt};
     std::vector<const dem::ExternalContact *> contacts;
@@ -418,7 +418,7 @@ TEST(MembraneContacts, SpringsAnswerTheDampingAndFollowTheParticle) {
   for (unsigned int b = 0; b < nb; ++b)
     for (unsigned int i = 0; i < 3; ++i)
       uh[i] += N[b] * m.displacement()[m.dof(spring.cell, b, i)];
-  const dem::Vec3 mean = (velocities[0] + velocities[1] + velocities[2]) / 3.0;
+  const common::Vec3 mean = (velocities[0] + velocities[1] + velocities[2]) / 3.0;
   const Tensor<1, 3> shift({mean[0] * T, mean[1] * T, mean[2] * T});
   ASSERT_GT(shift.norm(), 1e-9); // m: the shift the test looks for is there
   EXPECT_LT((spring.anchor - uh - shift).norm(), 1e-12 * uh.norm());
@@ -444,7 +444,7 @@ namespace {
 Scene sphere_in_wedge(const dem::PeriodicWedge &wedge, double rho, double psi, double z) {
   Scene s;
   s.owner_angle = psi;
-  s.particles.add(dem::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
+  s.particles.add(common::Vec3(rho * std::cos(psi), rho * std::sin(psi), z), r, 7800.0, 0, 0);
   s.particles.append_image(0, wedge.rotation(1));
   s.owner = {0};
   s.turn = {1};

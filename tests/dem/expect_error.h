@@ -8,12 +8,12 @@
 #include <string>
 #include <vector>
 
-/// Runs f, expects a dem::InputError whose message contains every fragment.
+/// Runs f, expects a common::InputError whose message contains every fragment.
 inline void expect_input_error(const std::function<void()> &f, const std::vector<std::string> &fragments) {
   try {
     f();
     ADD_FAILURE() << "no error raised; expected one mentioning '" << fragments.front() << "'";
-  } catch (const dem::InputError &e) {
+  } catch (const common::InputError &e) {
     const std::string what = e.what();
     for (const std::string &frag : fragments)
       EXPECT_NE(what.find(frag), std::string::npos) << "message '" << what << "' lacks '" << frag << "'";

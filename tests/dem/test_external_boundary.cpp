@@ -11,14 +11,16 @@
 //  3. A body whose search runs in the pair phase (begin_evaluation, search by every thread,
 //     find_contacts), with or without its contacts' forces evaluated there through the run's
 //     law (ParticleView::law), against the same body searching in find_contacts alone, on 2
-//     threads in the wedge with its images (an indenter across the plane phi = 0, pressed on
-//     by the packing under a moving platen): the same trajectories, indenter forces and energy
+//     threads in the wedge with its images: the same trajectories, indenter forces and energy
 //     books bit for bit over 2,000 steps, every row searched at every step, both threads
 //     taking part.
 //  4. The same pair-phase body holding its forces for 3 steps (hold_steps): evaluated every 3rd
 //     step and at the first evaluation after each rebuild, each evaluation's window the steps
 //     since the last one (their sum the run's time), and on every held step the rows carry the
 //     forces of the last evaluation as recorded then, bit for bit.
+// Tests 2-4 drive the indenter down into the packing at 2 m/s from the height at which it first
+// touches a sphere (first_touch_height): it is in contact from the first step on, and 2,000
+// steps press it ~0.4 mm (nearly a particle radius) deep, on any build and seed.
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
 #include "dem/packing/wedge_region.h"
@@ -171,13 +173,14 @@ private:
 class LoopIndenter : public HookIndenter {
 public:
   enum class Mode { serial, pair_phase, pair_phase_forces };
-  LoopIndenter(const Vec3 &centre, double radius, Mode mode)
-      : HookIndenter(centre, radius, Vec3::Zero(), 0), mode_(mode) {}
+  LoopIndenter(const Vec3 &centre, double radius, const Vec3 &u, Mode mode)
+      : HookIndenter(centre, radius, u, 0), mode_(mode) {}
   void begin_evaluation(const ParticleView &view) override {
     windows.push_back(view.window);
     const std::uint32_t rows = view.particles.n_rows();
     overlaps_.assign(rows, 0.0);
     searched_by_.assign(rows, -1);
+    evaluated_by_.assign(rows, -1);
     contacts_.resize(rows);
     evaluations_.resize(rows);
     if (mode_ == Mode::pair_phase_forces)
@@ -203,7 +206,7 @@ public:
       report(view, i, overlaps_[i], out);
       if (mode_ == Mode::pair_phase_forces && overlaps_[i] > 0.0) {
         out.back().evaluated = &evaluations_[i];
-        forces_by_thread_[std::min(searched_by_[i], 1)] += 1;
+        forces_by_thread_[std::min(evaluated_by_[i], 1)] += 1;
       }
     }
   }
@@ -216,21 +219,36 @@ public:
 private:
   void overlaps_of_rows(const ParticleView &view) {
     const std::int64_t rows = static_cast<std::int64_t>(view.particles.n_rows());
-#pragma omp for schedule(static) nowait
+#pragma omp for schedule(static)
     for (std::int64_t i = 0; i < rows; ++i) {
       overlaps_[i] = overlap(view.particles, static_cast<std::uint32_t>(i));
       searched_by_[i] = omp_get_thread_num();
-      if (mode_ == Mode::pair_phase_forces && overlaps_[i] > 0.0) {
-        ExternalContact &c = contacts_[i];
-        c.row = static_cast<std::uint32_t>(i);
-        c.contact = contact(view, c.row, overlaps_[i]);
-        view.law->evaluate(c, material(), evaluations_[i]);
-      }
+    }
+    if (mode_ != Mode::pair_phase_forces)
+      return;
+    // The touching rows dealt to the threads in turn: whichever rows touch, two or more of them
+    // give every thread of two a contact to evaluate.
+#pragma omp single
+    {
+      touching_.clear();
+      for (std::int64_t i = 0; i < rows; ++i)
+        if (overlaps_[i] > 0.0)
+          touching_.push_back(static_cast<std::uint32_t>(i));
+    }
+    const std::int64_t touching = static_cast<std::int64_t>(touching_.size());
+#pragma omp for schedule(static, 1) nowait
+    for (std::int64_t k = 0; k < touching; ++k) {
+      ExternalContact &c = contacts_[touching_[k]];
+      c.row = touching_[k];
+      c.contact = contact(view, c.row, overlaps_[c.row]);
+      view.law->evaluate(c, material(), evaluations_[c.row]);
+      evaluated_by_[c.row] = omp_get_thread_num();
     }
   }
   Mode mode_;
   std::vector<double> overlaps_;
-  std::vector<int> searched_by_;
+  std::vector<int> searched_by_, evaluated_by_;
+  std::vector<std::uint32_t> touching_;
   std::vector<ExternalContact> contacts_;
   std::vector<ExternalEvaluation> evaluations_;
   std::array<long, 2> by_thread_{0, 0}, forces_by_thread_{0, 0};
@@ -255,18 +273,34 @@ DemSettings two_threads_in_the_wedge() {
   return s;
 }
 
-/// The packing's spheres clear of the indenter at c0 (in every copy), in the cylinder of radius
-/// R, pressed on by a top platen moving down at 2 m/s from z = H.
-void press_on_indenter(DemSystem &sys, const Packing &pack, const Vec3 &c0, double R, double H) {
-  for (std::size_t i = 0; i < pack.radii.size(); ++i) {
-    bool clear = true;
-    for (int k = 0; k < 4; ++k)
-      clear = clear && (PeriodicWedge(4).rotation(k) * pack.centres[i] - c0).norm() > r + pack.radii[i];
-    if (clear)
-      sys.add_particle(pack.centres[i], pack.radii[i], 0);
-  }
+/// The height (m) at which a sphere of radius a, coming down the vertical line through (x, y),
+/// first touches one of the packing's spheres in any of the n turned copies of the wedge.
+double first_touch_height(const Packing &pack, int n, double x, double y, double a) {
+  const PeriodicWedge wedge(n);
+  double z = 0.0;
+  for (int k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < pack.radii.size(); ++i) {
+      const Vec3 c = wedge.rotation(k) * pack.centres[i];
+      const double reach = a + pack.radii[i], rho2 = std::pow(c.x() - x, 2) + std::pow(c.y() - y, 2);
+      if (rho2 < reach * reach)
+        z = std::max(z, c.z() + std::sqrt(reach * reach - rho2));
+    }
+  return z;
+}
+
+/// The indenter's descent: 2 m/s down, from where it first touches the packing, its centre on
+/// the vertical line through (x, y).
+const Vec3 descent(0.0, 0.0, -2.0);
+Vec3 indenter_start(const Packing &pack, double x, double y, double a) {
+  return Vec3(x, y, first_touch_height(pack, 4, x, y, a));
+}
+
+/// The packing in the cylinder of radius R between fixed platens at z = 0 and z = H.
+void in_closed_cylinder(DemSystem &sys, const Packing &pack, double R, double H) {
+  for (std::size_t i = 0; i < pack.radii.size(); ++i)
+    sys.add_particle(pack.centres[i], pack.radii[i], 0);
   const std::size_t bottom = sys.add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
-  const std::size_t top = sys.add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
+  const std::size_t top = sys.add_wall(PlaneWall::fixed(Vec3(0, 0, H), -Vec3::UnitZ(), 0));
   sys.set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
 }
 
@@ -337,21 +371,23 @@ TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
   s.track_energy = true;
   const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
   using Mode = LoopIndenter::Mode;
-  const Vec3 c0(0.5 * R, 0.0, 0.3 * H);
+  const Vec3 c0 = indenter_start(pack, 0.5 * R, -0.25 * r, r);
   std::vector<std::unique_ptr<DemSystem>> systems;
   std::vector<std::shared_ptr<LoopIndenter>> bodies;
   for (const Mode mode : {Mode::serial, Mode::pair_phase, Mode::pair_phase_forces}) {
     systems.push_back(std::make_unique<DemSystem>(mats, s));
-    bodies.push_back(std::make_shared<LoopIndenter>(c0, r, mode));
+    bodies.push_back(std::make_shared<LoopIndenter>(c0, r, descent, mode));
     DemSystem &sys = *systems.back();
     sys.add_external_boundary(bodies.back());
-    press_on_indenter(sys, pack, c0, R, H);
+    in_closed_cylinder(sys, pack, R, H);
     sys.initialize();
   }
   int touching = 0;
   for (int step = 0; step < 2000; ++step) {
-    for (auto &sys : systems)
-      sys->step();
+    for (std::size_t m = 0; m < systems.size(); ++m) {
+      bodies[m]->advance(systems[m]->time_step());
+      systems[m]->step();
+    }
     for (std::size_t m = 1; m < bodies.size(); ++m)
       ASSERT_EQ(bodies[0]->force(), bodies[m]->force()) << "step " << step << ", mode " << m;
     touching += bodies[0]->force().norm() > 0.0;
@@ -371,7 +407,7 @@ TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
     EXPECT_EQ(ea.damping_dissipated, eb.damping_dissipated) << "mode " << m;
     EXPECT_EQ(ea.elastic_normal, eb.elastic_normal) << "mode " << m;
   }
-  EXPECT_GT(touching, 500);                         // the indenter was pressed on
+  EXPECT_GT(touching, 1900);                        // in contact from the first steps on
   EXPECT_GT(systems[0]->n_images(), 0u);            // image rows were searched too
   for (std::size_t m = 1; m < bodies.size(); ++m) { // both threads searched in the pair phase
     EXPECT_GT(bodies[m]->rows_by_thread()[0], 0);
@@ -386,23 +422,13 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
   const int n = 4;
   const double R = 12 * r, H = 12 * r, a = r, alpha = 0.3;
   const PeriodicWedge wedge(n);
-  // The indenter, fixed, straddles the plane phi = 0 at mid-height: the particles near
-  // phi = theta reach it only through their images.  Spheres it overlaps (in any copy) are left
-  // out of the packing; the top platen pressing at 2 m/s inside a fixed cylinder wall pushes
-  // the others onto it.
-  const Vec3 c0(0.5 * R, 0.0, 0.5 * H), u = Vec3::Zero();
+  // The indenter straddles the plane phi = 0, its centre on the side phi < 0, where the
+  // particles near phi = theta reach it only through their images; it comes down into the
+  // packing, which fixed platens and a fixed cylinder wall hold.
   const Packing generated = wedge_packing(n, 5);
-  std::vector<Vec3> x;
-  std::vector<double> radii;
-  for (std::size_t i = 0; i < generated.radii.size(); ++i) {
-    bool clear = true;
-    for (int k = 0; k < n; ++k)
-      clear = clear && (wedge.rotation(k) * generated.centres[i] - c0).norm() > a + generated.radii[i];
-    if (clear) {
-      x.push_back(generated.centres[i]);
-      radii.push_back(generated.radii[i]);
-    }
-  }
+  const Vec3 c0 = indenter_start(generated, 0.5 * R, -0.25 * a, a), u = descent;
+  const std::vector<Vec3> &x = generated.centres;
+  const std::vector<double> &radii = generated.radii;
   const std::size_t N = x.size();
   const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
   DemSettings ws;
@@ -428,7 +454,7 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
   }
   for (DemSystem *s : {&in_wedge, &full, &turned}) {
     const std::size_t bottom = s->add_wall(PlaneWall::fixed(Vec3::Zero(), Vec3::UnitZ(), 0));
-    const std::size_t top = s->add_wall(PlaneWall::moving(Vec3(0, 0, H), -Vec3::UnitZ(), 0, Vec3(0, 0, -2.0)));
+    const std::size_t top = s->add_wall(PlaneWall::fixed(Vec3(0, 0, H), -Vec3::UnitZ(), 0));
     s->set_cylinder_wall(CylinderWall::fixed(R, 0), bottom, top);
     s->initialize();
   }
@@ -463,7 +489,7 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
       in_wedge.set_record_contacts(true);
     }
     const Vec3 f_full = full_0->force();
-    if (f_full.norm() == 0.0) { // not yet reached the packing (or between contacts)
+    if (f_full.norm() == 0.0) { // between contacts
       EXPECT_EQ(bodies[0]->force().norm(), 0.0) << "step " << 250 * (block + 1);
       continue;
     }
@@ -484,7 +510,7 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
     // Positions are printed for the record: they follow from the forces.
     EXPECT_LE(df, 1e-2) << "step " << 250 * (block + 1);
   }
-  EXPECT_GE(blocks_in_contact, 4);
+  EXPECT_GE(blocks_in_contact, 7);
   EXPECT_GT(images_touching, 0.0); // image rows did touch the indenter
   EXPECT_GT(in_wedge.neighbour_rebuilds(), 1u);
 }
@@ -494,13 +520,13 @@ TEST(ExternalBoundary, HeldForcesActAsEvaluatedBetweenEvaluations) {
   const Packing pack = wedge_packing(4, 5);
   const DemSettings s = two_threads_in_the_wedge();
   const MaterialTable mats = scenes::one_material(scenes::steel(), 0.3, 0.5);
-  const Vec3 c0(0.5 * R, 0.0, 0.3 * H);
   DemSystem sys(mats, s);
-  auto body = std::make_shared<LoopIndenter>(c0, r, LoopIndenter::Mode::pair_phase_forces);
+  auto body = std::make_shared<LoopIndenter>(indenter_start(pack, 0.5 * R, -0.25 * r, r), r, descent,
+                                             LoopIndenter::Mode::pair_phase_forces);
   const unsigned int hold = 3;
   body->set_hold(hold);
   sys.add_external_boundary(body);
-  press_on_indenter(sys, pack, c0, R, H);
+  in_closed_cylinder(sys, pack, R, H);
   sys.set_record_contacts(true);
   sys.initialize();
   const std::uint32_t index = static_cast<std::uint32_t>(sys.n_walls() + 1); // the body's: after the walls and the cylinder
@@ -519,6 +545,7 @@ TEST(ExternalBoundary, HeldForcesActAsEvaluatedBetweenEvaluations) {
   unsigned int since = 0;
   int last_evaluated = 0; // steps up to and including the last evaluation
   for (int step = 0; step < steps; ++step) {
+    body->advance(sys.time_step());
     sys.step();
     const bool rebuilt = sys.neighbour_rebuilds() != rebuilds;
     rebuilds = sys.neighbour_rebuilds();
@@ -550,7 +577,7 @@ TEST(ExternalBoundary, HeldForcesActAsEvaluatedBetweenEvaluations) {
   for (const double w : body->windows)
     total += w;
   EXPECT_NEAR(total, (last_evaluated + static_cast<double>(initial)) * sys.time_step(), 1e-12 * steps * sys.time_step());
-  EXPECT_GT(held_with_contacts, 300u); // the indenter was pressed on while held
+  EXPECT_GT(held_with_contacts, 1200u); // in contact on (nearly) all of the 1,333 held steps
   EXPECT_GT(forced, 0u);               // rebuilds cut some holds short
   EXPECT_GT(body->forces_by_thread()[0], 50); // both threads evaluated
   EXPECT_GT(body->forces_by_thread()[1], 50);

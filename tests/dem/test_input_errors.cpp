@@ -88,7 +88,7 @@ TEST(InstabilityDetection, ExcessiveOverlapIsReported) {
   try {
     sys.run(1000);
     ADD_FAILURE() << "no instability detected";
-  } catch (const dem::NumericalInstability &e) {
+  } catch (const common::NumericalInstability &e) {
     EXPECT_NE(std::string(e.what()).find("reduce the time step"), std::string::npos) << e.what();
   }
 }

@@ -94,9 +94,9 @@ struct FccScene {
   double add_array(dem::DemSystem &sys, double R0) const {
     const double theta = sys.wedge().angle();
     double rho_max = 0.0;
-    for (const dem::Vec3 &x : dem::FccLattice(r, M_PI / 4, s)
-                                  .fill_box(dem::Vec3(-R0, -R0, -r), dem::Vec3(R0, R0, H + r),
-                                            dem::Vec3(0, 0, r - delta_wall))) {
+    for (const common::Vec3 &x : dem::FccLattice(r, M_PI / 4, s)
+                                  .fill_box(common::Vec3(-R0, -R0, -r), common::Vec3(R0, R0, H + r),
+                                            common::Vec3(0, 0, r - delta_wall))) {
       const double rho = std::hypot(x.x(), x.y()), phi = std::atan2(x.y(), x.x());
       if (rho > R0 - r || rho < 0.5 * r || x.z() < 0 || x.z() > H || phi < -1e-9 || phi > theta - 1e-9)
         continue;
@@ -109,9 +109,9 @@ struct FccScene {
   /// The bottom platen fixed at z = 0 and the top one at z = H, a servo at sigma_3 over `area`
   /// (m^2); returns their indices.
   std::pair<std::size_t, std::size_t> add_platens(dem::DemSystem &sys, double area) const {
-    const std::size_t bottom = sys.add_wall(dem::PlaneWall::fixed(dem::Vec3::Zero(), dem::Vec3::UnitZ(), wall));
+    const std::size_t bottom = sys.add_wall(dem::PlaneWall::fixed(common::Vec3::Zero(), common::Vec3::UnitZ(), wall));
     const std::size_t top =
-        sys.add_wall(dem::PlaneWall::servo(dem::Vec3(0, 0, H), -dem::Vec3::UnitZ(), wall, area, servo()));
+        sys.add_wall(dem::PlaneWall::servo(common::Vec3(0, 0, H), -common::Vec3::UnitZ(), wall, area, servo()));
     return {bottom, top};
   }
 };
