@@ -407,6 +407,8 @@ TEST(ExternalBoundary, SearchInThePairPhaseEqualsTheSerialSearch) {
     EXPECT_EQ(ea.damping_dissipated, eb.damping_dissipated) << "mode " << m;
     EXPECT_EQ(ea.elastic_normal, eb.elastic_normal) << "mode " << m;
   }
+  std::printf("steps in contact %d of 2000; forces evaluated by thread 0 / 1: %ld / %ld\n", touching,
+              bodies[2]->forces_by_thread()[0], bodies[2]->forces_by_thread()[1]);
   EXPECT_GT(touching, 1900);                        // in contact from the first steps on
   EXPECT_GT(systems[0]->n_images(), 0u);            // image rows were searched too
   for (std::size_t m = 1; m < bodies.size(); ++m) { // both threads searched in the pair phase
@@ -500,16 +502,16 @@ TEST(ExternalBoundary, IndenterAcrossThePeriodicPlaneSeesTheImages) {
     worst_control_x = std::max(worst_control_x, position_difference(turned, false));
     std::printf("step %d: wedge / control: indenter force %.1e / %.1e, position %.1e / %.1e\n", 250 * (block + 1), df,
                 worst_control_f, dx, worst_control_x);
-    // The indenter disperses the particles: round-off differences grow chaotically (the control,
-    // the same cylinder turned, differs by 1e-6 at step 1,000 and by 5e-4 at step 2,000), and
-    // by how much two realisations of that growth differ depends on the first rounding (a
-    // change of the compiler's inlining moved the wedge's ratio to the control from 0.1 to 100
-    // at step 1,000): a multiple of the control is no bound.  A lost or doubled image contact
-    // changes the indenter force by a whole contact force, O(1e-1) (ignoring the image rows:
-    // 100%); 1e-2 lies 20x above the control's largest difference and 10x below that effect.
-    // Positions are printed for the record: they follow from the forces.
-    EXPECT_LE(df, 1e-2) << "step " << 250 * (block + 1);
+    // The control, the same cylinder turned, differs from the full cylinder by round-off that
+    // the contacts amplify: its indenter force by at most 4e-11 over the run built with
+    // -march=native and 1.5e-7 built without (the wedge by at most 1e-11 in both).  A
+    // lost or doubled image contact changes the indenter force by a whole contact force, O(1e-1)
+    // (ignoring the image rows: 100%); 1e-4 lies 600x above the control's largest difference
+    // and 1,000x below that effect.  Positions are printed for the record: they follow from the
+    // forces.
+    EXPECT_LE(df, 1e-4) << "step " << 250 * (block + 1);
   }
+  std::printf("blocks in contact %d of 8, image rows touching %.0f times\n", blocks_in_contact, images_touching);
   EXPECT_GE(blocks_in_contact, 7);
   EXPECT_GT(images_touching, 0.0); // image rows did touch the indenter
   EXPECT_GT(in_wedge.neighbour_rebuilds(), 1u);
@@ -538,8 +540,8 @@ TEST(ExternalBoundary, HeldForcesActAsEvaluatedBetweenEvaluations) {
     return out;
   };
   const int steps = 2000;
-  std::vector<RecordedContact> evaluated;
-  const std::size_t initial = body->windows.size(); // initialize()'s evaluation
+  std::vector<RecordedContact> evaluated = body_contacts(); // initialize()'s evaluation
+  const std::size_t initial = body->windows.size();
   std::size_t evaluations = initial, forced = 0, held_with_contacts = 0;
   std::uint64_t rebuilds = sys.neighbour_rebuilds();
   unsigned int since = 0;
@@ -577,7 +579,10 @@ TEST(ExternalBoundary, HeldForcesActAsEvaluatedBetweenEvaluations) {
   for (const double w : body->windows)
     total += w;
   EXPECT_NEAR(total, (last_evaluated + static_cast<double>(initial)) * sys.time_step(), 1e-12 * steps * sys.time_step());
-  EXPECT_GT(held_with_contacts, 1200u); // in contact on (nearly) all of the 1,333 held steps
+  std::printf("held steps with contacts %zu, holds cut short by rebuilds %zu; forces evaluated by thread 0 / 1: "
+              "%ld / %ld\n",
+              held_with_contacts, forced, body->forces_by_thread()[0], body->forces_by_thread()[1]);
+  EXPECT_GT(held_with_contacts, 1200u); // in contact on (nearly) all of the ~1,333 held steps
   EXPECT_GT(forced, 0u);               // rebuilds cut some holds short
   EXPECT_GT(body->forces_by_thread()[0], 50); // both threads evaluated
   EXPECT_GT(body->forces_by_thread()[1], 50);
