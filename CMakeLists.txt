@@ -14,10 +14,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(WEDGE_NATIVE "Optimise for the building machine (-march=native)" ON)
 option(WEDGE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WEDGE_BUILD_BENCH "Build the benchmarks" ON)
+# AddressSanitizer + UndefinedBehaviorSanitizer: any report aborts the program (a failed test).
+option(WEDGE_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(WEDGE_NATIVE)
   add_compile_options($<$<CONFIG:Release>:-march=native>)
+endif()
+if(WEDGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 # -O3 without -ffast-math: results stay IEEE-reproducible for a given binary.
 string(REPLACE "-O2" "-O3" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
@@ -46,4 +52,5 @@ endif()
 
 if(WEDGE_BUILD_TESTS)
   add_subdirectory(tests)
+  add_subdirectory(docs)
 endif()

@@ -22,3 +22,13 @@ endif()
 # The deal.II membrane: assembly, solve and explicit-step costs at 1k, 10k, 50k DOFs.
 add_executable(membrane_benchmark membrane_benchmark.cpp)
 target_link_libraries(membrane_benchmark PRIVATE wedge_fem)
+
+# The densest porosity the packing generator reaches, seed by seed, for the scenes the examples
+# and tests generate, against what they ask for (figures in docs/performance.md).
+add_executable(packing_density packing_density.cpp)
+target_link_libraries(packing_density PRIVATE wedge_packing)
+if(WEDGE_BUILD_TESTS)
+  add_test(NAME bench_packing_density_smoke COMMAND packing_density --scene small_wedge --seeds 2)
+  set_tests_properties(bench_packing_density_smoke PROPERTIES LABELS "regression;dem"
+    PASS_REGULAR_EXPRESSION "\"worst_densest\": 0\\.[0-9]+")
+endif()

@@ -1,17 +1,27 @@
 #!/usr/bin/env bash
 # One command for the whole set-up on a fresh Debian 12 machine:
-#   scripts/setup.sh example   install what is missing, build (Release), run the default example:
-#                              the membrane triaxial test of examples/wedge_triaxial/physical_specimen.prm
-#                              into physical_out/ (replaced if there)
-#   scripts/setup.sh test      install what is missing, build (Release), run the whole test suite
+#   scripts/setup.sh example          install what is missing, build (Release), run the default
+#                                     example: the membrane triaxial test of
+#                                     examples/wedge_triaxial/physical_specimen.prm into
+#                                     physical_out/ (replaced if there)
+#   scripts/setup.sh test [BUILD]     install what is missing, build, run the tests:
+#                                       native    (default) build/, Release with -march=native,
+#                                                 the whole suite
+#                                       portable  build-portable/, Release without -march=native
+#                                                 (-DWEDGE_NATIVE=OFF), the whole suite
+#                                       sanitize  build-sanitize/, AddressSanitizer + UBSan
+#                                                 (-DWEDGE_SANITIZE=ON), the unit tier
 # Packages come from Debian's archive only; nothing is downloaded from elsewhere.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 what="${1:-}"
+build="${2:-native}"
+usage() { echo "usage: scripts/setup.sh example | test [native|portable|sanitize]" >&2; exit 2; }
 case "$what" in
-  example|test) ;;
-  *) echo "usage: scripts/setup.sh example|test" >&2; exit 2 ;;
+  example) [ $# -le 1 ] || usage ;;
+  test) case "$build" in native|portable|sanitize) ;; *) usage ;; esac ;;
+  *) usage ;;
 esac
 
 packages=(build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
@@ -29,11 +39,21 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 jobs="$(nproc)"
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$jobs"
+case "$build" in
+  native)   dir=build;          options=() ;;
+  portable) dir=build-portable; options=(-DWEDGE_NATIVE=OFF) ;;
+  # The sanitizers find what the unit tier exercises; the benchmarks are not needed.
+  sanitize) dir=build-sanitize; options=(-DWEDGE_NATIVE=OFF -DWEDGE_SANITIZE=ON -DWEDGE_BUILD_BENCH=OFF) ;;
+esac
+cmake -S . -B "$dir" -DCMAKE_BUILD_TYPE=Release "${options[@]}"
+cmake --build "$dir" -j"$jobs"
 
 if [ "$what" = example ]; then
-  build/app/triaxial run examples/wedge_triaxial/physical_specimen.prm --output physical_out --overwrite
+  "$dir"/app/triaxial run examples/wedge_triaxial/physical_specimen.prm --output physical_out --overwrite
+elif [ "$build" = sanitize ]; then
+  # Any report ends the test with a failure; leaks count too.
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir "$dir" --output-on-failure -j"$jobs" -L unit
 else
-  ctest --test-dir build --output-on-failure -j"$jobs"
+  ctest --test-dir "$dir" --output-on-failure -j"$jobs"
 fi
