@@ -216,13 +216,12 @@ void LateralBoundaryParameters::parse_parameters(ParameterHandler &prm) {
 void MembraneSectionParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   fem::MaterialParameters::declare_parameters(prm);
-  prm.enter_subsection("Mesh");
-  prm.declare_entry("Element size", "0", Patterns::Double(0, max_double),
-                    "Target edge length of the membrane's cells (m); 0 = twice the largest particle diameter, "
-                    "else at least 1.5 times it (of the generated sizes or of the packing file's spheres: finer "
-                    "cells have shapes between the contacts that no particle holds).  "
-                    "The sleeve is the wedge's lateral surface R x H (Geometry), its edges sealed to the platens.");
-  prm.declare_entry("Polynomial degree", "1", Patterns::Integer(1, 2), "Degree of the FE_Q elements (1 or 2).");
+  prm.enter_subsection(fem::MeshParameters::section);
+  fem::MeshParameters::declare_element_parameters(
+      prm, "Target edge length of the membrane's cells (m); 0 = twice the largest particle diameter, "
+           "else at least 1.5 times it (of the generated sizes or of the packing file's spheres: finer "
+           "cells have shapes between the contacts that no particle holds).  "
+           "The sleeve is the wedge's lateral surface R x H (Geometry), its edges sealed to the platens.");
   prm.leave_subsection();
   prm.enter_subsection("Contact");
   prm.declare_entry("Friction", "0.3", Patterns::Double(0, max_double),
@@ -242,9 +241,8 @@ void MembraneSectionParameters::declare_parameters(ParameterHandler &prm) {
 void MembraneSectionParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   material.parse_parameters(prm);
-  prm.enter_subsection("Mesh");
-  element_size = prm.get_double("Element size");
-  degree = static_cast<unsigned int>(prm.get_integer("Polynomial degree"));
+  prm.enter_subsection(fem::MeshParameters::section);
+  mesh.parse_element_parameters(prm);
   prm.leave_subsection();
   prm.enter_subsection("Contact");
   friction = prm.get_double("Friction");
@@ -271,11 +269,11 @@ void MembraneSectionParameters::validate() const {
 fem::MembraneParameters MembraneSectionParameters::fem_parameters(double R, double H, unsigned int n,
                                                                   double element) const {
   fem::MembraneParameters p;
+  p.mesh = mesh;
   p.mesh.radius = R;
   p.mesh.height = H;
   p.mesh.n_wedges = n;
   p.mesh.element_size = element;
-  p.mesh.degree = degree;
   p.material = material;
   p.newton = newton;
   p.explicit_dynamics = explicit_dynamics;
@@ -565,7 +563,7 @@ void TriaxialParameters::validate() const {
   // cells work).  The largest size is that of the generated sizes, or of the packing file's
   // spheres (the file read here for it, so that the run does not start; it is read again for
   // the specimen).
-  if (lateral.membrane() && membrane.element_size > 0.0) {
+  if (lateral.membrane() && membrane.mesh.element_size > 0.0) {
     double d = 0.0;
     if (particles.source == PackingSource::file) {
       const dem::PackingData packing = read_packing_file(particles.file);
@@ -575,7 +573,7 @@ void TriaxialParameters::validate() const {
       d = particles.size_kind == SizeKind::uniform
               ? particles.max_diameter
               : *std::max_element(particles.diameters.begin(), particles.diameters.end());
-    require_entry(membrane.element_size >= 1.5 * d, "Membrane/Mesh/Element size", membrane.element_size,
+    require_entry(membrane.mesh.element_size >= 1.5 * d, "Membrane/Mesh/Element size", membrane.mesh.element_size,
                   ">= 1.5 x the largest particle diameter (" + std::to_string(1.5 * d) + " m" +
                       (particles.source == PackingSource::file ? " in " + particles.file : std::string()) +
                       "), or 0 (twice it): a membrane finer than its contacts has shapes no particle holds");

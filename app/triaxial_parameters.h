@@ -93,8 +93,9 @@ struct MembraneSectionParameters {
   fem::MaterialParameters material;
   fem::NewtonParameters newton;
   fem::ExplicitParameters explicit_dynamics;
-  double element_size = 0.0;     ///< Mesh/Element size (m); 0 = twice the largest particle diameter
-  unsigned int degree = 1;       ///< Mesh/Polynomial degree
+  /// Mesh/Element size (m; 0 = twice the largest particle diameter) and Polynomial degree; the
+  /// sleeve's R, H and n are the specimen's (Geometry, fem_parameters).
+  fem::MeshParameters mesh;
   double friction = 0.3;         ///< Contact/Friction, particle-membrane mu
   double contact_modulus = 2e9;  ///< Contact/Contact modulus: E of the membrane in the contact law (Pa)
 

@@ -103,11 +103,18 @@ void MeshParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Cells around", "8", Patterns::Integer(1),
                     "Cells along the arc of the wedge (each spans at most 90 degrees).");
   prm.declare_entry("Cells along height", "16", Patterns::Integer(1), "Cells along the height.");
-  prm.declare_entry("Element size", "0", Patterns::Double(0, max_double),
-                    "Target cell edge length (m); 0 uses the cell counts above, > 0 overrides them.");
-  prm.declare_entry("Polynomial degree", "1", Patterns::Integer(1, 2),
-                    "Degree of the FE_Q displacement elements (1 or 2).");
+  declare_element_parameters(prm, "Target cell edge length (m); 0 uses the cell counts above, > 0 overrides them.");
   prm.leave_subsection();
+}
+
+void MeshParameters::declare_element_parameters(ParameterHandler &prm, const std::string &element_size_doc) {
+  prm.declare_entry("Element size", "0", Patterns::Double(0, max_double), element_size_doc);
+  prm.declare_entry("Polynomial degree", "1", Patterns::Integer(1, 2), "Degree of the FE_Q elements (1 or 2).");
+}
+
+void MeshParameters::parse_element_parameters(ParameterHandler &prm) {
+  element_size = prm.get_double("Element size");
+  degree = static_cast<unsigned int>(prm.get_integer("Polynomial degree"));
 }
 
 void MeshParameters::parse_parameters(ParameterHandler &prm) {
@@ -117,8 +124,7 @@ void MeshParameters::parse_parameters(ParameterHandler &prm) {
   n_wedges = static_cast<unsigned int>(prm.get_integer("Number of wedges"));
   cells_around = static_cast<unsigned int>(prm.get_integer("Cells around"));
   cells_along_height = static_cast<unsigned int>(prm.get_integer("Cells along height"));
-  element_size = prm.get_double("Element size");
-  degree = static_cast<unsigned int>(prm.get_integer("Polynomial degree"));
+  parse_element_parameters(prm);
   prm.leave_subsection();
 }
 

@@ -28,6 +28,11 @@ struct MeshParameters {
   void validate() const;           ///< throws InputError naming the parameter and its range
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm);
+  /// Element size and Polynomial degree alone, in the current subsection, the element size
+  /// documented by `element_size_doc`: the entries of a sleeve whose R, H and n are given
+  /// elsewhere (the app's Membrane/Mesh, the specimen's geometry).
+  static void declare_element_parameters(dealii::ParameterHandler &prm, const std::string &element_size_doc);
+  void parse_element_parameters(dealii::ParameterHandler &prm);
 };
 
 enum class MaterialModel {
