@@ -11,10 +11,13 @@
 #include "dem/io/atomic_file.h"
 #include "fem/membrane_output.h"
 
+#include <deal.II/base/data_out_base.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cmath>
+#include <fstream>
 #include <numeric>
 #include <stdexcept>
 
@@ -150,7 +153,7 @@ void TriaxialRun::attach_membrane() {
   sys_->remove_cylinder_wall();
   const auto &radii = sys_->particles().r;
   const double largest = 2.0 * *std::max_element(radii.begin(), radii.begin() + sys_->particles().size());
-  const double element = prm_.membrane.element_size > 0.0 ? prm_.membrane.element_size : 2.0 * largest;
+  const double element = prm_.membrane.mesh.element_size > 0.0 ? prm_.membrane.mesh.element_size : 2.0 * largest;
   const unsigned int n = static_cast<unsigned int>(sys_->wedge().sectors());
   membrane_ = std::make_unique<coupling::MembraneBoundary>(
       *sys_, bottom_, top_, prm_.membrane.fem_parameters(R, H, n, element), membrane_material_, prm_.coupling.values);
@@ -203,15 +206,15 @@ void TriaxialRun::write_membrane_snapshot(double time) {
   char name[32];
   std::snprintf(name, sizeof name, "membrane_%05u.vtu", snapshots_++);
   fem::write_membrane_vtu(membrane_->membrane_for_output(), dir_ + "/" + name);
-  char entry[160];
-  std::snprintf(entry, sizeof entry, "    <DataSet timestep=\"%.9g\" group=\"\" part=\"0\" file=\"%s\"/>\n", time, name);
-  pvd_entries_ += entry;
-  const std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n" +
-                           pvd_entries_ + "  </Collection>\n</VTKFile>\n";
+  series_.emplace_back(time, name);
+  // The whole series again at each snapshot, atomically: a reader (ParaView while the run goes
+  // on, or after an interrupted run) sees the last complete one.
   const std::string path = dir_ + "/" + membrane_series_file;
   dem::write_atomically(path, [&](const std::string &temporary) {
-    std::FILE *f = std::fopen(temporary.c_str(), "w");
-    if (!f || std::fputs(text.c_str(), f) < 0 || std::fclose(f) != 0)
+    std::ofstream out(temporary);
+    dealii::DataOutBase::write_pvd_record(out, series_);
+    out.close();
+    if (!out)
       throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
   });
 }

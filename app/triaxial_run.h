@@ -51,6 +51,7 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace coupling {
 class MembraneBoundary;
@@ -127,7 +128,7 @@ private:
   std::size_t bottom_ = 0, top_ = 0;
   int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0, soft_mould_material_ = 0;
   unsigned int rows_written_ = 0, snapshots_ = 0;
-  std::string pvd_entries_; // the membrane.pvd series so far
+  std::vector<std::pair<double, std::string>> series_; // membrane.pvd so far: (time (s), .vtu file)
   double solid_volume_ = 0.0;
   double h_ref_ = 0.0, v_ref_ = 0.0;
   std::uint64_t interval_steps_ = 1, preparation_steps_ = 0, consolidation_steps_ = 0;
