@@ -6,7 +6,7 @@
 // includes deal.II.
 #include "coupling/coupling_parameters.h"
 #include "dem/system/dem_settings.h"
-#include "fem/membrane_parameters.h"
+#include "fem/membrane/membrane_parameters.h"
 
 #include <iosfwd>
 #include <string>

@@ -9,7 +9,7 @@
 #include "coupling/membrane_boundary.h"
 #include "coupling/unbalanced_force.h"
 #include "dem/io/atomic_file.h"
-#include "fem/membrane_output.h"
+#include "fem/output/membrane_output.h"
 
 #include <deal.II/base/data_out_base.h>
 

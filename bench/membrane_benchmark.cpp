@@ -18,12 +18,12 @@
 // Prints the query costs (one line per degree, then as JSON), the material costs (lines, then
 // JSON), then one line per assembly case, then the assembly figures as JSON (last line of
 // stdout).  The assembly cases use the default material (the tension field; taut there).
-#include "fem/explicit_dynamic_solver.h"
-#include "fem/membrane.h"
-#include "fem/quasi_static_solver.h"
-#include "fem/sparse_lu.h"
-#include "fem/surface_queries.h"
-#include "fem/tension_field_neo_hookean.h"
+#include "fem/solvers/explicit_dynamic_solver.h"
+#include "fem/membrane/membrane.h"
+#include "fem/solvers/quasi_static_solver.h"
+#include "fem/solvers/sparse_lu.h"
+#include "fem/geometry/surface_queries.h"
+#include "fem/material/tension_field_neo_hookean.h"
 
 #include <deal.II/fe/fe.h>
 #include <deal.II/lac/sparse_direct.h>

@@ -19,7 +19,7 @@
 // price is a lag of one interval, which the interval sweep measures.
 // A scheme throws CouplingInstability when it cannot advance (fem::ConvergenceError turned into
 // it by the boundary, which names the step and time).
-#include "fem/membrane.h"
+#include "fem/membrane/membrane.h"
 
 #include <string>
 

@@ -8,7 +8,7 @@
 // interval then overshoot by more than they correct).  stable_interval() returns 0.5 / omega.
 #include "coupling_scheme.h"
 
-#include "fem/explicit_dynamic_solver.h"
+#include "fem/solvers/explicit_dynamic_solver.h"
 
 #include <memory>
 

@@ -3,8 +3,8 @@
 #include "explicit_staggered.h"
 #include "stabilised_staggered.h"
 
-#include "fem/fem_error.h"
-#include "fem/wedge_surface_mesh.h"
+#include "fem/membrane/fem_error.h"
+#include "fem/geometry/wedge_surface_mesh.h"
 
 #include <algorithm>
 #include <chrono>

@@ -49,9 +49,9 @@
 #include "membrane_contacts.h"
 
 #include "dem/system/dem_system.h"
-#include "fem/membrane.h"
-#include "fem/membrane_parameters.h"
-#include "fem/surface_queries.h"
+#include "fem/membrane/membrane.h"
+#include "fem/membrane/membrane_parameters.h"
+#include "fem/geometry/surface_queries.h"
 
 #include <deque>
 #include <memory>

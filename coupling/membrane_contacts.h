@@ -67,8 +67,8 @@
 // receive_reactions, serial and in id order, only adds.
 #include "dem/boundaries/external_boundary.h"
 
-#include "fem/membrane.h"
-#include "fem/surface_queries.h"
+#include "fem/membrane/membrane.h"
+#include "fem/geometry/surface_queries.h"
 
 #include <array>
 #include <algorithm>

@@ -19,7 +19,7 @@
 // the membrane then stays put (one residual assembly instead of a Newton solve).
 #include "coupling_scheme.h"
 
-#include "fem/quasi_static_solver.h"
+#include "fem/solvers/quasi_static_solver.h"
 
 namespace coupling {
 

@@ -1,4 +1,6 @@
-# The deal.II membrane.  Only fem/ (and later coupling/) include deal.II; dem/ never does.
+# The deal.II membrane, by concern: geometry (the sleeve, its mesh and surface queries), material
+# (the latex models), membrane (the Membrane, its loads and parameters), solvers, output.
+# Only fem/ (and later coupling/) include deal.II; dem/ never does.
 # deal.II 9.4 (Debian) defines its imported targets (deal.ii, deal.ii.g) in a separate file;
 # they are made global so that targets linking wedge_fem in other directories resolve them.
 find_package(deal.II 9.4 REQUIRED HINTS /usr/share/cmake/deal.II /usr/lib/x86_64-linux-gnu/cmake/deal.II)
@@ -8,21 +10,21 @@ if(NOT TARGET ${DEAL_II_TARGET_RELEASE})
 endif()
 
 add_library(wedge_fem
-  cell_box_tree.cpp
-  explicit_dynamic_solver.cpp
-  lagrange_basis.cpp
-  membrane.cpp
-  membrane_material.cpp
-  membrane_output.cpp
-  membrane_parameters.cpp
-  neo_hookean_membrane.cpp
-  quasi_static_solver.cpp
-  sleeve_geometry.cpp
-  sparse_lu.cpp
-  st_venant_kirchhoff_membrane.cpp
-  surface_queries.cpp
-  tension_field_neo_hookean.cpp
-  wedge_surface_mesh.cpp
+  geometry/cell_box_tree.cpp
+  geometry/lagrange_basis.cpp
+  geometry/sleeve_geometry.cpp
+  geometry/surface_queries.cpp
+  geometry/wedge_surface_mesh.cpp
+  material/membrane_material.cpp
+  material/neo_hookean_membrane.cpp
+  material/st_venant_kirchhoff_membrane.cpp
+  material/tension_field_neo_hookean.cpp
+  membrane/membrane.cpp
+  membrane/membrane_parameters.cpp
+  output/membrane_output.cpp
+  solvers/explicit_dynamic_solver.cpp
+  solvers/quasi_static_solver.cpp
+  solvers/sparse_lu.cpp
 )
 target_include_directories(wedge_fem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # SYSTEM: warnings inside deal.II's (and its dependencies') headers are not ours.

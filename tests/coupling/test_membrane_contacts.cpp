@@ -4,8 +4,8 @@
 #include "coupling/membrane_contacts.h"
 
 #include "dem/periodic/periodic_wedge.h"
-#include "fem/membrane.h"
-#include "fem/surface_queries.h"
+#include "fem/membrane/membrane.h"
+#include "fem/geometry/surface_queries.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #pragma once
 // Small membrane set-ups shared by the fem tests.
-#include "fem/membrane.h"
-#include "fem/membrane_parameters.h"
+#include "fem/membrane/membrane.h"
+#include "fem/membrane/membrane_parameters.h"
 
 #include <cmath>
 

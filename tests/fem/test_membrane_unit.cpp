@@ -2,14 +2,14 @@
 // field (wrinkling) material, parameter errors, constraints, geometry (volume, positions,
 // closest point), force distribution, the consistent tangent, Newton's quadratic convergence
 // and a shortened sleeve that wrinkles.
-#include "fem/fem_error.h"
-#include "fem/membrane.h"
-#include "fem/membrane_material.h"
-#include "fem/neo_hookean_membrane.h"
-#include "fem/quasi_static_solver.h"
-#include "fem/st_venant_kirchhoff_membrane.h"
-#include "fem/surface_queries.h"
-#include "fem/tension_field_neo_hookean.h"
+#include "fem/membrane/fem_error.h"
+#include "fem/membrane/membrane.h"
+#include "fem/material/membrane_material.h"
+#include "fem/material/neo_hookean_membrane.h"
+#include "fem/solvers/quasi_static_solver.h"
+#include "fem/material/st_venant_kirchhoff_membrane.h"
+#include "fem/geometry/surface_queries.h"
+#include "fem/material/tension_field_neo_hookean.h"
 #include "membrane_scenes.h"
 
 #include <deal.II/base/parameter_handler.h>

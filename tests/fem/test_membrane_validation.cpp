@@ -1,10 +1,10 @@
 // Validation of the membrane against the analytic inflated tube, the symmetry of the periodic
 // wedge, and agreement of the quasi-static and explicit dynamic steppers.
-#include "fem/explicit_dynamic_solver.h"
-#include "fem/membrane.h"
-#include "fem/membrane_output.h"
-#include "fem/quasi_static_solver.h"
-#include "fem/surface_queries.h"
+#include "fem/solvers/explicit_dynamic_solver.h"
+#include "fem/membrane/membrane.h"
+#include "fem/output/membrane_output.h"
+#include "fem/solvers/quasi_static_solver.h"
+#include "fem/geometry/surface_queries.h"
 #include "membrane_scenes.h"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 // SparseLU's two back-ends, the band (Cuthill-McKee + dense band LU with row interchanges) and
 // UMFPACK, on the membrane's tangent and on matrices that need the interchanges.
-#include "fem/fem_error.h"
-#include "fem/membrane.h"
-#include "fem/sparse_lu.h"
+#include "fem/membrane/fem_error.h"
+#include "fem/membrane/membrane.h"
+#include "fem/solvers/sparse_lu.h"
 #include "membrane_scenes.h"
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>

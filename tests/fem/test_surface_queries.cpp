@@ -2,7 +2,7 @@
 // against deal.II's manifold and FE_Q, the warm-started closest point against the robust one
 // and a dense sampling, the linearly moving surface (positions, velocity, boxes) and the
 // deformed area against exact results.
-#include "fem/surface_queries.h"
+#include "fem/geometry/surface_queries.h"
 #include "membrane_scenes.h"
 
 #include <deal.II/fe/fe.h>

@@ -4,7 +4,7 @@
 //     = E nu / (1 - nu^2),  mu = E / (2 (1 + nu));   CC = lambda' I (x) I + 2 mu II.
 // Only sensible for moderate strains (it softens in compression); kept as the linear-elastic
 // reference for small-strain checks.
-#include "membrane_material.h"
+#include "fem/material/membrane_material.h"
 
 namespace fem {
 

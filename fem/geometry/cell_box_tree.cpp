@@ -1,4 +1,4 @@
-#include "cell_box_tree.h"
+#include "fem/geometry/cell_box_tree.h"
 
 #include <algorithm>
 #include <limits>

@@ -9,7 +9,7 @@
 // bounded from above by Gershgorin on M^-1 K (K the tangent at the current state):
 //   omega_max^2 <= max_i sum_j |K_ij| / M_i,
 // a guaranteed bound, so the reported step is safe (if somewhat conservative).
-#include "membrane.h"
+#include "fem/membrane/membrane.h"
 
 #include <deal.II/lac/vector.h>
 

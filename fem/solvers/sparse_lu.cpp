@@ -1,6 +1,6 @@
-#include "sparse_lu.h"
+#include "fem/solvers/sparse_lu.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/sparsity_tools.h>

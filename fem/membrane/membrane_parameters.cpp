@@ -1,6 +1,6 @@
-#include "membrane_parameters.h"
+#include "fem/membrane/membrane_parameters.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -150,7 +150,7 @@ void MaterialParameters::declare_parameters(ParameterHandler &prm) {
                     "(W = mu/2 (l1^2 + l2^2 + l1^-2 l2^-2 - 3), mu = E/3) that wrinkles instead of "
                     "carrying compression (relaxed energy: uniaxial tension along l1 where "
                     "l2 < l1^-1/2, stress free where l1 <= 1; regularised as documented in "
-                    "fem/tension_field_neo_hookean.h); neo-Hookean: the same membrane, also in compression; "
+                    "fem/material/tension_field_neo_hookean.h); neo-Hookean: the same membrane, also in compression; "
                     "St Venant-Kirchhoff: plane stress, S = lambda' tr(E) I + 2 mu E.");
   prm.declare_entry("Young's modulus", "1.4e6", Patterns::Double(0, max_double), "E of the latex (Pa).");
   prm.declare_entry("Poisson's ratio", "0.49", Patterns::Double(0, 1),
@@ -213,7 +213,7 @@ void NewtonParameters::declare_parameters(ParameterHandler &prm) {
   prm.declare_entry("Maximum line search halvings", "20", Patterns::Integer(0, 30),
                     "Backtracking halves the Newton step until |r| decreases (Armijo, c = 1e-4).  A "
                     "wrinkled point keeps only the fraction eps = 1e-3 of its stiffness across the wrinkles "
-                    "(fem/tension_field_neo_hookean.h): a step that turns it taut overshoots by up to "
+                    "(fem/material/tension_field_neo_hookean.h): a step that turns it taut overshoots by up to "
                     "1/eps ~ 2^10, and a shortened wrinkling sleeve needed up to 16 halvings.  A halving "
                     "costs one residual assembly; a step that fails them all is a ConvergenceError.");
   prm.leave_subsection();

@@ -3,7 +3,7 @@
 // Cauchy-Green tensor C (2x2, in an orthonormal frame of the reference tangent plane) to the
 // second Piola-Kirchhoff stress S = 2 dW/dC and the tangent CC = 4 d2W/dC dC.  W is the strain
 // energy per reference volume; the assembly multiplies by the reference thickness t0.
-#include "membrane_parameters.h"
+#include "fem/membrane/membrane_parameters.h"
 
 #include <deal.II/base/symmetric_tensor.h>
 

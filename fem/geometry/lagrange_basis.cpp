@@ -1,4 +1,4 @@
-#include "lagrange_basis.h"
+#include "fem/geometry/lagrange_basis.h"
 
 #include <deal.II/fe/fe_q.h>
 #include <deal.II/fe/fe_tools.h>

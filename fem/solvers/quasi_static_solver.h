@@ -5,8 +5,8 @@
 // the follower-pressure tangent is not symmetric: a band LU or UMFPACK, its analysis kept).
 // Hitting the iteration limit or a failed line search throws ConvergenceError; nothing is ever
 // reported as converged that is not.
-#include "membrane.h"
-#include "sparse_lu.h"
+#include "fem/membrane/membrane.h"
+#include "fem/solvers/sparse_lu.h"
 
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/vector.h>

@@ -1,4 +1,4 @@
-#include "surface_queries.h"
+#include "fem/geometry/surface_queries.h"
 
 #include <deal.II/base/quadrature_lib.h>
 

@@ -27,9 +27,9 @@
 // radial plane (it contains the z axis and (x, y)), (x, y, 0) . n = 0.  Hence only the
 // membrane contributes: V = 1/2 int (x n_x + y n_y) da, whatever the membrane's shape, as long
 // as its edges stay on the (horizontal) platens.  For the undeformed wedge V = theta/2 R^2 H.
-#include "cell_box_tree.h"
-#include "lagrange_basis.h"
-#include "membrane.h"
+#include "fem/geometry/cell_box_tree.h"
+#include "fem/geometry/lagrange_basis.h"
+#include "fem/membrane/membrane.h"
 
 #include <deal.II/base/point.h>
 #include <deal.II/base/quadrature_lib.h>

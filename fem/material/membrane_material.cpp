@@ -1,9 +1,9 @@
-#include "membrane_material.h"
+#include "fem/material/membrane_material.h"
 
-#include "fem_error.h"
-#include "neo_hookean_membrane.h"
-#include "st_venant_kirchhoff_membrane.h"
-#include "tension_field_neo_hookean.h"
+#include "fem/membrane/fem_error.h"
+#include "fem/material/neo_hookean_membrane.h"
+#include "fem/material/st_venant_kirchhoff_membrane.h"
+#include "fem/material/tension_field_neo_hookean.h"
 
 #include <cmath>
 #include <sstream>

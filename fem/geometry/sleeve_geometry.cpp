@@ -1,6 +1,6 @@
-#include "sleeve_geometry.h"
+#include "fem/geometry/sleeve_geometry.h"
 
-#include "wedge_surface_mesh.h"
+#include "fem/geometry/wedge_surface_mesh.h"
 
 #include <deal.II/grid/tria_accessor.h>
 #include <deal.II/grid/tria_iterator.h>

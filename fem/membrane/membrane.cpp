@@ -1,7 +1,7 @@
-#include "membrane.h"
+#include "fem/membrane/membrane.h"
 
-#include "fem_error.h"
-#include "wedge_surface_mesh.h"
+#include "fem/membrane/fem_error.h"
+#include "fem/geometry/wedge_surface_mesh.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_tools.h>

@@ -1,6 +1,6 @@
-#include "neo_hookean_membrane.h"
+#include "fem/material/neo_hookean_membrane.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <cmath>
 

@@ -7,7 +7,7 @@
 //   stress_1, stress_2      principal Cauchy membrane stresses sigma_i = lambda_i^2 S_i / J (Pa)
 //   contact_pressure        inward normal component of the point forces per reference cell
 //                           area (Pa): the nominal pressure the particles exert
-#include "membrane.h"
+#include "fem/membrane/membrane.h"
 
 #include <string>
 

@@ -4,7 +4,7 @@
 // Cell (i_phi, i_z) has local x along +phi and local y along +z, so that the cell's
 // (d/dxi_0 x d/dxi_1) points away from the axis: the outward normal.  For n = 1 the sleeve is
 // closed (the last column shares its vertices with the first) and has no phi boundaries.
-#include "membrane_parameters.h"
+#include "fem/membrane/membrane_parameters.h"
 
 #include <deal.II/grid/tria.h>
 

@@ -1,6 +1,6 @@
-#include "membrane_output.h"
+#include "fem/output/membrane_output.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <deal.II/numerics/data_out.h>
 

@@ -17,11 +17,11 @@
 //     + int p N_I [dN_J/dA_0 (e_j x f_1) + dN_J/dA_1 (f_0 x e_j)]_i dA,
 //   dE_Ii,ab = (f_a,i dN_I/dA_b + f_b,i dN_I/dA_a) / 2.
 // The pressure part is not symmetric: the linear solver is a general LU (SparseLU).
-#include "lagrange_basis.h"
-#include "membrane_loads.h"
-#include "membrane_material.h"
-#include "membrane_parameters.h"
-#include "sleeve_geometry.h"
+#include "fem/geometry/lagrange_basis.h"
+#include "fem/membrane/membrane_loads.h"
+#include "fem/material/membrane_material.h"
+#include "fem/membrane/membrane_parameters.h"
+#include "fem/geometry/sleeve_geometry.h"
 
 #include <deal.II/base/symmetric_tensor.h>
 #include <deal.II/dofs/dof_handler.h>

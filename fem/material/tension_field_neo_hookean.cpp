@@ -1,6 +1,6 @@
-#include "tension_field_neo_hookean.h"
+#include "fem/material/tension_field_neo_hookean.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <cmath>
 

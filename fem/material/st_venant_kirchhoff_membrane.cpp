@@ -1,6 +1,6 @@
-#include "st_venant_kirchhoff_membrane.h"
+#include "fem/material/st_venant_kirchhoff_membrane.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <algorithm>
 #include <cmath>

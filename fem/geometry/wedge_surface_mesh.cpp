@@ -1,4 +1,4 @@
-#include "wedge_surface_mesh.h"
+#include "fem/geometry/wedge_surface_mesh.h"
 
 #include <deal.II/grid/manifold_lib.h>
 #include <deal.II/grid/tria_accessor.h>

@@ -7,7 +7,7 @@
 //   II_{C^-1}_abcd = 1/2 (Cinv_ac Cinv_bd + Cinv_ad Cinv_bc)   (= -dC^-1/dC)
 // Check (long tube, hoop stretch l, axial stretch 1): sigma_hoop = l^2 S_hoop = mu (l^2 - l^-2),
 // p R = sigma t with R = l R0, t = t0 / l gives p = (mu t0 / R0)(1 - l^-4).
-#include "membrane_material.h"
+#include "fem/material/membrane_material.h"
 
 namespace fem {
 

@@ -52,8 +52,8 @@
 // Thickness stretch of the relaxed state: taut l3 = 1/(l1 l2); wrinkled l3 = l1^-1/2 (the
 // material strip has stretches l1, l1^-1/2, l1^-1/2); slack l3 = 1 (stress free).  It is
 // continuous across both boundaries.
-#include "membrane_material.h"
-#include "neo_hookean_membrane.h"
+#include "fem/material/membrane_material.h"
+#include "fem/material/neo_hookean_membrane.h"
 
 namespace fem {
 

@@ -1,6 +1,6 @@
-#include "explicit_dynamic_solver.h"
+#include "fem/solvers/explicit_dynamic_solver.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 #include <deal.II/lac/sparse_matrix.h>
 

@@ -1,6 +1,6 @@
-#include "quasi_static_solver.h"
+#include "fem/solvers/quasi_static_solver.h"
 
-#include "fem_error.h"
+#include "fem/membrane/fem_error.h"
 
 
 #include <chrono>
