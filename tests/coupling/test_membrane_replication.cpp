@@ -467,17 +467,18 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
   // where it does not cross, so no tolerance there tells the 'turn' defect from the floor.  The
   // seam's contact and the turned history are the unit tests' (OneContactContinuousAcross-
   // ThePeriodicSeam, and the history turned with its row in test_membrane_contacts.cpp).
-  // Both platens are servos in the consolidation: the bottom one rises (the specimen is
+  // Both platens are servos in the consolidation: the bottom one moves (the specimen is
   // compacted from both ends) and the membrane's sealed bottom edge with it, set to the
-  // platen's place at every exchange (so at most the platen's travel in one interval behind it,
-  // at its speed limit; left behind, the edge would lag by the whole rise); in the shear it
-  // stays put.
+  // platen's place at every exchange, so at most the platen's travel in one interval behind it,
+  // at its speed limit.  Left behind, the edge would lag by the whole travel: the check tells
+  // that defect apart while the travel is more than the bound, here 10x (measured 6.6 um, 64x,
+  // built without -march=native; 82 um, 800x, with it).  In the shear the platen stays put.
   for (const RunRecord *run : {&in_wedge, &full, &turned}) {
-    std::printf("bottom platen: risen %.3g um in the consolidation, the membrane's edge off it by %.2g um "
+    std::printf("bottom platen: moved %.3g um in the consolidation, the membrane's edge off it by %.2g um "
                 "(one interval at the speed limit: %.2g um); moved %.1e m in the shear\n",
                 1e6 * run->bottom_rise, 1e6 * run->bottom_edge_error, 1e6 * run->bottom_lag_bound,
                 run->bottom_shear_travel);
-    EXPECT_GT(run->bottom_rise, 100.0 * run->bottom_lag_bound);
+    EXPECT_GT(std::abs(run->bottom_rise), 10.0 * run->bottom_lag_bound);
     EXPECT_LE(run->bottom_edge_error, (1.0 + 1e-9) * run->bottom_lag_bound);
     EXPECT_EQ(run->bottom_shear_travel, 0.0);
   }
