@@ -178,6 +178,33 @@ TEST(TriaxialInputs, DuplicatedEntryNamesBothLines) {
   EXPECT_EQ(input_error(continued), continued + ":2: Geometry/Height = 0 is out of range: must be > 0 (m)");
 }
 
+// `include FILE` is followed as ParameterHandler follows it (FILE from the working directory,
+// read in the subsection where the line stands): an error in the included file names that file
+// and its own line, deal.II's pattern errors as well as the checks after parsing; an entry set in
+// both files names both places; a file that includes itself is refused before deal.II recurses.
+TEST(TriaxialInputs, IncludedFileNamesItsOwnLines) {
+  const std::string inner = write_file("inner.prm", "# the shear\n  set Strain rate = 0\n");
+  const std::string outer = write_file("outer.prm", "subsection Loading\n  include " + inner + "\nend\n");
+  EXPECT_EQ(input_error(outer), inner + ":2: Loading/Strain rate = 0 is out of range: must be > 0 (1/s)");
+  const std::string log = refused_before_any_work(outer);
+  EXPECT_TRUE(contains(log, "triaxial: input error: " + inner + ":2: Loading/Strain rate = 0")) << log;
+
+  const std::string pattern = write_file("pattern.prm", "set Strain rate = -1\n");
+  const std::string outer_pattern =
+      write_file("outer_pattern.prm", "subsection Loading\n  include " + pattern + "\nend\n");
+  EXPECT_TRUE(contains(input_error(outer_pattern), "Line <1> of file <" + pattern + ">"))
+      << input_error(outer_pattern);
+
+  const std::string twice =
+      write_file("twice.prm", "subsection Loading\n  set Strain rate = 0.1\n  include " + inner + "\nend\n");
+  EXPECT_EQ(input_error(twice),
+            inner + ":2: Loading/Strain rate is set a second time (first at " + twice + ":2): keep one of them");
+
+  const std::string self = (work_dir() / "self.prm").string();
+  write_file("self.prm", "subsection Loading\n  include " + self + "\nend\n");
+  EXPECT_TRUE(contains(input_error(self), self + ":2: the file includes itself")) << input_error(self);
+}
+
 TEST(TriaxialInputs, WedgeAngleAndNumberOfSectorsTogetherAreRefused) {
   const std::string both = write_file(
       "both.prm", "subsection Geometry\n  set Number of sectors = 8\n  set Wedge angle = 90\nend\n");
