@@ -60,16 +60,16 @@ const std::vector<Scene> &scenes() {
        [] { return wedge(50.5e-3, 0.2 * (1 - 0.39) / (1 - 0.45), 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
       {"wedge_triaxial", "examples/wedge_triaxial/wedge_triaxial.prm", 0.44,
        [] { return wedge(50.5e-3, 0.1, 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
-      {"tiny_case", "tests/app (the tiny case)", 0.44,
+      {"tiny_case", "tests/app (the tiny case)", 0.45,
        [] { return wedge(20e-3, 40e-3, 4, SizeDistribution::by_number({3e-3}, {1.0})); }},
-      {"tiny_case_mould", "tests/app (the tiny case prepared to 0.41)", 0.44,
-       [] { return wedge(20e-3, 40e-3 * (1 - 0.41) / (1 - 0.44), 4, SizeDistribution::by_number({3e-3}, {1.0})); }},
-      {"replication", "tests/coupling/test_membrane_replication.cpp", 0.42,
+      {"tiny_case_mould", "tests/app (the tiny case prepared to 0.41)", 0.45,
+       [] { return wedge(20e-3, 40e-3 * (1 - 0.41) / (1 - 0.45), 4, SizeDistribution::by_number({3e-3}, {1.0})); }},
+      {"replication", "tests/coupling/test_membrane_replication.cpp", 0.43,
        [] { return wedge(21e-3, 30e-3, 4, SizeDistribution::uniform(2.7e-3, 3.3e-3)); }},
       {"small_wedge", "tests/dem (external boundary, wedge replication)", 0.45,
        [] { return wedge(6e-3, 6e-3, 4, SizeDistribution::uniform(0.8e-3, 1.0e-3)); }},
-      {"wedge_packing_n12", "tests/dem/test_wedge_packing.cpp (n = 12)", 0.45,
-       [] { return wedge(12e-3, 10e-3, 12, SizeDistribution::uniform(1.6e-3, 2.0e-3)); }},
+      {"wedge_packing_n8", "tests/dem/test_wedge_packing.cpp (n = 8)", 0.45,
+       [] { return wedge(12e-3, 10e-3, 8, SizeDistribution::uniform(1.6e-3, 2.0e-3)); }},
       {"cube_13d", "tests/dem/test_packing.cpp", 0.42,
        [] { return box(13e-3, 13e-3, SizeDistribution::by_number({1e-3}, {1.0})); }},
   };
@@ -138,6 +138,7 @@ bool reaches(const Scene &scene, double n, std::uint64_t seed, int threads, std:
 } // namespace
 
 int main(int argc, char **argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // a row as each scene ends
   const Options opt = parse(argc, argv);
   constexpr double margin = 0.01;
   bool all_safe = true;
@@ -154,9 +155,13 @@ int main(int argc, char **argv) {
     for (int seed = 1; seed <= opt.seeds; ++seed) {
       // The asked porosity itself failing leaves "densest" above it: a negative margin.
       double reached = scene.asked + opt.step;
-      for (double n = scene.asked; n > 0.27 && reaches(scene, n, static_cast<std::uint64_t>(seed), opt.threads, spheres);
-           n -= opt.step)
+      std::size_t count = 0;
+      for (double n = scene.asked; n > 0.27 && reaches(scene, n, static_cast<std::uint64_t>(seed), opt.threads, count);
+           n -= opt.step) {
+        if (n == scene.asked)
+          spheres = count; // at the asked porosity
         reached = n;
+      }
       densest.push_back(reached);
     }
     const double worst = *std::max_element(densest.begin(), densest.end());

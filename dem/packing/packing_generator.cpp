@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -28,6 +29,11 @@ constexpr double growth = 0.1;
 // contact network); momentum brings that to about its square root.  20,000 equal spheres in a
 // box reach porosity 0.40 in 1,339 sweeps with it, and not within 30,000 without.
 constexpr double momentum = 0.98;
+// Sweeps without the largest overlap halving after which the relaxation counts as jammed and
+// the overlapping spheres are kicked.  A relaxation that converges halves its largest overlap
+// every few tens of sweeps (the physical specimen's mould: ~350 sweeps from 0.25 to 0.55 solid
+// fraction in all); a jammed one holds it for good (0.12 r over 40,000 sweeps).
+constexpr int stall_sweeps = 500;
 // Neighbour-list skin / largest radius.  A sweep moves a sphere by about an overlap, 1e-3 to
 // 1e-2 r, so a list lasts several sweeps while staying short (cut-off r_i + r_j + skin).
 constexpr double skin_factor = 0.1;
@@ -213,6 +219,7 @@ void PackingGenerator::build_neighbour_list() {
 
 double PackingGenerator::sweep() {
   request_.resize(n_);
+  worst_of_.resize(n_);
   double worst = 0.0;
   const std::int64_t n = n_;
 #pragma omp parallel for num_threads(spec_.threads) schedule(static) reduction(max : worst)
@@ -221,6 +228,7 @@ double PackingGenerator::sweep() {
     const double ri = rad_[i];
     Vec3 sum = Vec3::Zero();
     int contacts = 0;
+    double deepest = 0.0;
     for (std::uint32_t q = offsets_[i]; q < offsets_[i + 1]; ++q) {
       const std::uint32_t k = neighbours_[q];
       const Vec3 v = xi - pos_[k];
@@ -230,6 +238,8 @@ double PackingGenerator::sweep() {
         continue;
       const double dist = std::sqrt(dist2), overlap = contact - dist;
       worst = std::max(worst, overlap / std::min(ri, rad_[k]));
+      if (overlap > spec_.overlap_tolerance * std::min(ri, rad_[k]))
+        deepest = std::max(deepest, overlap);
       // Half the overlap for i; k asks for the other half in its own row of the full list.
       sum += (0.5 * overlap / dist) * v;
       ++contacts;
@@ -237,6 +247,7 @@ double PackingGenerator::sweep() {
     const double gap = region_.gap(xi, ri);
     if (gap < 0.0)
       worst = std::max(worst, -gap / ri);
+    worst_of_[i] = deepest;
     request_[i] = contacts > 0 ? sum / static_cast<double>(contacts) : sum;
   }
   return worst;
@@ -264,12 +275,38 @@ double PackingGenerator::move() {
   return moved2;
 }
 
+void PackingGenerator::kick_overlapping() {
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (std::uint32_t i = 0; i < n_; ++i) {
+    if (worst_of_[i] == 0.0)
+      continue;
+    Vec3 direction;
+    do
+      direction = Vec3(unit(rng_), unit(rng_), unit(rng_));
+    while (direction.squaredNorm() > 1.0 || direction.squaredNorm() < 1e-6);
+    pos_[i] = region_.project_inside(pos_[i] + worst_of_[i] * direction.normalized(), rad_[i]);
+  }
+  velocity_.assign(n_, Vec3::Zero());
+  build_neighbour_list(); // the images follow their owners
+}
+
 bool PackingGenerator::relax() {
+  double reference = std::numeric_limits<double>::infinity();
+  int since = 0; // sweeps since the largest overlap last halved
   while (iterations_ < spec_.max_iterations) {
     ++iterations_;
     last_overlap_ = sweep();
     if (last_overlap_ <= spec_.overlap_tolerance)
       return true; // the state just measured is the result: it is left unchanged
+    if (last_overlap_ <= 0.5 * reference) {
+      reference = last_overlap_;
+      since = 0;
+    } else if (++since >= stall_sweeps) {
+      kick_overlapping(); // in place of this sweep's move
+      reference = last_overlap_;
+      since = 0;
+      continue;
+    }
     // A pair outside the list can only touch once a sphere has moved by half the skin.
     if (move() > 0.25 * skin_ * skin_)
       build_neighbour_list();

@@ -15,6 +15,11 @@
 //     of its contacts' requests (the under-relaxation that keeps a sphere with many contacts from
 //     overshooting), plus momentum (heavy ball, reset whenever it works against the requests),
 //     and is projected back inside the region.
+//     A relaxation that stalls (the largest overlap not halved in `stall_sweeps` sweeps) is
+//     jammed, not slow: e.g. a ring of spheres crowded into the corner of the lateral wall and
+//     an end, every pair's request pointing into the walls, holds its overlaps for good.  Each
+//     sphere still overlapping beyond the tolerance is then kicked by its largest overlap in a
+//     random direction (the seeded generator's, drawn serially), which breaks the jam.
 //  4. The packing at s = 1 within tolerance is the result.  If max_iterations sweeps are spent
 //     first, the target porosity is too low (too dense) for the region and distribution:
 //     InputError, stating the densest porosity that was reached within tolerance.
@@ -78,6 +83,7 @@ private:
   bool relax();
   double sweep();
   double move();
+  void kick_overlapping();
   double porosity_at(double scale) const;
   double largest_scale_within_tolerance(double scale) const;
   [[noreturn]] void throw_too_dense(double densest_scale, double failed_scale) const;
@@ -95,6 +101,7 @@ private:
   std::vector<std::uint32_t> image_owner_;
   std::vector<PeriodicImage> image_map_, new_images_;
   std::vector<Vec3> pos_at_build_, request_, velocity_;
+  std::vector<double> worst_of_; // each sphere's largest overlap in the last sweep (m)
   std::vector<std::uint32_t> offsets_, neighbours_; // full list: pairs of i in both directions
   std::vector<std::vector<std::uint32_t>> thread_neighbours_;
   CellBins cells_;
