@@ -56,15 +56,15 @@ PackingSpec box(double wide, double high, SizeDistribution sizes) {
 // H (1 - n_t) / (1 - n) high (app/specimen_packing.cpp, mould_height).
 const std::vector<Scene> &scenes() {
   static const std::vector<Scene> all = {
-      {"physical_specimen", "examples/wedge_triaxial/physical_specimen.prm", 0.45,
-       [] { return wedge(50.5e-3, 0.2 * (1 - 0.39) / (1 - 0.45), 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
+      {"physical_specimen", "examples/wedge_triaxial/physical_specimen.prm", 0.46,
+       [] { return wedge(50.5e-3, 0.2 * (1 - 0.39) / (1 - 0.46), 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
       {"wedge_triaxial", "examples/wedge_triaxial/wedge_triaxial.prm", 0.44,
        [] { return wedge(50.5e-3, 0.1, 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
       {"tiny_case", "tests/app (the tiny case)", 0.45,
        [] { return wedge(20e-3, 40e-3, 4, SizeDistribution::by_number({3e-3}, {1.0})); }},
       {"tiny_case_mould", "tests/app (the tiny case prepared to 0.41)", 0.45,
        [] { return wedge(20e-3, 40e-3 * (1 - 0.41) / (1 - 0.45), 4, SizeDistribution::by_number({3e-3}, {1.0})); }},
-      {"replication", "tests/coupling/test_membrane_replication.cpp", 0.43,
+      {"replication", "tests/coupling/test_membrane_replication.cpp (seed 4)", 0.42,
        [] { return wedge(21e-3, 30e-3, 4, SizeDistribution::uniform(2.7e-3, 3.3e-3)); }},
       {"small_wedge", "tests/dem (external boundary, wedge replication)", 0.45,
        [] { return wedge(6e-3, 6e-3, 4, SizeDistribution::uniform(0.8e-3, 1.0e-3)); }},

@@ -417,8 +417,8 @@ TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
   EXPECT_FALSE(fs::exists(work_dir() / "never"));
 }
 
-// Preparation: a loose generated packing (porosity 0.44) compacted frictionless in a mould
-// made taller by (1 - 0.41) / (1 - 0.44) stops at the target porosity 0.41 (within one
+// Preparation: a loose generated packing (porosity 0.45) compacted frictionless in a mould
+// made taller by (1 - 0.41) / (1 - 0.45) stops at the target porosity 0.41 (within one
 // consolidation window of compaction: measured 0.4090) at the specimen height (measured
 // 39.90 mm for 40 mm); the test friction is then restored and the consolidation barely moves
 // it (measured 0.4076).  A target below the densest state of the preparation friction (0.30;

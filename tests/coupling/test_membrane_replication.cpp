@@ -424,28 +424,22 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
         static_cast<unsigned long long>(full.snapshots[k].step), w.x, c.x, w.f, c.f, w.u, c.u, w.platen,
         c.platen);
     // Fixed tolerances between the control's floor and the defects they guard against (worst
-    // over the run; 'turn' the tangential force not turned with its row across the seam, the
-    // defect coupling/membrane_contacts.cpp had; 'seam' the membrane's periodic constraint
-    // dropped):
+    // over the run; 'turn' the tangential force not turned with its row across the seam,
+    // 'seam' the membrane's periodic constraint dropped):
     //                 control   wedge    turn     seam
-    //   position/R    2.4e-12   2.8e-12  1.5e-6   8.9e-4     tolerance 1e-9
-    //   contact force 1.8e-11   1.9e-11  2.4e-4   2.4e-1     tolerance 5e-9
-    //   membrane u    8.6e-12   7.4e-12  1.7e-4   4.2e-1     tolerance 5e-9
-    //   platen force  2.2e-11   5.6e-12  3.4e-5   2.2e-2     tolerance 2e-8
-    // (control and wedge with both platens servos in the consolidation; with the bottom fixed
-    // they were 2.0e-11 / 6.1e-12, 7.2e-11 / 2.7e-11, 7.4e-11 / 5.5e-11, 9.7e-10 / 1.1e-10)
-    // (control and wedge with the springs that answer the contacts' damping and follow the
-    // particles (MembraneContacts::take_loads; following their normal motion only, the floor was
-    // 1.8e-12, 2.5e-11, 2.1e-11 and 4.7e-11); before them the floor was 1.8e-9, 2.8e-6,
-    // 4.6e-7 and 1.2e-8: two membrane nodes flipped at every exchange, clipped by the speed
-    // limit, and amplified the closest-point jumps.  'turn' and 'seam' were measured then.)
-    // (the defect 'turn' first shows at step 1,250, as the sphere slides over the seam: position
-    // 3.2e-7, contact force 2.2e-5, membrane 1.6e-5; 'seam' at step 250: 1.7e-4, 1.6e-1, 3.0e-1).  A multiple
-    // of the control is no bound here: wedge and control are two realisations of the closest-point jumps
-    // (ratios 0.8-6). Dropping the image rows' contacts changed the results by 3x the floor only
-    // (platen 2.7e-7, membrane 2.0e-6): a sphere 20 um across the seam meets the membrane's edge through its
-    // owner row nearly where its image meets it, 1 - sqrt(1 + (s/d)^2) ~ 1e-4 of its distance
-    // d; that is the unit test OneContactContinuousAcrossThePeriodicSeam's to guard.
+    //   position/R    2.5e-12   2.3e-12  1.5e-6   8.9e-4     tolerance 1e-9
+    //   contact force 2.2e-11   2.0e-11  2.4e-4   2.4e-1     tolerance 5e-9
+    //   membrane u    6.6e-12   4.2e-12  1.7e-4   4.2e-1     tolerance 5e-9
+    //   platen force  1.6e-11   1.4e-11  3.4e-5   2.2e-2     tolerance 2e-8
+    // (built with -march=native; without it the control reads 2.4e-12, 2.2e-11, 3.7e-11 and
+    // 2.4e-12, the wedge 2.1e-12, 2.6e-10, 6.0e-10 and 1.1e-10).  The defect 'turn' first shows
+    // at step 1,250, as the sphere slides over the seam (position 3.2e-7, contact force 2.2e-5,
+    // membrane 1.6e-5); 'seam' at step 250 (1.7e-4, 1.6e-1, 3.0e-1).  A multiple of the control
+    // is no bound here: wedge and control are two realisations of the closest-point jumps.
+    // Dropping the image rows' contacts changes the results by 3x the floor only (platen 2.7e-7,
+    // membrane 2.0e-6): a sphere 20 um across the seam meets the membrane's edge through its
+    // owner row nearly where its image meets it, 1 - sqrt(1 + (s/d)^2) ~ 1e-4 of its distance d;
+    // that is the unit test OneContactContinuousAcrossThePeriodicSeam's to guard.
     const unsigned long long step = full.snapshots[k].step;
     EXPECT_LT(w.x, 1e-9) << "position, step " << step;
     EXPECT_LT(w.f, 5e-9) << "membrane contact force, step " << step;
@@ -460,9 +454,8 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
   EXPECT_LT(worst_control.u, 5e-10);
   EXPECT_LT(worst_control.platen, 2e-9);
   EXPECT_GT(worst_control.f, 0.0); // the control differs: it is a floor, not an identity
-  // The sphere turned to 10 um from the seam no longer drifts across it: the membrane holds
-  // still where two of its nodes flipped at every exchange before (0 membrane contacts through
-  // image rows, printed above).  Turned to 0.5-2 um it crosses (800-1,700 image contacts), but
+  // The sphere turned to 10 um from the seam does not drift across it (0 membrane contacts
+  // through image rows, printed above).  Turned to 0.5-2 um it crosses (800-1,700 image contacts), but
   // that scene is chaotic: the control's positions differ by 3e-6 to 1e-5 R, as with 3-7 um
   // where it does not cross, so no tolerance there tells the 'turn' defect from the floor.  The
   // seam's contact and the turned history are the unit tests' (OneContactContinuousAcross-
