@@ -110,23 +110,18 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
 
 // The membrane test end to end on the tiny specimen (R = 20 mm, H = 40 mm, 3 mm balls; the
 // membrane of 6 x 7 cells of 6 mm): consolidated in the mould, then under the vacuum until at
-// rest, then sheared to 0.5%.  The membrane holds sigma_3: the contact pressure on it (its
-// middle half, sigma_radial) within 2% of sigma_3 (the tolerance) at the end of
-// consolidation (measured +0.25%) and on every shear row (0.24 .. 0.32% to 0.5%; to 3% strain
-// the rows read +0.24 .. +1.24%, mean +0.59%); the overlaps of its contacts below 1% of r; its
-// snapshots written as a ParaView series.  A membrane that does not hold the vacuum misses by
-// tens of %.  Over the packings of five seeds (2026, 2, 3, 4, 5) sigma_radial at the end of
-// consolidation spans -0.03 .. +0.41%.  (With the contacts counted by the cell they lie in,
-// instead of by their nodes' shares of the band, it spanned -5.5 .. +8.0% and the shear rows
-// of this packing -2.0 .. +4.8%: about one contact a cell.)  The Love-Weber average stress of
-// the same middle band (the spheres whose centres lie in it, over the volume it encloses)
-// within 4% of sigma_3 at the end of consolidation, both axially and laterally: measured +0.9%
-// and -1.9%.  Over the five seeds the band's lateral stress spans -1.9 .. +1.2% and its axial
-// one -3.2 .. +1.4%: the 2% holds for this packing but not for every one (seed 3), so
-// the tolerance is set above the packings' spread; a band mis-measured (its volume the whole
-// specimen's, or its spheres all of them) misses by 50% or more.  The whole specimen's lateral
-// stress spans -2.3 .. -4.8% (its sealed ends carry part of the vacuum: the band stands for the
-// specimen away from them).
+// rest, then sheared to 0.5%.  Tolerances sit above the spread of the packings of eleven seeds
+// (1-10 and the default 2026) built with and without -march=native, 22 runs:
+//  * the contact pressure on the membrane's middle half (sigma_radial) within 2% of sigma_3 at
+//    the end of consolidation and on every shear row (the 22 runs: -0.1 .. +0.9%; a membrane
+//    that does not hold the vacuum misses by tens of %);
+//  * the Love-Weber average stress of the same band (the spheres whose centres lie in it, over
+//    the volume it encloses) within 10% of sigma_3, axially and laterally (the 22 runs: axial
+//    -4.6 .. +1.4%, lateral -2.7 .. +7.2%: a band of ~100 spheres); a band mis-measured (its
+//    volume the whole specimen's, or its spheres all of them) misses by 50% or more.  The whole
+//    specimen's lateral stress reads 2-6% low: its sealed ends carry part of the vacuum;
+//  * the deepest membrane contact below 1.5% of r (the 22 runs: at most 0.99%);
+//  * the membrane's snapshots written as a ParaView series.
 // The membrane test at a fixed thread count is bit-for-bit deterministic: the contact search
 // runs over the DEM's threads, each candidate row writing only its own entries, the contacts
 // merged in row order.  Two runs with 2 threads give the same history.csv byte for byte.
@@ -180,10 +175,10 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
               c.at("lw_lateral").c_str(), c.at("lw_axial_band").c_str(), c.at("lw_lateral_band").c_str());
   EXPECT_NEAR(std::stod(c.at("sigma_radial")), 80e3, 0.02 * 80e3);
   EXPECT_NEAR(std::stod(c.at("sigma_axial")), 80e3, 0.02 * 80e3);
-  EXPECT_NEAR(std::stod(c.at("lw_lateral_band")), 80e3, 0.04 * 80e3);
-  EXPECT_NEAR(std::stod(c.at("lw_axial_band")), 80e3, 0.04 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("lw_lateral_band")), 80e3, 0.1 * 80e3);
+  EXPECT_NEAR(std::stod(c.at("lw_axial_band")), 80e3, 0.1 * 80e3);
   const std::string summary = read_text(out / "summary.json");
-  EXPECT_LT(summary_number(summary, "max_overlap_over_radius"), 0.01) << summary;
+  EXPECT_LT(summary_number(summary, "max_overlap_over_radius"), 0.015) << summary;
   EXPECT_GT(summary_number(summary, "exchanges"), 10.0) << summary;
   // Both platens servos under the vacuum (Loading/Consolidation platens = both).  The top one
   // comes down by at least the specimen's elastic shortening, most of it in the mould, where the
@@ -417,8 +412,8 @@ TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
   EXPECT_FALSE(fs::exists(work_dir() / "never"));
 }
 
-// Preparation: a loose generated packing (porosity 0.45) compacted frictionless in a mould
-// made taller by (1 - 0.41) / (1 - 0.45) stops at the target porosity 0.41 (within one
+// Preparation: a loose generated packing (porosity 0.44) compacted frictionless in a mould
+// made taller by (1 - 0.41) / (1 - 0.44) stops at the target porosity 0.41 (within one
 // consolidation window of compaction: measured 0.4090) at the specimen height (measured
 // 39.90 mm for 40 mm); the test friction is then restored and the consolidation barely moves
 // it (measured 0.4076).  A target below the densest state of the preparation friction (0.30;

@@ -59,7 +59,7 @@ end
 subsection Particles
   set Young's modulus = 5e9
   set Diameters = 3e-3
-  set Porosity = 0.45
+  set Porosity = 0.44
 end
 subsection Loading
   set Confining stress = 80e3
