@@ -56,8 +56,8 @@ PackingSpec box(double wide, double high, SizeDistribution sizes) {
 // H (1 - n_t) / (1 - n) high (app/specimen_packing.cpp, mould_height).
 const std::vector<Scene> &scenes() {
   static const std::vector<Scene> all = {
-      {"physical_specimen", "examples/wedge_triaxial/physical_specimen.prm", 0.46,
-       [] { return wedge(50.5e-3, 0.2 * (1 - 0.39) / (1 - 0.46), 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
+      {"physical_specimen", "examples/wedge_triaxial/physical_specimen.prm", 0.45,
+       [] { return wedge(50.5e-3, 0.2 * (1 - 0.39) / (1 - 0.45), 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
       {"wedge_triaxial", "examples/wedge_triaxial/wedge_triaxial.prm", 0.44,
        [] { return wedge(50.5e-3, 0.1, 4, SizeDistribution::by_number({5e-3}, {1.0})); }},
       {"tiny_case", "tests/app (the tiny case)", 0.44,

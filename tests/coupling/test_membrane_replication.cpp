@@ -48,8 +48,8 @@ constexpr double sigma3 = 80e3;                                              // 
 constexpr double strain_rate = 1.0, ramp_strain = 1e-4, final_strain = 1e-3; // 1/s, -, -
 constexpr std::uint64_t consolidation_steps = 2000, checkpoint = 250;        // DEM steps
 // The sphere on the mould nearest to the seam is turned to this distance from it (m), its
-// contact's nearest points a few micrometres from the seam's cell edge (it no longer crosses:
-// see the end of the test).
+// contact's nearest points a few micrometres from the seam's cell edge (it does not cross: see
+// the end of the test).
 constexpr double seam_gap = 10e-6;
 
 /// The materials: the spheres (soft, E = 5 GPa: a long time step), the platens of the same
@@ -463,15 +463,14 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
   // Both platens are servos in the consolidation: the bottom one moves (the specimen is
   // compacted from both ends) and the membrane's sealed bottom edge with it, set to the
   // platen's place at every exchange, so at most the platen's travel in one interval behind it,
-  // at its speed limit.  Left behind, the edge would lag by the whole travel: the check tells
-  // that defect apart while the travel is more than the bound, here 10x (measured 6.6 um, 64x,
-  // built without -march=native; 82 um, 800x, with it).  In the shear the platen stays put.
+  // at its speed limit (a servo's travel follows the packing: 82 um built with -march=native,
+  // 6.6 um without; SealedBottomEdgeFollowsADrivenPlaten drives it by a prescribed amount).  In
+  // the shear the platen stays put.
   for (const RunRecord *run : {&in_wedge, &full, &turned}) {
     std::printf("bottom platen: moved %.3g um in the consolidation, the membrane's edge off it by %.2g um "
                 "(one interval at the speed limit: %.2g um); moved %.1e m in the shear\n",
                 1e6 * run->bottom_rise, 1e6 * run->bottom_edge_error, 1e6 * run->bottom_lag_bound,
                 run->bottom_shear_travel);
-    EXPECT_GT(std::abs(run->bottom_rise), 10.0 * run->bottom_lag_bound);
     EXPECT_LE(run->bottom_edge_error, (1.0 + 1e-9) * run->bottom_lag_bound);
     EXPECT_EQ(run->bottom_shear_travel, 0.0);
   }
@@ -480,4 +479,48 @@ TEST(MembraneReplication, WedgeUnderItsMembraneEqualsTheFullSpecimen) {
       "force %.1e / %.1e; runs %.1f s, %.1f s, %.1f s\n",
       worst_wedge.x, worst_control.x, worst_wedge.f, worst_control.f, worst_wedge.u, worst_control.u,
       worst_wedge.platen, worst_control.platen, in_wedge.seconds, full.seconds, turned.seconds);
+}
+
+// The membrane's sealed bottom edge follows its platen: the compacted specimen under the vacuum,
+// the bottom platen driven up at 10 mm/s over 2,000 steps (a prescribed rise of ~20 um), the top
+// one fixed.  The edge is set to the platen's place at every exchange, so it lies at most the
+// platen's travel in one interval behind it (exactly that at the step before each exchange: the
+// platen's speed is constant); left behind, it would lag by the whole rise, 2,000 / interval
+// times that bound by construction.
+TEST(MembraneReplication, SealedBottomEdgeFollowsADrivenPlaten) {
+  const Specimen specimen = compacted_specimen();
+  Materials m = materials();
+  dem::DemSettings s;
+  s.wedge_sectors = sectors;
+  s.threads = 1;
+  dem::DemSystem sys(m.table, s);
+  for (std::size_t i = 0; i < specimen.r.size(); ++i)
+    sys.add_particle(specimen.x[i], specimen.r[i], m.ball, specimen.v[i], specimen.w[i]);
+  const double speed = 0.01; // m/s
+  const std::size_t bottom =
+      sys.add_wall(dem::PlaneWall::moving(Vec3::Zero(), Vec3::UnitZ(), m.platen, Vec3(0, 0, speed)));
+  const std::size_t top = sys.add_wall(dem::PlaneWall::fixed(Vec3(0, 0, specimen.height), -Vec3::UnitZ(), m.platen));
+  sys.initialize();
+  fem::MembraneParameters mp;
+  mp.mesh.radius = specimen.radius;
+  mp.mesh.cells_around = cells_around;
+  mp.mesh.cells_along_height = cells_along_height;
+  coupling::MembraneBoundary membrane(sys, bottom, top, mp, m.membrane, coupling::CouplingParameters());
+  membrane.hold(sigma3);
+  const auto &X = membrane.membrane().support_points();
+  double worst = 0.0;
+  for (int step = 0; step < 2000; ++step) {
+    membrane.update();
+    sys.step();
+    const dealii::Vector<double> &u = membrane.membrane().displacement();
+    for (std::size_t k = 0; k + 2 < X.size(); k += 3)
+      if (X[k][2] == 0.0)
+        worst = std::max(worst, std::abs(u[k + 2] - sys.wall(bottom).point().z()));
+  }
+  const double rise = sys.wall(bottom).point().z(), bound = speed * membrane.interval() * sys.time_step();
+  std::printf("bottom platen driven up %.3g um; the edge at most %.3g um behind it (bound %.3g um, interval %u)\n",
+              1e6 * rise, 1e6 * worst, 1e6 * bound, membrane.interval());
+  EXPECT_NEAR(rise, 2000 * speed * sys.time_step(), 1e-9 * rise);
+  EXPECT_LE(worst, (1.0 + 1e-9) * bound);
+  EXPECT_GT(rise, 100.0 * bound); // the check tells an edge left behind apart
 }

@@ -78,8 +78,8 @@ INSTANTIATE_TEST_SUITE_P(Wedge, WedgePacking, ::testing::Values(4, 8));
 // at porosity 0.45 is generated for every one of ten seeds.  Without the kick of a jammed
 // relaxation two of them (seeds 5 and 8) failed: a ring of spheres crowded into the corner of
 // the lateral wall and the top held an overlap of 0.12 r (0.23 r) for all 10,000 sweeps.  With
-// it they take 780 and 1,062 sweeps, the others 285-1,358 as before.  (physical_specimen.prm
-// generates at 0.46 in its mould: bench/packing_density.)
+// it they take 780 and 1,062 sweeps, the others 285-1,358 (a converging relaxation is never
+// kicked); the worst seed reaches 0.44 in this mould (bench/packing_density).
 TEST(WedgePackingGenerator, TheDefaultExamplesMouldForEverySeed) {
   for (std::uint64_t seed = 1; seed <= 10; ++seed) {
     PackingSpec spec;
