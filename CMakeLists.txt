@@ -40,7 +40,9 @@ endif()
 add_subdirectory(dem)
 # The deal.II membrane (a required dependency).
 add_subdirectory(fem)
-# The test stages and lateral boundaries (the DEM-membrane coupling next).
+# The test protocol: stages, loading programs, the rigid cylinder (DEM only).
+add_subdirectory(triaxial)
+# The DEM-membrane coupling: the membrane as the lateral boundary.
 add_subdirectory(coupling)
 # The `triaxial` command line (deal.II ParameterHandler, HDF5).
 add_subdirectory(app)

@@ -9,6 +9,8 @@ set(HDF5_PREFER_PARALLEL TRUE)
 # FindHDF5 checks the C library with a C compiler.
 enable_language(C)
 find_package(HDF5 REQUIRED COMPONENTS C)
+# summary.json (Debian: nlohmann-json3-dev).
+find_package(nlohmann_json 3.10 REQUIRED)
 # The parallel HDF5 headers include mpi.h.
 find_package(MPI REQUIRED COMPONENTS C)
 
@@ -33,7 +35,7 @@ target_include_directories(wedge_app SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 target_include_directories(wedge_app SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(wedge_app PRIVATE ${DEAL_II_USER_DEFINITIONS} ${HDF5_DEFINITIONS}
                                              WEDGE_TRIAX_VERSION="${PROJECT_VERSION}")
-target_link_libraries(wedge_app PUBLIC wedge_membrane_coupling wedge_coupling wedge_packing wedge_io wedge_dem ${HDF5_C_LIBRARIES} MPI::MPI_C
+target_link_libraries(wedge_app PUBLIC nlohmann_json::nlohmann_json wedge_membrane_coupling wedge_triaxial wedge_packing wedge_io wedge_dem ${HDF5_C_LIBRARIES} MPI::MPI_C
   PRIVATE $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEBUG},${DEAL_II_TARGET_RELEASE}>)
 
 add_executable(triaxial main.cpp)

@@ -1,33 +1,8 @@
 #pragma once
-// An input error about one entry "Section/Entry" of the parameters.  The checks after parsing
-// (validate()) know the entry but not where it was set; read_parameters() catches this error
-// and prefixes the origin of the entry: "FILE:LINE", "--set '...'" or "(default)".
-#include "common/error.h"
-
-#include <string>
+// The app names the entry errors of common/entry_error.h as its own.
+#include "common/entry_error.h"
 
 namespace app {
-
-class EntryError : public common::InputError {
-public:
-  EntryError(std::string entry, const std::string &message)
-      : common::InputError(message), entry_(std::move(entry)) {}
-  /// "Section/Entry", as ParameterFile::origin() takes it.
-  const std::string &entry() const { return entry_; }
-
-private:
-  std::string entry_;
-};
-
-/// Throws EntryError(entry, "<quantity> = <value> is out of range: must be <range>") unless ok;
-/// the quantity is the entry itself unless given (e.g. "Particles/Fractions: sum").
-inline void require_entry(bool ok, const std::string &entry, double value, const std::string &range,
-                          const std::string &quantity = "") {
-  try {
-    common::require(ok, quantity.empty() ? entry : quantity, value, range);
-  } catch (const common::InputError &e) {
-    throw EntryError(entry, e.what());
-  }
-}
-
+using common::EntryError;
+using common::require_entry;
 } // namespace app

@@ -9,6 +9,7 @@
 #include "dem/contact/contact_models.h"
 #include "common/error.h"
 #include "dem/packing/size_distribution.h"
+#include "triaxial/loading/program_types.h"
 
 #include <deal.II/base/parameter_handler.h>
 
@@ -36,6 +37,46 @@ std::vector<double> doubles(const std::string &list) {
     out.push_back(std::stod(s));
   return out;
 }
+
+/// %g: a default as a user writes it.
+std::string number(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", x);
+  return text;
+}
+
+/// A loading program's entries on the ParameterHandler, inside Loading/<subsection>.
+class HandlerEntries : public triaxial::ProgramEntries {
+public:
+  HandlerEntries(ParameterHandler &prm, std::string subsection) : prm_(prm), subsection_(std::move(subsection)) {}
+  std::string entry_name(const std::string &entry) const override {
+    return std::string(LoadingParameters::section) + "/" + subsection_ + "/" + entry;
+  }
+  void declare_double(const std::string &entry, double value, double low, double high,
+                      const std::string &doc) override {
+    prm_.declare_entry(entry, number(value), Patterns::Double(low, high), doc);
+  }
+  void declare_doubles(const std::string &entry, const std::string &value, double low, double high,
+                       const std::string &doc) override {
+    prm_.declare_entry(entry, value, Patterns::List(Patterns::Double(low, high), 1), doc);
+  }
+  void declare_integer(const std::string &entry, long value, long low, long high, const std::string &doc) override {
+    prm_.declare_entry(entry, std::to_string(value), Patterns::Integer(static_cast<int>(low), static_cast<int>(high)),
+                       doc);
+  }
+  void declare_selection(const std::string &entry, const std::string &value, const std::string &options,
+                         const std::string &doc) override {
+    prm_.declare_entry(entry, value, Patterns::Selection(options), doc);
+  }
+  double get_double(const std::string &entry) const override { return prm_.get_double(entry); }
+  std::vector<double> get_doubles(const std::string &entry) const override { return doubles(prm_.get(entry)); }
+  long get_integer(const std::string &entry) const override { return prm_.get_integer(entry); }
+  std::string get(const std::string &entry) const override { return prm_.get(entry); }
+
+private:
+  ParameterHandler &prm_;
+  std::string subsection_;
+};
 } // namespace
 
 // ------------------------------------------------------------------------------ Geometry
@@ -407,8 +448,26 @@ void LoadingParameters::validate() const {
                 "0 (hold the elastic force) or >= 1 (steps)");
 }
 
+triaxial::LoadingContext LoadingParameters::context() const {
+  return triaxial::LoadingContext{strain_rate, ramp_strain, confining_stress, final_axial_strain,
+                                  consolidation_max_steps};
+}
+
 void LoadingParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
+  prm.declare_entry("Program", "monotonic", Patterns::Selection(triaxial::program_keywords()),
+                    "What follows the consolidation: monotonic (shear to Final axial strain), reversals "
+                    "(unload-reload loops at listed strains or stress ratios, subsection Reversals), cyclic (N "
+                    "cycles of strain or deviator about a mean, subsection Cyclic), isotropic (a list of "
+                    "confining pressures, each held until at rest, subsection Isotropic).  Every change of "
+                    "direction is as smooth as the start (Ramp strain); history.csv numbers the segments.");
+  for (const triaxial::ProgramType &t : triaxial::program_types())
+    if (t.subsection) {
+      prm.enter_subsection(t.subsection);
+      HandlerEntries entries(prm, t.subsection);
+      t.declare(entries);
+      prm.leave_subsection();
+    }
   prm.declare_entry("Confining stress", "80e3", Patterns::Double(0, max_double),
                     "sigma_3 (Pa), > 0: consolidation brings the axial and radial stresses to it; shearing "
                     "keeps the radial stress at it (servo lateral boundary).");
@@ -473,6 +532,16 @@ void LoadingParameters::parse_parameters(ParameterHandler &prm) {
   both_platens = prm.get("Consolidation platens") == "both";
   strain_rate = prm.get_double("Strain rate");
   final_axial_strain = prm.get_double("Final axial strain");
+  program_name = prm.get("Program");
+  for (const triaxial::ProgramType &t : triaxial::program_types())
+    if (program_name == t.keyword) {
+      if (t.subsection)
+        prm.enter_subsection(t.subsection);
+      HandlerEntries entries(prm, t.subsection ? t.subsection : "");
+      program = t.make(entries, context());
+      if (t.subsection)
+        prm.leave_subsection();
+    }
   prm.leave_subsection();
 }
 
@@ -550,6 +619,10 @@ void TriaxialParameters::validate() const {
   loading.validate();
   output.validate();
   membrane.validate();
+  if (loading.program->stage() == triaxial::Stage::isotropic && lateral.type == LateralKind::fixed_cylinder)
+    throw EntryError("Loading/Program", "Loading/Program = isotropic needs a lateral boundary that follows the "
+                                        "pressure: Lateral boundary/Type = membrane or rigid cylinder (in a fixed "
+                                        "cylinder the path is oedometric)");
   if (preparation.method == PreparationMethod::compaction && preparation.target_porosity > 0.0 &&
       particles.source == PackingSource::generation)
     require_entry(preparation.target_porosity < particles.porosity, "Preparation/Target porosity",

@@ -7,8 +7,10 @@
 #include "coupling/coupling_parameters.h"
 #include "dem/system/dem_settings.h"
 #include "fem/membrane/membrane_parameters.h"
+#include "triaxial/loading/loading_program.h"
 
 #include <iosfwd>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -145,7 +147,8 @@ struct PreparationParameters {
   void parse_parameters(dealii::ParameterHandler &prm);
 };
 
-/// Consolidation to sigma_3, then strain-controlled shearing.
+/// Consolidation to sigma_3, then the loading program (Program: triaxial/loading/, each
+/// program's entries in its own subsection).
 struct LoadingParameters {
   static constexpr const char *section = "Loading";
   double confining_stress = 80e3;        ///< sigma_3 (Pa)
@@ -161,7 +164,12 @@ struct LoadingParameters {
   double strain_rate = 1.0;              ///< axial strain rate (1/s)
   double ramp_strain = 0.002;            ///< axial strain at which the platen reaches full speed
   double final_axial_strain = 0.05;      ///< shearing ends here
+  /// Program's keyword, and the program made from its subsection (read and checked on parsing).
+  std::string program_name = "monotonic";
+  std::shared_ptr<const triaxial::LoadingProgram> program;
 
+  /// The entries every program shares.
+  triaxial::LoadingContext context() const;
   void validate() const;
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm);

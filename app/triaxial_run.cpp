@@ -7,11 +7,13 @@
 #include "version.h"
 
 #include "coupling/membrane_boundary.h"
-#include "coupling/unbalanced_force.h"
+#include "triaxial/unbalanced_force.h"
 #include "dem/io/atomic_file.h"
 #include "fem/output/membrane_output.h"
 
 #include <deal.II/base/data_out_base.h>
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -46,7 +48,7 @@ TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &outp
     throw std::runtime_error("cannot create '" + path + "'");
   std::fprintf(history_, "time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
                          "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral,"
-                         "lw_axial_band,lw_lateral_band\n");
+                         "lw_axial_band,lw_lateral_band,segment,inertial_number\n");
   t_setup_ = seconds_since(start);
 }
 
@@ -100,6 +102,7 @@ void TriaxialRun::make_specimen() {
                        packing.has_motion() ? packing.velocities[i] : common::Vec3::Zero(),
                        packing.has_motion() ? packing.spins[i] : common::Vec3::Zero());
     solid_volume_ += 4.0 / 3.0 * M_PI * std::pow(packing.radii[i], 3);
+    mean_diameter_ += 2.0 * packing.radii[i] / static_cast<double>(packing.size());
   }
 
   // The walls start as the consolidation wants them; prepare() changes them for its stage.
@@ -122,7 +125,7 @@ void TriaxialRun::make_specimen() {
     throw common::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
                           packing_row_rule(prm_.particles.file) + ")");
   }
-  cylinder_ = std::make_unique<coupling::RigidCylinder>(*sys_, servo(sigma3));
+  cylinder_ = std::make_unique<triaxial::RigidCylinder>(*sys_, servo(sigma3));
   lateral_ = cylinder_.get();
   make_stages(!prm_.lateral.membrane()); // the membrane's mould: the bottom stays at z = 0
   interval_steps_ = prm_.output.unit == IntervalUnit::steps
@@ -130,6 +133,7 @@ void TriaxialRun::make_specimen() {
                         : std::max<std::uint64_t>(1, std::llround(prm_.output.interval / sys_->time_step()));
   h_ref_ = height();
   v_ref_ = volume();
+  previous_row_height_ = h_ref_;
   std::printf("specimen: %zu particles in a %.1f degree wedge, R = %.2f mm, H = %.2f mm, porosity %.4f, "
               "dt = %.3g s\n",
               packing.size(), 180.0 / M_PI * sys_->wedge().angle(), 1e3 * R, 1e3 * H, 1.0 - solid_volume_ / v_ref_,
@@ -137,14 +141,14 @@ void TriaxialRun::make_specimen() {
 }
 
 void TriaxialRun::make_stages(bool bottom_servo) {
-  coupling::StageSettings stage;
+  triaxial::StageSettings stage;
   stage.both_platens = bottom_servo && prm_.loading.both_platens;
   stage.window = prm_.loading.consolidation_window;
   stage.tolerance = prm_.loading.consolidation_tolerance;
   stage.unbalanced = prm_.loading.consolidation_unbalanced;
   stage.creep_fraction = prm_.loading.consolidation_creep;
   stage.servo = servo(prm_.loading.confining_stress);
-  stages_ = std::make_unique<coupling::TriaxialStages>(*sys_, bottom_, top_, *lateral_, solid_volume_, stage, *this);
+  stages_ = std::make_unique<triaxial::Stages>(*sys_, bottom_, top_, *lateral_, solid_volume_, stage, *this);
 }
 
 void TriaxialRun::attach_membrane() {
@@ -186,7 +190,7 @@ std::array<double, 4> TriaxialRun::love_weber() const {
   // band sigma_radial is measured on: a particle's whole moment counts where its centre is, so
   // a band's sum is unbiased for a uniform stress (the spheres it cuts are in or out in
   // proportion to their volume inside, on average).
-  const coupling::MeasuredBand band = lateral_->measured_band();
+  const triaxial::MeasuredBand band = lateral_->measured_band();
   const std::vector<common::Mat3> moments = sys_->particle_stress_moments();
   const dem::ParticleStore &p = sys_->particles();
   common::Mat3 all = common::Mat3::Zero(), in_band = common::Mat3::Zero();
@@ -244,10 +248,10 @@ void TriaxialRun::after_step(Stage stage) {
   }
 }
 
-void TriaxialRun::after_window(Stage stage, const coupling::Window &w) {
+void TriaxialRun::after_window(Stage stage, const triaxial::Window &w) {
   const double target = stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress
                                                                                       : prm_.loading.confining_stress;
-  progress_.window(coupling::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0,
+  progress_.window(triaxial::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0,
                    w.radial / prm_.loading.confining_stress - 1.0, w.unbalanced, w.porosity);
 }
 
@@ -257,17 +261,33 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   const double z = sys_->coordination_number();
   const double ratio = sa / sr, eps_a = 1.0 - height() / h_ref_;
   const std::array<double, 4> lw = love_weber();
-  std::fprintf(history_, "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g\n",
-               sys_->time(), coupling::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), coupling::unbalanced_force_ratio(*sys_), lw[0],
-               lw[1], lw[2], lw[3]);
+  const double row_time = sys_->time() - previous_row_time_;
+  const double strain_rate = row_time > 0.0 ? std::abs(std::log(height() / previous_row_height_)) / row_time : 0.0;
+  const double inertial = strain_rate * mean_diameter_ * std::sqrt(prm_.particles.density / p);
+  previous_row_time_ = sys_->time(), previous_row_height_ = height();
+  std::fprintf(history_,
+               "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%u,%.6g\n",
+               sys_->time(), triaxial::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), triaxial::unbalanced_force_ratio(*sys_), lw[0],
+               lw[1], lw[2], lw[3], stages_->segment(), inertial);
   std::fflush(history_);
   if (membrane_ && prm_.output.membrane_rows > 0 && ++rows_written_ % prm_.output.membrane_rows == 0)
     write_membrane_snapshot(sys_->time());
-  if (stage == Stage::shear && ++shear_rows_ % progress_rows_ == 0)
-    std::printf("  shear: axial strain %.2f%%, volumetric strain %+.3f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, "
-                "ratio %.3f\n",
-                100.0 * eps_a, 100.0 * (1.0 - v / v_ref_), sa / 1e3, sr / 1e3, ratio);
+  const bool loading = stage == Stage::shear || stage == Stage::isotropic;
+  if (loading && progress_rows_ > 0 && ++shear_rows_ % progress_rows_ == 0)
+    std::printf("  %s: segment %u, axial strain %.2f%%, volumetric strain %+.3f%%, sigma_axial %.2f kPa, "
+                "sigma_radial %.2f kPa, ratio %.3f\n",
+                triaxial::stage_name(stage), stages_->segment(), 100.0 * eps_a, 100.0 * (1.0 - v / v_ref_), sa / 1e3,
+                sr / 1e3, ratio);
+  if (loading) {
+    max_inertial_number_ = std::max(max_inertial_number_, inertial);
+    if (inertial > 1e-3 && !warned_inertial_) {
+      warned_inertial_ = true;
+      std::printf("warning: inertial number I = %.2g > 1e-3 at axial strain %.3f%% (strain rate %.3g 1/s): the "
+                  "loading is not quasi-static; lower Loading/Strain rate\n",
+                  inertial, 100.0 * eps_a, strain_rate);
+    }
+  }
   // The peak is a property of the material response: rows within the start-up ramp are
   // tracked apart, so that a start-up transient can be reported but never taken for it.
   if (stage == Stage::shear && eps_a < prm_.loading.ramp_strain) {
@@ -290,11 +310,11 @@ void TriaxialRun::prepare() {
   // preparation friction.
   set_frictions(p.friction, p.friction, p.friction);
   const double R = sys_->cylinder_wall().radius();
-  coupling::Window w;
+  triaxial::Window w;
   const bool to_target = p.target_porosity > 0.0;
-  const coupling::TriaxialStages::Outcome outcome =
+  const triaxial::Stages::Outcome outcome =
       stages_->compact(stress, p.target_porosity, p.porosity_tolerance, p.max_steps, w);
-  const bool done = outcome != coupling::TriaxialStages::Outcome::max_steps;
+  const bool done = outcome != triaxial::Stages::Outcome::max_steps;
   if (!done)
     throw std::runtime_error("preparation did not reach " +
                              (to_target ? "Preparation/Target porosity = " + fmt(p.target_porosity)
@@ -302,7 +322,7 @@ void TriaxialRun::prepare() {
                              " within Preparation/Maximum steps = " + std::to_string(p.max_steps) +
                              ": porosity " + fmt(w.porosity) + ", sigma_axial " +
                              fmt(w.axial) + " Pa, unbalanced force ratio " + fmt(w.unbalanced));
-  if (to_target && outcome == coupling::TriaxialStages::Outcome::rest)
+  if (to_target && outcome == triaxial::Stages::Outcome::rest)
     throw common::InputError("Preparation/Target porosity = " + fmt(p.target_porosity) +
                           " is denser than this preparation reaches: the packing came to rest at porosity " +
                           fmt(w.porosity) + " with Preparation/Friction = " + fmt(p.friction) +
@@ -326,10 +346,10 @@ void TriaxialRun::prepare() {
               1e3 * height(), w.axial / 1e3, w.unbalanced);
 }
 
-coupling::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
+triaxial::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
   const LoadingParameters &l = prm_.loading;
   const double s3 = l.confining_stress, tol = l.consolidation_tolerance;
-  coupling::Window w;
+  triaxial::Window w;
   const bool done = stages_->consolidate(s3, lateral_servo, l.strain_rate, l.consolidation_max_steps, w);
   if (!done)
     throw std::runtime_error("consolidation" + std::string(membrane_ ? " under the membrane" : "") +
@@ -352,7 +372,7 @@ void TriaxialRun::consolidate() {
   h_ref_ = height();
   v_ref_ = volume();
   // Consolidated: both stresses at sigma_3 and the specimen at rest, so that the shear starts
-  // from equilibrium (stress ratio 1 up to the tolerance): see TriaxialStages::consolidate.
+  // from equilibrium (stress ratio 1 up to the tolerance): see triaxial::Stages::consolidate.
   // The rigid cylinder holds sigma_3 as a stress servo (fixed: not at all).  The membrane's
   // specimen is consolidated in its mould first, the mould a servo at sigma_3 (the vacuum
   // applied with the mould still on) whose contacts have the membrane's stiffness, then the
@@ -365,7 +385,7 @@ void TriaxialRun::consolidate() {
     sys_->set_cylinder_wall(dem::CylinderWall::servo(sys_->cylinder_wall().radius(), soft_mould_material_,
                                                      servo(prm_.loading.confining_stress)),
                             bottom_, top_);
-  coupling::Window w = consolidate_stage(prm_.lateral.type != LateralKind::fixed_cylinder);
+  triaxial::Window w = consolidate_stage(prm_.lateral.type != LateralKind::fixed_cylinder);
   if (prm_.lateral.membrane()) {
     std::printf("consolidated in the mould after %llu steps: sigma_axial = %.2f kPa, sigma_radial = %.2f kPa\n",
                 static_cast<unsigned long long>(sys_->steps_done() - preparation_steps_), w.axial / 1e3,
@@ -388,7 +408,7 @@ void TriaxialRun::consolidate() {
   write_membrane_snapshot(sys_->time());
 }
 
-void TriaxialRun::shear() {
+void TriaxialRun::load() {
   const auto start = Clock::now();
   if (row_.n > 0) // the partial interval closes the consolidation
     write_row(Stage::consolidation, row_);
@@ -396,20 +416,28 @@ void TriaxialRun::shear() {
   h_ref_ = height();
   v_ref_ = volume();
   sys_->set_local_damping(prm_.numerics.shear_damping);
-  const LoadingParameters &l = prm_.loading;
-  // About ten progress lines, each with the stresses of a history row (interval averages).
-  const std::uint64_t steps = stages_->shear_steps(l.strain_rate, l.ramp_strain, l.final_axial_strain);
-  progress_rows_ = std::max<std::uint64_t>(1, steps / interval_steps_ / 10);
-  stages_->shear(l.strain_rate, l.ramp_strain, l.final_axial_strain);
+  const triaxial::LoadingProgram &program = *prm_.loading.program;
+  const triaxial::LoadingContext c = prm_.loading.context();
+  // About ten progress lines, each with the stresses of a history row (interval averages); a
+  // stress-controlled path prints its windows instead.
+  const double steps = program.path_strain(c) / (c.strain_rate * sys_->time_step());
+  progress_rows_ = steps > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(steps / interval_steps_ / 10)) : 0;
+  stages_->begin_loading();
+  program.run(*stages_, c);
   if (row_.n > 0)
-    write_row(Stage::shear, row_);
+    write_row(program.stage(), row_);
   t_shear_ = seconds_since(start);
   write_membrane_snapshot(sys_->time());
-  if (ramp_peak_ratio_ > peak_ratio_)
+  if (program.stage() == Stage::shear && ramp_peak_ratio_ > peak_ratio_)
     std::printf("warning: the stress ratio within the start-up ramp (%.3f, Loading/Ramp strain = %g) exceeds the "
                 "peak past it (%.3f): the start-up is not quasi-static; lower Loading/Strain rate or raise "
                 "Loading/Ramp strain\n",
-                ramp_peak_ratio_, l.ramp_strain, peak_ratio_);
+                ramp_peak_ratio_, c.ramp_strain, peak_ratio_);
+  for (const triaxial::TurningPoint &t : stages_->turning_points())
+    std::printf("  turning point %u (%s): axial strain %.4f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, q %.2f "
+                "kPa\n",
+                t.segment, t.target.c_str(), 100.0 * t.axial_strain, t.axial / 1e3, t.radial / 1e3,
+                (t.axial - t.radial) / 1e3);
 }
 
 void TriaxialRun::write_final_packing() const {
@@ -433,76 +461,88 @@ void TriaxialRun::write_summary() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double wall = t_setup_ + t_preparation_ + t_consolidation_ + t_shear_;
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
-  const auto number_or_null = [](double x) { return std::isnan(x) ? std::string("null") : std::to_string(x); };
-  const std::string prepared = number_or_null(prepared_porosity_), prepared_h = number_or_null(prepared_height_);
-  // The lateral boundary: the membrane's discretisation and coupling, or the rigid cylinder.
-  std::string lateral = "\"rigid cylinder\"";
+  // nlohmann::json writes a NaN (or an infinity) as null: a reader sees "not measured".
+  using Json = nlohmann::ordered_json;
+  Json lateral = "rigid cylinder";
   double membrane_s = 0.0, coupling_s = 0.0;
-  if (membrane_) {
+  if (membrane_) { // the membrane's discretisation and coupling
     const fem::Membrane &m = membrane_->membrane();
     const auto &radii = sys_->particles().r;
     const double r_min = *std::min_element(radii.begin(), radii.begin() + sys_->particles().size());
     membrane_s = membrane_->membrane_seconds();
     coupling_s = membrane_->coupling_seconds() + t.external;
-    char text[768];
-    std::snprintf(text, sizeof text,
-                  "{\"type\": \"membrane\", \"cells\": %u, \"dofs\": %u, \"scheme\": \"%s\", "
-                  "\"interval_steps\": %u, \"contact_hold_steps\": %u, \"exchanges\": %lu, \"solves\": %lu, \"held_at_speed_limit\": %lu, \"contacts\": %zu, "
-                  "\"max_overlap_over_radius\": %.6g, \"mean_overlap_over_radius\": %.6g, "
-                  "\"radial_stress_whole_membrane\": %.9g, \"membrane_axial_strain\": %.9g, "
-                  "\"membrane_axial_stress\": %.9g, \"astm_membrane_correction\": %.9g}",
-                  m.n_cells(), static_cast<unsigned int>(m.n_dofs()), membrane_->scheme().name(),
-                  membrane_->interval(), membrane_->contacts().hold_steps(), membrane_->exchanges(), membrane_->solves(),
-                  membrane_->held_exchanges(),
-                  membrane_->contacts().n_contacts(), membrane_->contacts().max_overlap() / r_min,
-                  membrane_->contacts().mean_overlap() / r_min, membrane_->radial_stress_all(),
-                  membrane_->membrane_axial_strain(), membrane_->membrane_axial_stress(), astm_correction());
-    lateral = text;
+    lateral = Json{{"type", "membrane"},
+                   {"cells", m.n_cells()},
+                   {"dofs", m.n_dofs()},
+                   {"scheme", membrane_->scheme().name()},
+                   {"interval_steps", membrane_->interval()},
+                   {"contact_hold_steps", membrane_->contacts().hold_steps()},
+                   {"exchanges", membrane_->exchanges()},
+                   {"solves", membrane_->solves()},
+                   {"held_at_speed_limit", membrane_->held_exchanges()},
+                   {"contacts", membrane_->contacts().n_contacts()},
+                   {"max_overlap_over_radius", membrane_->contacts().max_overlap() / r_min},
+                   {"mean_overlap_over_radius", membrane_->contacts().mean_overlap() / r_min},
+                   {"radial_stress_whole_membrane", membrane_->radial_stress_all()},
+                   {"membrane_axial_strain", membrane_->membrane_axial_strain()},
+                   {"membrane_axial_stress", membrane_->membrane_axial_stress()},
+                   {"astm_membrane_correction", astm_correction()}};
   }
-  char text[4096];
-  std::snprintf(text, sizeof text,
-                "{\n"
-                "  \"version\": \"%s\",\n"
-                "  \"completed\": %s,\n"
-                "  \"interrupted\": %s,\n"
-                "  \"n_particles\": %zu,\n"
-                "  \"lateral_boundary\": %s,\n"
-                "  \"wedge_angle_deg\": %.17g,\n"
-                "  \"time_step\": %.17g,\n"
-                "  \"steps\": %llu,\n"
-                "  \"preparation_steps\": %llu,\n"
-                "  \"consolidation_steps\": %llu,\n"
-                "  \"shear_steps\": %llu,\n"
-                "  \"prepared_porosity\": %s,\n"
-                "  \"prepared_height\": %s,\n"
-                "  \"consolidated_porosity\": %.17g,\n"
-                "  \"shear_start_stress_ratio\": %.17g,\n"
-                "  \"consolidation_platen_travel\": {\"bottom\": %.17g, \"top\": %.17g},\n"
-                "  \"ramp_strain\": %.17g,\n"
-                "  \"ramp_peak_stress_ratio\": %.17g,\n"
-                "  \"final_porosity\": %.17g,\n"
-                "  \"peak_stress_ratio\": %.17g,\n"
-                "  \"axial_strain_at_peak\": %.17g,\n"
-                "  \"wall_seconds\": %.6g,\n"
-                "  \"particle_steps_per_second\": %.6g,\n"
-                "  \"timing\": {\"setup\": %.6g, \"preparation\": %.6g, \"consolidation\": %.6g, \"shear\": %.6g, \"history_output\": %.6g, "
-                "\"neighbour_search\": %.6g, \"forces\": %.6g, \"integration\": %.6g, \"images\": %.6g, "
-                "\"membrane\": %.6g, \"coupling\": %.6g}\n"
-                "}\n",
-                version, interrupted_ ? "false" : "true", interrupted_ ? "true" : "false", sys_->particles().size(),
-                lateral.c_str(),
-                180.0 / M_PI * sys_->wedge().angle(), sys_->time_step(), static_cast<unsigned long long>(sys_->steps_done()),
-                static_cast<unsigned long long>(preparation_steps_), static_cast<unsigned long long>(consolidation_steps_),
-                static_cast<unsigned long long>(sys_->steps_done() - consolidation_steps_ - preparation_steps_),
-                prepared.c_str(), prepared_h.c_str(), consolidated_porosity_, shear_start_ratio_, bottom_travel_, top_travel_,
-                prm_.loading.ramp_strain,
-                ramp_peak_ratio_, 1.0 - solid_volume_ / volume(), peak_ratio_, strain_at_peak_, wall,
-                n * steps / t.total(), t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search,
-                t.forces - t.external, t.integration, t.images, membrane_s, coupling_s);
+  Json turns = Json::array();
+  for (const triaxial::TurningPoint &p : stages_->turning_points())
+    turns.push_back(Json{{"segment", p.segment},
+                         {"target", p.target},
+                         {"time", p.time},
+                         {"axial_strain", p.axial_strain},
+                         {"sigma_axial", p.axial},
+                         {"sigma_radial", p.radial},
+                         {"deviator", p.axial - p.radial},
+                         {"stress_ratio", p.axial / p.radial}});
+  const std::uint64_t loading_steps = sys_->steps_done() - consolidation_steps_ - preparation_steps_;
+  Json summary{{"version", version},
+               {"completed", !interrupted_},
+               {"interrupted", interrupted_},
+               {"n_particles", sys_->particles().size()},
+               {"lateral_boundary", lateral},
+               {"wedge_angle_deg", 180.0 / M_PI * sys_->wedge().angle()},
+               {"time_step", sys_->time_step()},
+               {"steps", sys_->steps_done()},
+               {"preparation_steps", preparation_steps_},
+               {"consolidation_steps", consolidation_steps_},
+               {"shear_steps", loading_steps},
+               {"prepared_porosity", prepared_porosity_},
+               {"prepared_height", prepared_height_},
+               {"consolidated_porosity", consolidated_porosity_},
+               {"shear_start_stress_ratio", shear_start_ratio_},
+               {"consolidation_platen_travel", {{"bottom", bottom_travel_}, {"top", top_travel_}}},
+               {"loading_program", prm_.loading.program->name()},
+               {"turning_points", turns},
+               {"max_inertial_number", max_inertial_number_},
+               {"ramp_strain", prm_.loading.ramp_strain},
+               {"ramp_peak_stress_ratio", ramp_peak_ratio_},
+               {"final_porosity", 1.0 - solid_volume_ / volume()},
+               {"peak_stress_ratio", peak_ratio_},
+               {"axial_strain_at_peak", strain_at_peak_},
+               {"wall_seconds", wall},
+               {"particle_steps_per_second", n * steps / t.total()},
+               {"timing",
+                {{"setup", t_setup_},
+                 {"preparation", t_preparation_},
+                 {"consolidation", t_consolidation_},
+                 {"shear", t_shear_},
+                 {"history_output", t_output_},
+                 {"neighbour_search", t.search},
+                 {"forces", t.forces - t.external},
+                 {"integration", t.integration},
+                 {"images", t.images},
+                 {"membrane", membrane_s},
+                 {"coupling", coupling_s}}}};
   const std::string path = dir_ + "/" + summary_file;
   dem::write_atomically(path, [&](const std::string &temporary) {
-    std::FILE *f = std::fopen(temporary.c_str(), "w");
-    if (!f || std::fputs(text, f) < 0 || std::fclose(f) != 0)
+    std::ofstream out(temporary);
+    out << summary.dump(2) << '\n';
+    out.close();
+    if (!out)
       throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
   });
 }
@@ -548,7 +588,7 @@ void TriaxialRun::run() {
   try {
     prepare();
     consolidate();
-    shear();
+    load();
   } catch (const RunInterrupted &) {
     interrupted_ = true;
     std::printf("interrupted by signal %d after %llu steps: writing the state reached\n", interrupt_signal(),

@@ -1,9 +1,9 @@
 #pragma once
 // One run of `triaxial run`: the triaxial test on the periodic wedge, confined by the latex
 // membrane (coupling::MembraneBoundary, the default) or a rigid cylinder
-// (coupling::RigidCylinder).  It makes the specimen from the parameters, drives the stages
-// (coupling::TriaxialStages: optional compaction in the mould, consolidation to sigma_3 until at
-// rest, shear at a constant axial strain rate reached through a smooth start), and writes
+// (triaxial::RigidCylinder).  It makes the specimen from the parameters, drives the stages
+// (triaxial::Stages: optional compaction in the mould, consolidation to sigma_3 until at
+// rest, the loading program: triaxial/loading/), and writes
 // DIR/history.csv, DIR/summary.json, the final packing and, with the membrane, its snapshots
 // (membrane_NNNNN.vtu, membrane.pvd); as the stages' observer it keeps the history rows, the
 // progress lines and the interruption.
@@ -33,15 +33,20 @@
 //     the mean contact force (particle and wall contacts), both of the row's last step (local
 //     damping included in F_i); -> 0 at equilibrium, nan without contacts.  The contacts are
 //     recorded (DemSystem::set_record_contacts) on that step only.
+//   segment      = the loading program's segment (1, 2, ...; 0 before the loading): it changes
+//     at each turning point (summary.json's turning_points)
+//   inertial_number = I = gamma_dot d sqrt(rho / p): gamma_dot = |ln(H / H_prev)| / dt over the
+//     row, d the mean particle diameter, rho the particle density, p the row's mean stress;
+//     quasi-static below ~1e-3 (a warning once a loading row exceeds it)
 // The stress columns of a history row are averages over the output interval (single steps see
 // the stresses fluctuate as contacts make and break); the others are the state at its end.
 #include "output_folder.h"
 #include "stage_progress.h"
 #include "triaxial_parameters.h"
 
-#include "coupling/lateral_boundary.h"
-#include "coupling/rigid_cylinder.h"
-#include "coupling/triaxial_stages.h"
+#include "triaxial/lateral_boundary.h"
+#include "triaxial/rigid_cylinder.h"
+#include "triaxial/stages.h"
 #include "dem/system/dem_system.h"
 
 #include <array>
@@ -59,7 +64,7 @@ class MembraneBoundary;
 
 namespace app {
 
-class TriaxialRun : public coupling::StageObserver {
+class TriaxialRun : public triaxial::StageObserver {
 public:
   /// Builds the specimen (throws common::InputError for a bad packing), then prepares the output
   /// folder (checked already: OutputFolder).
@@ -72,7 +77,7 @@ public:
   void run();
 
 private:
-  using Stage = coupling::Stage;
+  using Stage = triaxial::Stage;
   struct StressMean {
     double axial = 0.0, radial = 0.0;
     std::uint64_t n = 0;
@@ -90,8 +95,9 @@ private:
   void make_stages(bool bottom_servo);
   void consolidate();
   /// One consolidation with the lateral boundary now in use; throws if it fails.
-  coupling::Window consolidate_stage(bool lateral_servo);
-  void shear();
+  triaxial::Window consolidate_stage(bool lateral_servo);
+  /// The loading program (Loading/Program) on the consolidated specimen.
+  void load();
   /// Sets the friction of every particle contact: particle pairs, platens, cylinder.
   void set_frictions(double particles, double platens, double cylinder);
   /// Stress servo at `stress` with the Loading entries (gain, speed limit, integral).
@@ -108,7 +114,7 @@ private:
   // recorded), a progress line per window when due, a signal ends the stepping after the step.
   bool record_contacts(Stage stage, bool last) override;
   void after_step(Stage stage) override;
-  void after_window(Stage stage, const coupling::Window &w) override;
+  void after_window(Stage stage, const triaxial::Window &w) override;
   void write_row(Stage stage, const StressMean &s);
   void write_final_packing() const;
   void write_summary() const;
@@ -119,10 +125,10 @@ private:
   TriaxialParameters prm_;
   std::string dir_;
   std::unique_ptr<dem::DemSystem> sys_;
-  std::unique_ptr<coupling::RigidCylinder> cylinder_;     // the rigid lateral boundary, or the mould
+  std::unique_ptr<triaxial::RigidCylinder> cylinder_;     // the rigid lateral boundary, or the mould
   std::unique_ptr<coupling::MembraneBoundary> membrane_;
-  coupling::LateralBoundary *lateral_ = nullptr;          // the one in use
-  std::unique_ptr<coupling::TriaxialStages> stages_;
+  triaxial::LateralBoundary *lateral_ = nullptr;          // the one in use
+  std::unique_ptr<triaxial::Stages> stages_;
   StageProgress progress_;
   bool signalled_ = false; // a signal was seen before the step now running
   std::size_t bottom_ = 0, top_ = 0;
@@ -138,6 +144,10 @@ private:
   double peak_ratio_ = 0.0, strain_at_peak_ = 0.0; // past the ramp
   double ramp_peak_ratio_ = 0.0;                   // the largest ratio within the ramp
   double shear_start_ratio_ = 0.0;                 // sigma_a / sigma_r of the last consolidation window
+  double mean_diameter_ = 0.0;                     // of the particles (m): the inertial number's d
+  double previous_row_time_ = 0.0, previous_row_height_ = 0.0; // the last history row's (s, m)
+  double max_inertial_number_ = 0.0;               // of the loading's rows
+  bool warned_inertial_ = false;
   double bottom_travel_ = 0.0, top_travel_ = 0.0;  // the platens' z motion over the consolidation (m)
   double prepared_porosity_ = std::nan(""), prepared_height_ = std::nan(""), consolidated_porosity_ = 0.0;
   bool interrupted_ = false; // by SIGINT / SIGTERM

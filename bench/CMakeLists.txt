@@ -12,7 +12,7 @@ endif()
 
 # The periodic wedge's saving: full cylinder against wedges of 90, 45 and 30 degrees.
 add_executable(wedge_cost wedge_cost.cpp)
-target_link_libraries(wedge_cost PRIVATE wedge_coupling wedge_packing)
+target_link_libraries(wedge_cost PRIVATE wedge_triaxial wedge_packing)
 if(WEDGE_BUILD_TESTS)
   add_test(NAME bench_wedge_cost_smoke COMMAND wedge_cost --wedge-particles 300 --steps 50)
   set_tests_properties(bench_wedge_cost_smoke PROPERTIES LABELS "regression;dem"

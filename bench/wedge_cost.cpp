@@ -19,8 +19,8 @@
 // sigma_3), in alternating blocks.
 // Usage: wedge_cost [--wedge-particles N] [--steps S]   (N: particles of the 90-degree wedge)
 // Prints a table, then one JSON object (the last line of stdout).
-#include "coupling/rigid_cylinder.h"
-#include "coupling/triaxial_stages.h"
+#include "triaxial/rigid_cylinder.h"
+#include "triaxial/stages.h"
 #include "dem/boundaries/cylinder_wall.h"
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
@@ -105,18 +105,18 @@ Compacted settle(const std::vector<Vec3> &centres, const std::vector<double> &ra
   sys.set_cylinder_wall(CylinderWall::servo(R, 0, servo), floor, top);
   // The triaxial program's consolidation stage with this benchmark's rest criterion in place of
   // its unbalanced-force and creep limits (both off).
-  coupling::RigidCylinder cylinder(sys, servo);
-  coupling::StageSettings stage;
+  triaxial::RigidCylinder cylinder(sys, servo);
+  triaxial::StageSettings stage;
   stage.window = 1000;
   stage.tolerance = 0.02;
   stage.unbalanced = std::numeric_limits<double>::infinity();
   stage.creep_fraction = std::numeric_limits<double>::infinity();
   stage.servo = servo;
   stage.both_platens = false; // the figures quoted in the README were measured so
-  coupling::StageObserver quiet;
-  coupling::TriaxialStages stages(sys, floor, top, cylinder, solid_volume(radii), stage, quiet);
+  triaxial::StageObserver quiet;
+  triaxial::Stages stages(sys, floor, top, cylinder, solid_volume(radii), stage, quiet);
   double z_last = 0.0;
-  const auto at_rest = [&](const coupling::Window &) {
+  const auto at_rest = [&](const triaxial::Window &) {
     const double z = sys.coordination_number();
     const EnergyBook e = sys.energy();
     const bool rest = e.kinetic() < 1e-2 * (e.elastic_normal + e.elastic_tangential) && std::abs(z - z_last) < 0.005 * z;
@@ -124,7 +124,7 @@ Compacted settle(const std::vector<Vec3> &centres, const std::vector<double> &ra
     return rest;
   };
   const std::uint64_t max_steps = 200000;
-  coupling::Window last;
+  triaxial::Window last;
   if (!stages.consolidate(confining_stress, true, 1.0, max_steps, last, at_rest))
     throw std::runtime_error("compaction of the " + std::to_string(sectors) + "-sector wedge not at rest in " +
                              std::to_string(max_steps) + " steps");

@@ -241,7 +241,7 @@ double MembraneBoundary::area() const { return now().whole; }
 
 double MembraneBoundary::volume() const { return now().volume; }
 
-MeasuredBand MembraneBoundary::measured_band() const {
+triaxial::MeasuredBand MembraneBoundary::measured_band() const {
   // The band's edge heights (at the surface's present time): the mean over its edge rows of the
   // height of the cells' lowest (highest) edge midpoint; the edges stay level to a fraction of a
   // sphere (the membrane is dragged along the specimen evenly around).  Its volume is exact for
@@ -258,7 +258,7 @@ MeasuredBand MembraneBoundary::measured_band() const {
     }
     return z;
   };
-  MeasuredBand b;
+  triaxial::MeasuredBand b;
   b.z_low = b.z_high = 0.0;
   for (const unsigned int c : band_bottom_cells_)
     b.z_low += edge_height(c, true) / band_bottom_cells_.size();

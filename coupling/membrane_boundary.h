@@ -45,7 +45,7 @@
 // 1.25 times the vacuum's load, 50 exchanges in a row (the limit too low for the specimen).
 #include "coupling_parameters.h"
 #include "coupling_scheme.h"
-#include "lateral_boundary.h"
+#include "triaxial/lateral_boundary.h"
 #include "membrane_contacts.h"
 
 #include "dem/system/dem_system.h"
@@ -59,7 +59,7 @@
 
 namespace coupling {
 
-class MembraneBoundary : public LateralBoundary {
+class MembraneBoundary : public triaxial::LateralBoundary {
 public:
   /// `membrane`'s Mesh/radius, height and n_wedges are overwritten from the system (the
   /// platens and the wedge); `material` is the membrane's material in the system's table.
@@ -71,10 +71,13 @@ public:
   double platen_area() const override { return volume() / height(); }
   double volume() const override;
   void hold(double stress) override;
+  /// The vacuum changes to `stress` (Pa) from the next exchange on (a pressure ramp: the
+  /// interval's step is small against the ramp, so the vacuum is followed to within one interval).
+  void set_stress(double stress) override { pressure_ = stress; }
   bool holds_measured_stress() const override { return false; }
   /// The cells measured (CouplingParameters::measured_height_fraction): the heights of their
   /// lower and upper edges and the volume they enclose.
-  MeasuredBand measured_band() const override;
+  triaxial::MeasuredBand measured_band() const override;
   void fix() override { fixed_ = true; }
   void update() override;
 

@@ -1,5 +1,5 @@
 add_executable(platen_compression platen_compression/platen_compression.cpp)
-target_link_libraries(platen_compression PRIVATE wedge_coupling wedge_packing)
+target_link_libraries(platen_compression PRIVATE wedge_triaxial wedge_packing)
 if(WEDGE_BUILD_TESTS)
   # The box example (a DEM-only triaxial test in a box with servo side walls) runs in CI with
   # 600 particles so that it cannot rot.

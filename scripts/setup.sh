@@ -25,7 +25,7 @@ case "$what" in
 esac
 
 packages=(build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libdeal.ii-dev libsuitesparse-dev libhdf5-dev)
+          libdeal.ii-dev libsuitesparse-dev libhdf5-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -82,3 +82,4 @@ wedge_add_app_test(test_app_packing_hdf5 app/test_packing_hdf5.cpp unit)
 wedge_add_app_test(test_app_triaxial_cli app/test_triaxial_cli.cpp regression)
 # The inputs and outputs of `triaxial run`: short runs of the program.
 wedge_add_app_test(test_app_triaxial_inputs app/test_triaxial_inputs.cpp regression)
+wedge_add_app_test(test_app_loading_programs app/test_loading_programs.cpp regression)

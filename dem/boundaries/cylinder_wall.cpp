@@ -27,6 +27,11 @@ void CylinderWall::set_servo(const StressServo &c) {
   motion_ = Motion::servo;
 }
 
+void CylinderWall::set_servo_target(double stress) {
+  require(motion_ == Motion::servo, "servo target of a cylinder that is no servo (Pa)", stress, "a servo wall");
+  servo_.set_target(stress);
+}
+
 double CylinderWall::radial_stress(double wedge_angle, double height) const {
   require(height > 0.0, "specimen height for the radial stress (m)", height, "> 0");
   return reaction_.normal_force / (wedge_angle * radius_ * height);

@@ -28,6 +28,8 @@ public:
   /// Switches between stages: the servo from now on, or fixed at the current radius.
   void set_servo(const StressServo &control);
   void set_fixed() { motion_ = Motion::fixed, speed_ = 0.0; }
+  /// A servo's new target stress (Pa), its state kept (ServoController::set_target).
+  void set_servo_target(double stress);
 
   double radius() const { return radius_; }
   int material() const { return material_; }

@@ -50,6 +50,11 @@ void PlaneWall::set_servo(double area, const StressServo &c) {
   motion_ = Motion::servo;
 }
 
+void PlaneWall::set_servo_target(double stress) {
+  require(motion_ == Motion::servo, "servo target of a wall that is no servo (Pa)", stress, "a servo wall");
+  servo_.set_target(stress);
+}
+
 double PlaneWall::normal_stress() const {
   require(area_ > 0.0, "wall area (m^2) for a stress", area_, "> 0");
   return -reaction_.force.dot(normal_) / area_;

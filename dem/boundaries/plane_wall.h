@@ -33,6 +33,8 @@ public:
   /// The area (m^2) over which the wall's force is reported as a stress.
   void set_area(double area);
   void set_servo(double area, const StressServo &control);
+  /// A servo's new target stress (Pa), its state kept (ServoController::set_target).
+  void set_servo_target(double stress);
 
   /// Force exerted on the wall by the particles in the last force evaluation (N).
   const Vec3 &force() const { return reaction_.force; }

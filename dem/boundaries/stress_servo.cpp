@@ -14,6 +14,11 @@ void StressServo::validate(const std::string &who) const {
           "0 (hold the elastic force) or >= 1");
 }
 
+void ServoController::set_target(double stress) {
+  require(stress > 0.0, "servo target stress (Pa)", stress, "> 0");
+  control_.target_stress = stress;
+}
+
 double ServoController::speed(double target_force, const SurfaceReaction &reaction, double dt) {
   const double k = reaction.stiffness;
   if (control_.averaging_steps > 0.0 && k > 0.0)

@@ -43,6 +43,9 @@ public:
   explicit ServoController(const StressServo &control) : control_(control) {}
 
   const StressServo &control() const { return control_; }
+  /// A new target stress (Pa, > 0), the integral kept: a target that moves smoothly (a pressure
+  /// ramp) is followed without the restart transient of a new controller.
+  void set_target(double stress);
   /// Speed (m/s) in the direction that raises the stress, for the target force F_target (N),
   /// the reaction of the wall's contacts in the last force evaluation (its normal force, the
   /// elastic part and the stiffness) and the step dt (s); without contacts the wall approaches

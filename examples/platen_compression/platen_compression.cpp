@@ -7,10 +7,11 @@
 //      axial strain (dem/boundaries/loading_ramp.h) and moves on to 5% while the side walls keep sigma_3
 //      (strain control), printing stresses, volume change and coordination as it goes, then
 //      the timing report.
-// The stages are those of `triaxial` (coupling::TriaxialStages); the two servo side walls are
+// The stages are those of `triaxial` (triaxial::Stages); the two servo side walls are
 // the lateral boundary (BoxSides).
 // Usage: platen_compression [--particles N] [--csv FILE]
-#include "coupling/triaxial_stages.h"
+#include "triaxial/loading/monotonic.h"
+#include "triaxial/stages.h"
 #include "dem/system/dem_system.h"
 #include "dem/packing/packing_generator.h"
 
@@ -30,7 +31,7 @@ namespace {
 // The specimen: a fixed floor and fixed walls at x = 0 and y = 0; the walls at x = L, y = L
 // and the top platen move.  The two moving side walls are its lateral boundary.  Stresses are
 // compressive positive (Pa).
-class BoxSides : public coupling::LateralBoundary {
+class BoxSides : public triaxial::LateralBoundary {
 public:
   BoxSides(DemSystem &sys, std::size_t x_wall, std::size_t y_wall, std::size_t top, const StressServo &servo)
       : sys_(sys), x_(x_wall), y_(y_wall), top_(top), servo_(servo) {}
@@ -66,7 +67,7 @@ private:
 
 // The shear table: a row per `row_strain` of axial strain, the stresses averaged over its steps
 // (single steps see them fluctuate with the contacts that make and break).
-class ShearTable : public coupling::StageObserver {
+class ShearTable : public triaxial::StageObserver {
 public:
   ShearTable(DemSystem &sys, const BoxSides &box, std::size_t top, double row_strain, std::ofstream &csv)
       : sys_(sys), box_(box), top_(top), row_strain_(row_strain), csv_(csv) {}
@@ -75,9 +76,9 @@ public:
     std::printf("%10s %10s %14s %14s %8s %13s\n", "eps_a[%]", "eps_v[%]", "sigma_1[kPa]", "sigma_3[kPa]", "s1/s3",
                 "coordination");
   }
-  bool record_contacts(coupling::Stage, bool) override { return false; }
-  void after_step(coupling::Stage stage) override {
-    if (stage != coupling::Stage::shear)
+  bool record_contacts(triaxial::Stage, bool) override { return false; }
+  void after_step(triaxial::Stage stage) override {
+    if (stage != triaxial::Stage::shear)
       return;
     axial_ += sys_.wall(top_).normal_stress(), lateral_ += box_.radial_stress(), ++n_;
     const double eps_a = 1 - box_.height() / h0_;
@@ -186,17 +187,17 @@ int main(int argc, char **argv) {
     }
     const double ramp_strain = 0.002, rows = 10;
     ShearTable table(sys, box, top, final_strain / rows, out);
-    coupling::StageSettings stage; // windows of 2,000 steps, 1% of sigma_3, no creep (1% of the rate)
+    triaxial::StageSettings stage; // windows of 2,000 steps, 1% of sigma_3, no creep (1% of the rate)
     stage.servo = servo;
     stage.both_platens = false; // each direction one servo wall: the top platen, as the sides
     sys.initialize();
-    coupling::TriaxialStages stages(sys, bottom, top, box, solid, stage, table);
+    triaxial::Stages stages(sys, bottom, top, box, solid, stage, table);
 
     // Consolidation: until the stresses averaged over a window are within 1% of sigma_3, the
     // unbalanced force ratio is below 1% and the specimen no longer creeps (strain rates below
     // 1% of the shearing rate: a platen still moving with the specimen carries viscous forces
     // that vanish when the shear starts).
-    coupling::Window w;
+    triaxial::Window w;
     if (!stages.consolidate(sigma3, true, strain_rate, 200000, w))
       throw NumericalInstability("consolidation did not reach sigma_3 = 50 kPa within 1% in 200,000 steps");
     std::printf("consolidated to %.1f kPa after %llu steps (dt = %.3g s): %.2f x %.2f x %.2f mm, porosity %.4f\n",
@@ -207,7 +208,7 @@ int main(int argc, char **argv) {
     // I = eps_dot d sqrt(rho / p) = 1 * 5e-3 * sqrt(7800 / 5e4) = 2e-3 keeps it near quasi-static.
     sys.set_local_damping(0.0);
     table.start();
-    stages.shear(strain_rate, ramp_strain, final_strain);
+    triaxial::shear(stages, strain_rate, ramp_strain, final_strain);
     const double peak_ratio = table.peak_ratio, peak_strain = table.peak_strain;
     std::printf("peak stress ratio sigma_1/sigma_3 = %.3f at %.2f%% axial strain\n", peak_ratio, 100 * peak_strain);
     const PhaseTimes &t = sys.phase_times();

@@ -6,6 +6,7 @@
 #include "common/error.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -16,36 +17,7 @@
 #include <sys/wait.h>
 
 namespace {
-
 using namespace triaxial_cli;
-
-std::vector<std::map<std::string, std::string>> read_history(const fs::path &path, std::string &header) {
-  std::ifstream in(path);
-  std::getline(in, header);
-  std::vector<std::string> names;
-  std::stringstream hs(header);
-  for (std::string n; std::getline(hs, n, ',');)
-    names.push_back(n);
-  std::vector<std::map<std::string, std::string>> rows;
-  for (std::string line; std::getline(in, line);) {
-    std::stringstream ls(line);
-    std::map<std::string, std::string> row;
-    std::string v;
-    for (std::size_t c = 0; c < names.size() && std::getline(ls, v, ','); ++c)
-      row[names[c]] = v;
-    rows.push_back(row);
-  }
-  return rows;
-}
-
-/// The number after "key": in a summary.json text.
-double summary_number(const std::string &json, const std::string &key) {
-  const std::size_t at = json.find("\"" + key + "\":");
-  if (at == std::string::npos)
-    return std::nan("");
-  return std::stod(json.substr(at + key.size() + 3));
-}
-
 } // namespace
 
 TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
@@ -53,7 +25,7 @@ TEST(TriaxialCli, TinyWedgeRunIsPhysicallySensible) {
   const fs::path out = work_dir() / "tiny_out";
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 0) << log;
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string(), log), 0) << log;
   EXPECT_NE(log.find("timing"), std::string::npos) << log;
   std::string header;
   const auto rows = read_history(out / "history.csv", header);
@@ -132,7 +104,7 @@ TEST(TriaxialCli, MembraneRunAtTwoThreadsIsDeterministic) {
     const fs::path out = work_dir() / ("membrane_threads_" + std::to_string(k));
     fs::remove_all(out);
     std::string log;
-    ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() +
+    ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() +
                            " --set \"Lateral boundary/Type=membrane\" --set \"Loading/Final axial strain=0.002\""
                            " --set \"Numerics/Threads=2\"",
                        log),
@@ -149,7 +121,7 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
   const fs::path out = work_dir() / "membrane_out";
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() +
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() +
                          " --set \"Lateral boundary/Type=membrane\" --set \"Loading/Final axial strain=0.005\"",
                      log),
             0)
@@ -213,7 +185,7 @@ TEST(TriaxialCli, MembraneContactsHeldAsEvaluatedEveryStep) {
     const fs::path out = work_dir() / (k == 0 ? "every_step" : "held");
     fs::remove_all(out);
     std::string log;
-    ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() + common +
+    ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() + common +
                            (k == 0 ? " --set \"Coupling/Contact hold=1\"" : ""),
                        log),
               0)
@@ -248,7 +220,7 @@ void expect_membrane_instability(const std::string &name, const std::string &set
   const fs::path out = work_dir() / (name + "_out");
   fs::remove_all(out);
   std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() + " --set \"Lateral boundary/Type=membrane\"" + sets,
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + out.string() + " --set \"Lateral boundary/Type=membrane\"" + sets,
                      log),
             3)
       << log;
@@ -292,7 +264,7 @@ TEST(TriaxialCli, MembraneExplicitSchemeStableOnlyWithinItsInterval) {
   std::string log;
   const fs::path out = work_dir() / "explicit_out";
   fs::remove_all(out);
-  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() + common, log), 0) << log;
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() + common, log), 0) << log;
   std::string header;
   for (const auto &row : read_history(out / "history.csv", header))
     if (row.at("stage") == "shear") {
@@ -300,7 +272,7 @@ TEST(TriaxialCli, MembraneExplicitSchemeStableOnlyWithinItsInterval) {
     }
   const fs::path long_out = work_dir() / "explicit_long_out";
   fs::remove_all(long_out);
-  EXPECT_EQ(triaxial("run " + prm + " --output " + long_out.string() + common + " --set \"Coupling/Interval=50\"", log),
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + long_out.string() + common + " --set \"Coupling/Interval=50\"", log),
             3)
       << log;
   EXPECT_NE(log.find("coupling interval of 50 DEM steps is too long"), std::string::npos) << log;
@@ -308,7 +280,7 @@ TEST(TriaxialCli, MembraneExplicitSchemeStableOnlyWithinItsInterval) {
 
 TEST(TriaxialCli, PrintParametersParsesBack) {
   std::string printed;
-  ASSERT_EQ(triaxial("print-parameters", printed), 0);
+  ASSERT_EQ(run_triaxial("print-parameters", printed), 0);
   EXPECT_NE(printed.find("set Confining stress = 80e3"), std::string::npos);
   EXPECT_NE(printed.find("range: [Double 0...1"), std::string::npos);
   const std::string path = write_file("printed.prm", printed);
@@ -323,7 +295,7 @@ TEST(TriaxialCli, PrintParametersParsesBack) {
 TEST(TriaxialCli, UnknownEntryExitsWithCode2NamingFileLineAndEntry) {
   const std::string path = write_file("unknown.prm", "subsection Geometry\n  set Radius = 0.02\n  set Raduis = 1\nend\n");
   std::string log;
-  EXPECT_EQ(triaxial("run " + path + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_EQ(run_triaxial("run " + path + " --output " + (work_dir() / "never").string(), log), 2);
   EXPECT_NE(log.find("unknown.prm"), std::string::npos) << log;
   EXPECT_NE(log.find("Line <3>"), std::string::npos) << log;
   EXPECT_NE(log.find("Raduis"), std::string::npos) << log;
@@ -333,7 +305,7 @@ TEST(TriaxialCli, UnknownEntryExitsWithCode2NamingFileLineAndEntry) {
 TEST(TriaxialCli, ValueOutOfRangeExitsWithCode2NamingFileLineAndEntry) {
   const std::string path = write_file("range.prm", "subsection Loading\n\n  set Consolidation tolerance = 1.5\nend\n");
   std::string log;
-  EXPECT_EQ(triaxial("run " + path, log), 2);
+  EXPECT_EQ(run_triaxial("run " + path, log), 2);
   EXPECT_NE(log.find("range.prm"), std::string::npos) << log;
   EXPECT_NE(log.find("Line <3>"), std::string::npos) << log;
   EXPECT_NE(log.find("Consolidation tolerance"), std::string::npos) << log;
@@ -354,17 +326,17 @@ TEST(TriaxialCli, SetOverridesTheFile) {
     EXPECT_NE(std::string(e.what()).find("--set 'Loading/Confining stress=-1'"), std::string::npos) << e.what();
   }
   std::string log;
-  EXPECT_EQ(triaxial("run " + path + " --set \"Loading/No such entry=1\"", log), 2);
+  EXPECT_EQ(run_triaxial("run " + path + " --set \"Loading/No such entry=1\"", log), 2);
   EXPECT_NE(log.find("No such entry"), std::string::npos) << log;
 }
 
 TEST(TriaxialCli, HelpAndVersion) {
   std::string out;
-  EXPECT_EQ(triaxial("--help", out), 0);
+  EXPECT_EQ(run_triaxial("--help", out), 0);
   EXPECT_NE(out.find("triaxial run CASE.prm"), std::string::npos);
-  EXPECT_EQ(triaxial("--version", out), 0);
+  EXPECT_EQ(run_triaxial("--version", out), 0);
   EXPECT_NE(out.find("triaxial 0."), std::string::npos);
-  EXPECT_EQ(triaxial("frobnicate", out), 2);
+  EXPECT_EQ(run_triaxial("frobnicate", out), 2);
 }
 
 // The other two packing sources end to end: an FCC lattice run, then a run from the lattice
@@ -377,7 +349,7 @@ TEST(TriaxialCli, LatticeAndFileSourcesRun) {
   fs::remove_all(lattice_out);
   fs::remove_all(file_out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + prm + " --output " + lattice_out.string() + " --set \"Particles/Source=lattice\"", log),
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + lattice_out.string() + " --set \"Particles/Source=lattice\"", log),
             0)
       << log;
   const fs::path packing = lattice_out / "final_packing.csv";
@@ -387,7 +359,7 @@ TEST(TriaxialCli, LatticeAndFileSourcesRun) {
   for (std::string line; std::getline(in, line);)
     ++lines;
   ASSERT_GT(lines, 100u);
-  ASSERT_EQ(triaxial("run " + prm + " --output " + file_out.string() + " --set \"Particles/Source=file\" --set " +
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + file_out.string() + " --set \"Particles/Source=file\" --set " +
                          "\"Particles/File=" + packing.string() + "\"",
                      log),
             0)
@@ -406,7 +378,7 @@ TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
                                                          "subsection Particles\n  set Source = file\n  set File = " +
                                                          csv + "\nend\n");
   std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + (work_dir() / "never").string(), log), 2);
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + (work_dir() / "never").string(), log), 2);
   EXPECT_NE(log.find("crossing.csv: particle 1 (data line 2)"), std::string::npos) << log;
   EXPECT_NE(log.find("crosses the cylinder or a platen"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(work_dir() / "never"));
@@ -425,7 +397,7 @@ TEST(TriaxialCli, PreparationCompactsToTheTargetPorosity) {
   const fs::path out = work_dir() / "prepared_out";
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + prm + " --output " + out.string() + " --set \"Loading/Final axial strain=0.003\"", log), 0)
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() + " --set \"Loading/Final axial strain=0.003\"", log), 0)
       << log;
   std::ifstream summary(out / "summary.json");
   std::stringstream s;
@@ -443,7 +415,7 @@ TEST(TriaxialCli, PreparationCompactsToTheTargetPorosity) {
 
   const fs::path never = work_dir() / "unreachable_out";
   fs::remove_all(never);
-  EXPECT_EQ(triaxial("run " + prm + " --output " + never.string() + " --set \"Preparation/Target porosity=0.30\"" +
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + never.string() + " --set \"Preparation/Target porosity=0.30\"" +
                          " --set \"Loading/Final axial strain=0.003\"",
                      log),
             2)

@@ -44,7 +44,7 @@ bool contains(const std::string &text, const std::string &part) {
 std::string refused_before_any_work(const std::string &prm) {
   const fs::path never = work_dir() / "never";
   std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + never.string(), log), 2) << log;
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + never.string(), log), 2) << log;
   EXPECT_FALSE(fs::exists(never)) << log;
   return log;
 }
@@ -168,7 +168,7 @@ TEST(TriaxialInputs, DuplicatedEntryNamesBothLines) {
                                                  "  set Radius = 0.03\n"
                                                  "end\n");
   std::string log;
-  EXPECT_EQ(triaxial("run " + path, log), 2);
+  EXPECT_EQ(run_triaxial("run " + path, log), 2);
   EXPECT_TRUE(
       contains(log, path + ":14: Geometry/Radius is set a second time (first on line 5): keep one of them"))
       << log;
@@ -351,7 +351,7 @@ TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
 
 TEST(TriaxialInputs, HelpNamesOverwriteAndTheExitCodes) {
   std::string out;
-  EXPECT_EQ(triaxial("--help", out), 0);
+  EXPECT_EQ(run_triaxial("--help", out), 0);
   EXPECT_TRUE(contains(out, "triaxial run CASE.prm [--output DIR] [--overwrite]")) << out;
   EXPECT_TRUE(contains(out, "3 numerical instability, 130 interrupted by SIGINT, 143 by SIGTERM.")) << out;
 }
@@ -372,7 +372,7 @@ TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
   std::ofstream(full / "notes.txt") << "mine\n";
   std::string log;
   EXPECT_EQ(
-      triaxial("run " + short_case() + " --output " + full.string() + " --set \"Numerics/Threads=1024\"",
+      run_triaxial("run " + short_case() + " --output " + full.string() + " --set \"Numerics/Threads=1024\"",
                log),
       2);
   EXPECT_TRUE(contains(log, "triaxial: warning: Numerics/Threads = 1024 is more than the " +
@@ -389,7 +389,7 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
     std::ofstream(out / name) << "old\n";
   const std::string prm = short_case();
   std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string(), log), 2);
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + out.string(), log), 2);
   EXPECT_TRUE(contains(log, "output folder '" + out.string() + "' (--output) is not empty")) << log;
   EXPECT_TRUE(
       contains(log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
@@ -399,7 +399,7 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
 
   // A rerun that fails (consolidation not reached: exit 1) leaves no old summary beside its
   // new history: --overwrite removed the program's files first, and nothing else.
-  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() +
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + out.string() +
                          " --overwrite --set \"Loading/Consolidation maximum steps=1000\"",
                      log),
             1)
@@ -409,7 +409,7 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
   EXPECT_NE(read_text(out / "history.csv"), "old\n");
   EXPECT_EQ(read_text(out / "notes.txt"), "old\n");
 
-  EXPECT_EQ(triaxial("run " + prm + " --output " + out.string() + " --overwrite", log), 0) << log;
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + out.string() + " --overwrite", log), 0) << log;
   EXPECT_TRUE(contains(read_text(out / "summary.json"), "\"completed\": true"))
       << read_text(out / "summary.json");
   EXPECT_EQ(read_text(out / "notes.txt"), "old\n");
@@ -419,12 +419,12 @@ TEST(TriaxialInputs, OutputFolderThatCannotBeWrittenIsRefusedBeforeAnyWork) {
   const std::string file = write_file("a_file", "not a folder\n");
   const std::string prm = short_case();
   std::string log;
-  EXPECT_EQ(triaxial("run " + prm + " --output " + file + "/out", log), 2);
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + file + "/out", log), 2);
   EXPECT_TRUE(contains(log, "output folder '" + file + "/out' (--output) cannot be created")) << log;
   EXPECT_FALSE(contains(log, "specimen:")) << log; // no packing was made
-  EXPECT_EQ(triaxial("run " + prm + " --output " + file, log), 2);
+  EXPECT_EQ(run_triaxial("run " + prm + " --output " + file, log), 2);
   EXPECT_TRUE(contains(log, "output folder '" + file + "' (--output) exists and is not a folder")) << log;
-  EXPECT_EQ(triaxial("run " + prm + " --output /proc/triaxial_out", log), 2);
+  EXPECT_EQ(run_triaxial("run " + prm + " --output /proc/triaxial_out", log), 2);
   EXPECT_TRUE(contains(log, "output folder '/proc/triaxial_out' (--output) cannot be")) << log;
   // The check leaves nothing behind: a missing folder is created for the test and removed.
   const fs::path nested = work_dir() / "a" / "b";
@@ -437,7 +437,7 @@ TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
   const fs::path out = work_dir() / "h5_out";
   fs::remove_all(out);
   std::string log;
-  ASSERT_EQ(triaxial("run " + short_case() + " --output " + out.string() +
+  ASSERT_EQ(run_triaxial("run " + short_case() + " --output " + out.string() +
                          " --set \"Output/Final packing=final.h5\"",
                      log),
             0)
@@ -520,14 +520,14 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   const dem::PackingData p = dem::read_packing_csv((out / "final_packing.csv").string());
   EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
   EXPECT_GT(p.size(), 400u);
-  // Complete rows only: every line ends with a newline and has all 17 columns.
+  // Complete rows only: every line ends with a newline and has all 19 columns.
   const std::string history = read_text(out / "history.csv");
   ASSERT_FALSE(history.empty());
   EXPECT_EQ(history.back(), '\n');
   std::istringstream lines(history);
   std::size_t n = 0;
   for (std::string line; std::getline(lines, line); ++n)
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 16) << "line " << n + 1 << ": " << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 18) << "line " << n + 1 << ": " << line;
   EXPECT_GE(n, 21u);
 }
 

@@ -2,6 +2,11 @@
 // Running the `triaxial` program from a test (TRIAXIAL_EXE): per-test work directories, the
 // program's exit code and output, input files, and the tiny wedge case the runs share.
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <map>
+#include <vector>
 
 #include <cstdlib>
 #include <filesystem>
@@ -31,7 +36,7 @@ inline std::string read_text(const fs::path &path) {
 }
 
 // Runs the program with `args`; returns its exit code and puts stdout + stderr in `output`.
-inline int triaxial(const std::string &args, std::string &output) {
+inline int run_triaxial(const std::string &args, std::string &output) {
   const fs::path log = work_dir() / "log.txt";
   const std::string command = std::string(TRIAXIAL_EXE) + " " + args + " > " + log.string() + " 2>&1";
   const int status = std::system(command.c_str());
@@ -43,6 +48,46 @@ inline std::string write_file(const std::string &name, const std::string &text) 
   const fs::path p = work_dir() / name;
   std::ofstream(p) << text;
   return p.string();
+}
+
+/// history.csv as rows of (column, text); `header` its first line.
+inline std::vector<std::map<std::string, std::string>> read_history(const fs::path &path, std::string &header) {
+  std::ifstream in(path);
+  std::getline(in, header);
+  std::vector<std::string> names;
+  std::stringstream hs(header);
+  for (std::string n; std::getline(hs, n, ',');)
+    names.push_back(n);
+  std::vector<std::map<std::string, std::string>> rows;
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream ls(line);
+    std::map<std::string, std::string> row;
+    std::string v;
+    for (std::size_t c = 0; c < names.size() && std::getline(ls, v, ','); ++c)
+      row[names[c]] = v;
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// The first member `key` (depth first) of a JSON value, or nullptr.
+inline const nlohmann::json *find_member(const nlohmann::json &j, const std::string &key) {
+  if (!j.is_object())
+    return nullptr;
+  if (j.contains(key))
+    return &j.at(key);
+  for (const auto &item : j.items())
+    if (const nlohmann::json *found = find_member(item.value(), key))
+      return found;
+  return nullptr;
+}
+
+/// The number `key` (at any depth) of a summary.json text, parsed as JSON: NaN where absent
+/// or null.
+inline double summary_number(const std::string &json, const std::string &key) {
+  const nlohmann::json parsed = nlohmann::json::parse(json);
+  const nlohmann::json *value = find_member(parsed, key);
+  return value && value->is_number() ? value->get<double>() : std::nan("");
 }
 
 // A 90 degree wedge of ~500 spheres of d = 3 mm, soft (E = 5 GPa: a 12x longer time step than

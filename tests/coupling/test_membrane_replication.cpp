@@ -15,8 +15,9 @@
 // to 1e4-fold per 250 steps: by step 1,500 the control's contact forces differed by 2e-2 to
 // 8e-2 and its positions by 2e-5 R, where no tolerance separates a defect from the floor.
 #include "coupling/membrane_boundary.h"
-#include "coupling/rigid_cylinder.h"
-#include "coupling/triaxial_stages.h"
+#include "triaxial/rigid_cylinder.h"
+#include "triaxial/loading/monotonic.h"
+#include "triaxial/stages.h"
 
 #include "dem/packing/packing_generator.h"
 #include "dem/packing/wedge_region.h"
@@ -113,15 +114,15 @@ Specimen compacted_specimen() {
       Vec3(0, 0, H), -Vec3::UnitZ(), m.platen, 0.5 * sys.wedge().angle() * R * R, servo(sigma3)));
   sys.set_cylinder_wall(dem::CylinderWall::fixed(R, m.membrane), bottom, top);
   sys.initialize();
-  coupling::RigidCylinder mould(sys, servo(sigma3));
-  coupling::StageSettings settings;
+  triaxial::RigidCylinder mould(sys, servo(sigma3));
+  triaxial::StageSettings settings;
   settings.window = 1000;
   settings.tolerance = 0.02;
   settings.servo = servo(sigma3);
   settings.both_platens = false; // as the app's mould: the membrane is mounted on a bottom at z = 0
-  coupling::StageObserver quiet;
-  coupling::TriaxialStages stages(sys, bottom, top, mould, solid, settings, quiet);
-  coupling::Window last;
+  triaxial::StageObserver quiet;
+  triaxial::Stages stages(sys, bottom, top, mould, solid, settings, quiet);
+  triaxial::Window last;
   const bool at_rest = stages.consolidate(sigma3, true, strain_rate, 200000, last);
   EXPECT_TRUE(at_rest) << "the mould consolidation: sigma_axial " << last.axial << " Pa, sigma_radial "
                        << last.radial << " Pa, unbalanced " << last.unbalanced;
@@ -194,13 +195,13 @@ struct RunRecord {
 
 /// Keeps the run's record: the platen force every step, a snapshot every `checkpoint` steps,
 /// the membrane contacts seen through image rows (every step's contacts are recorded).
-class Recorder : public coupling::StageObserver {
+class Recorder : public triaxial::StageObserver {
 public:
   Recorder(const dem::DemSystem &sys, std::size_t top, const coupling::MembraneBoundary &membrane,
            RunRecord &run)
       : sys_(sys), top_(top), membrane_(membrane), run_(run) {}
-  bool record_contacts(coupling::Stage, bool) override { return true; }
-  void after_step(coupling::Stage) override {
+  bool record_contacts(triaxial::Stage, bool) override { return true; }
+  void after_step(triaxial::Stage) override {
     run_.platen_force.push_back(sys_.wall(top_).force().z());
     for (const dem::RecordedContact &c : sys_.recorded_contacts())
       run_.image_contacts += c.wall && c.j == membrane_surface() && c.i >= sys_.particles().size();
@@ -282,21 +283,21 @@ RunRecord run_specimen(const Specimen &specimen, int wedge_sectors, const Mat3 &
   for (std::size_t k = 0; k + 2 < X.size(); k += 3)
     out.nodes.emplace_back(X[k][0], X[k][1], X[k][2]);
   Recorder recorder(sys, top, membrane, out);
-  coupling::StageSettings settings;
+  triaxial::StageSettings settings;
   settings.window = static_cast<unsigned int>(consolidation_steps);
   settings.servo = servo(sigma3);
-  coupling::TriaxialStages stages(sys, bottom, top, membrane, solid, settings, recorder);
+  triaxial::Stages stages(sys, bottom, top, membrane, solid, settings, recorder);
   // A fixed number of steps (no rest criterion): the runs compared step by step.
-  coupling::Window w;
+  triaxial::Window w;
   stages.consolidate(sigma3, true, strain_rate, consolidation_steps, w,
-                     [](const coupling::Window &) { return false; });
+                     [](const triaxial::Window &) { return false; });
   out.bottom_rise = sys.wall(bottom).point().z();
   const dealii::Vector<double> &u = membrane.membrane().displacement();
   for (std::size_t k = 0; k < out.nodes.size(); ++k)
     if (out.nodes[k].z() == 0.0)
       out.bottom_edge_error = std::max(out.bottom_edge_error, std::abs(u[3 * k + 2] - out.bottom_rise));
   out.bottom_lag_bound = servo(sigma3).max_speed * membrane.interval() * sys.time_step();
-  stages.shear(strain_rate, ramp_strain, final_strain);
+  triaxial::shear(stages, strain_rate, ramp_strain, final_strain);
   out.bottom_shear_travel = sys.wall(bottom).point().z() - out.bottom_rise;
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf(

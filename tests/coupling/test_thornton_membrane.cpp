@@ -54,7 +54,8 @@
 #include "dem/thornton_fcc_scene.h"
 
 #include "coupling/membrane_boundary.h"
-#include "coupling/triaxial_stages.h"
+#include "triaxial/loading/monotonic.h"
+#include "triaxial/stages.h"
 
 #include <gtest/gtest.h>
 
@@ -76,14 +77,14 @@ constexpr double rate = 0.1, strain_end = 3e-3; // 1/s, and the axial strain
 constexpr unsigned int window = 200;            // steps averaged per sample (0.1 ms)
 
 /// Samples sigma_1 / sigma_3 in the shear over windows of `window` steps; keeps the peak.
-class PeakObserver : public coupling::StageObserver {
+class PeakObserver : public triaxial::StageObserver {
 public:
   PeakObserver(const dem::DemSystem &sys, std::size_t top, const coupling::MembraneBoundary &membrane)
       : sys_(sys), top_(top), membrane_(membrane) {}
   /// The shear starts now: the axial strain from the height now.
   void start_shear() { h0_ = membrane_.height(); }
-  void after_step(coupling::Stage stage) override {
-    if (stage != coupling::Stage::shear)
+  void after_step(triaxial::Stage stage) override {
+    if (stage != triaxial::Stage::shear)
       return;
     s1_ += sys_.wall(top_).normal_stress(); // over the platen area V / H the stages set
     s3_ += membrane_.radial_stress();
@@ -160,11 +161,11 @@ thornton::Peak shear_under_membrane(double mu, Consolidated &consolidated) {
   const coupling::MembraneBoundary &boundary = *specimen.boundary;
   consolidated.z_array = sys.coordination_number();
   PeakObserver observer(sys, specimen.top, boundary);
-  coupling::StageSettings stage;
+  triaxial::StageSettings stage;
   stage.servo = thornton::servo();
   stage.both_platens = false; // the bottom at z = 0, where the layers' planes are reckoned (above)
-  coupling::TriaxialStages stages(sys, specimen.bottom, specimen.top, *specimen.boundary, specimen.solid_volume(), stage, observer);
-  coupling::Window last;
+  triaxial::Stages stages(sys, specimen.bottom, specimen.top, *specimen.boundary, specimen.solid_volume(), stage, observer);
+  triaxial::Window last;
   // At rest is not reached (the membrane creeps into the pockets, above): 25 windows of 2,000.
   stages.consolidate(sigma3, true, rate, 50000, last);
   consolidated.radial = last.radial;
@@ -176,7 +177,7 @@ thornton::Peak shear_under_membrane(double mu, Consolidated &consolidated) {
 
   sys.set_local_damping(0.0);
   observer.start_shear();
-  stages.shear(rate, 0.0, strain_end);
+  triaxial::shear(stages, rate, 0.0, strain_end);
   const thornton::Peak peak = observer.peak();
   thornton::print_peak("membrane", mu, sys.particles().size(), peak);
   std::printf("  %lu exchanges; %.0f s (membrane %.0f s, coupling %.0f s)\n", boundary.exchanges(),

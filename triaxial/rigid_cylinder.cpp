@@ -1,6 +1,6 @@
 #include "rigid_cylinder.h"
 
-namespace coupling {
+namespace triaxial {
 
 double RigidCylinder::platen_area() const {
   const double R = sys_.cylinder_wall().radius();
@@ -13,4 +13,4 @@ void RigidCylinder::hold(double stress) {
   sys_.cylinder_wall().set_servo(s);
 }
 
-} // namespace coupling
+} // namespace triaxial

@@ -5,9 +5,9 @@
 // (DemSystem::set_record_contacts).
 #include "dem/system/dem_system.h"
 
-namespace coupling {
+namespace triaxial {
 
 /// NaN without recorded contacts.
 double unbalanced_force_ratio(const dem::DemSystem &sys);
 
-} // namespace coupling
+} // namespace triaxial

@@ -4,7 +4,7 @@
 // box example's two side walls too.  Stresses compression positive.
 #include <limits>
 
-namespace coupling {
+namespace triaxial {
 
 /// Where the lateral stress is measured: the specimen between the heights z_low and z_high (m),
 /// of `volume` (m^3, voids included).  The whole specimen by default.
@@ -31,6 +31,9 @@ public:
   }
   /// From now on its radial stress is held at `stress` (Pa) (a stress servo).
   virtual void hold(double stress) = 0;
+  /// While held: the stress held moves to `stress` (Pa), called each step of a pressure ramp,
+  /// so that the controller's state is kept (no restart transient) and no extra work is done.
+  virtual void set_stress(double stress) { hold(stress); }
   /// Whether radial_stress() is what hold() controls, so that a consolidation waits for it to
   /// reach the stress held (a servo wall); false where the stress is applied exactly and the
   /// contacts' figure is a measurement (the membrane: the vacuum is the confinement, and how far
@@ -39,9 +42,9 @@ public:
   virtual bool holds_measured_stress() const { return true; }
   /// From now on it keeps its shape (a mould).
   virtual void fix() = 0;
-  /// Before each step (TriaxialStages::step): bring what follows the specimen's shape up to
+  /// Before each step (Stages::step): bring what follows the specimen's shape up to
   /// date (e.g. the areas over which side walls report their stresses).
   virtual void update() {}
 };
 
-} // namespace coupling
+} // namespace triaxial

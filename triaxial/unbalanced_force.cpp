@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-namespace coupling {
+namespace triaxial {
 
 double unbalanced_force_ratio(const dem::DemSystem &sys) {
   const dem::ParticleStore &ps = sys.particles();
@@ -18,4 +18,4 @@ double unbalanced_force_ratio(const dem::DemSystem &sys) {
   return mean_contact_force > 0.0 ? net / mean_contact_force : std::nan("");
 }
 
-} // namespace coupling
+} // namespace triaxial

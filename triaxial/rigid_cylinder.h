@@ -5,7 +5,7 @@
 
 #include "dem/system/dem_system.h"
 
-namespace coupling {
+namespace triaxial {
 
 class RigidCylinder : public LateralBoundary {
 public:
@@ -15,6 +15,7 @@ public:
   double platen_area() const override; ///< theta/2 R^2
   double volume() const override { return platen_area() * sys_.specimen_height(); }
   void hold(double stress) override;
+  void set_stress(double stress) override { sys_.cylinder_wall().set_servo_target(stress); }
   void fix() override { sys_.cylinder_wall().set_fixed(); }
 
 private:
@@ -22,4 +23,4 @@ private:
   dem::StressServo servo_;
 };
 
-} // namespace coupling
+} // namespace triaxial
