@@ -144,17 +144,16 @@ void Stages::drive(Stage stage, double speed, bool last) {
   travel_ = travel_after(speed);
 }
 
-void Stages::servo_all(double stress) {
+void Stages::servo_confinement(double stress) {
   dem::StressServo servo = settings_.servo;
   servo.target_stress = stress;
   sys_.wall(top_).set_servo(lateral_.platen_area(), servo);
-  sys_.wall(bottom_).set_servo(lateral_.platen_area(), servo);
+  sys_.wall(bottom_).set_velocity(common::Vec3::Zero());
   lateral_.hold(stress);
 }
 
 void Stages::confine(Stage stage, double stress) {
   sys_.wall(top_).set_servo_target(stress);
-  sys_.wall(bottom_).set_servo_target(stress);
   lateral_.set_stress(stress);
   step(stage, false);
 }

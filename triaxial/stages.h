@@ -128,11 +128,15 @@ public:
   /// bottom fixed; the commanded travel grows by speed * dt.  `last`: a segment's or the
   /// program's last step (its contacts are recorded: the closing history row needs them).
   void drive(Stage stage, double speed, bool last = false);
-  /// Both platens stress servos at `stress` (Pa, StageSettings::servo) and the lateral boundary
-  /// held at it: the start of an isotropic path.
-  void servo_all(double stress);
-  /// One step of `stage` with the confinement moved to `stress` (Pa): both platen servos' targets
-  /// and the lateral boundary's (their controllers' states kept: a smooth ramp stays smooth).
+  /// The top platen a stress servo at `stress` (Pa, StageSettings::servo) on the fixed bottom
+  /// (the pedestal) and the lateral boundary held at it: the start of an isotropic path.  A
+  /// servo bottom too would leave the specimen free to translate as a whole: after a pressure
+  /// ramp the two servos' integrals ended wound up and the tiny membrane specimen drifted at
+  /// 7 cm/s with the top platen's stress held 1.2% off its target.
+  void servo_confinement(double stress);
+  /// One step of `stage` with the confinement moved to `stress` (Pa): the top platen servo's
+  /// target and the lateral boundary's (their controllers' states kept: a smooth ramp stays
+  /// smooth).
   void confine(Stage stage, double stress);
   /// Exponential means of the top platen's and the lateral boundary's stress (Pa), time
   /// constant StageSettings::control_averaging_steps.  The platen's is the elastic part of its

@@ -15,7 +15,7 @@ double Isotropic::path_strain(const LoadingContext &) const { return 0.0; } // s
 void Isotropic::run(Stages &stages, const LoadingContext &c) const {
   const double dt = stages.time_step();
   double p = c.confining_stress;
-  stages.servo_all(p);
+  stages.servo_confinement(p);
   for (const double target : pressures_) {
     // The half-cosine p(t) = p + (target - p)(1 - cos(pi t / T)) / 2, T = |target - p| / rate.
     const double duration = std::abs(target - p) / rate_;
@@ -42,7 +42,8 @@ void Isotropic::declare(ProgramEntries &e) {
                     "again make an unload-reload loop.");
   e.declare_double("Pressure rate", 4e6, 0, 1e15,
                    "Mean rate of each pressure change (Pa/s), > 0: the pressure follows a half-cosine in time "
-                   "over |change| / rate.  Both platens follow as servos within Loading/Servo speed.");
+                   "over |change| / rate.  The top platen follows as a servo within Loading/Servo speed, on the "
+                   "fixed pedestal.");
 }
 
 std::unique_ptr<LoadingProgram> Isotropic::make(const ProgramEntries &e, const LoadingContext &) {

@@ -42,6 +42,7 @@ namespace {
 /// range (a cycle's range is twice its amplitude: 0.5% of the amplitude, half the 1% a cycle
 /// is held to), else up to max_nudges slow approaches at nudge_speed of the full speed follow.
 constexpr double stop_fraction = 0.005, min_speed = 0.02, rest_fraction = 0.0025, nudge_speed = 0.01;
+constexpr double floor_fraction = 5e-4;
 constexpr int max_nudges = 3;
 
 /// The controlled quantity of a stress target, from the control averages.
@@ -133,10 +134,15 @@ void strain_segment(Stages &stages, const LoadingContext &c, double goal, bool l
 }
 
 /// One approach from rest toward the stress figure `goal` at speeds up to v_cap (reached over
-/// t_up), steered as the header says, ending at rest within `tolerance` of it.  False if the
+/// t_up), steered as the header says, ending at rest within `tolerance` of it: the fall takes
+/// T v / v_full (the ramp's mean deceleration), at least shortest_fall T: a quarter of the ramp
+/// for the first approach (longer than the specimen's ringing), a sixteenth for a nudge at 1% of
+/// the full speed (a longer fall travels on into the stiff response about a turn: q = 0 was
+/// missed by 2.6 kPa with a quarter, by 0.3 kPa with a sixteenth; a stop within the nudge's own
+/// ramp rings: deviator cycles then missed by 1.5% of their amplitude, against 0.5%).  False if the
 /// commanded strain left [-limit_strain, limit_strain] first.
 bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double goal, double tolerance,
-              double v_cap, double t_up, double limit_strain) {
+              double v_cap, double t_up, double shortest_fall, double limit_strain) {
   const double dt = stages.time_step(), h0 = stages.loading_height(), n = stages.averaging_steps();
   const double t_ramp = dem::ramp_time(c.ramp_strain, c.strain_rate), v_full = c.strain_rate * h0;
   const double tau = t_ramp / M_PI, v_min = std::min(min_speed * v_full, v_cap);
@@ -155,7 +161,7 @@ bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double
         left.add(direction * (stages.commanded_travel() - start), y);
       if (left.gap(y, lag) <= tolerance) {
         falling = true, k_fall = k, v_fall = v_last;
-        t_fall = std::max(t_ramp * v_last / v_full, 0.25 * t_ramp);
+        t_fall = std::max(t_ramp * v_last / v_full, shortest_fall * t_ramp);
       } else {
         v = std::min(dem::ramp_speed(static_cast<double>(k) * dt, t_up, v_cap),
                      std::max({left(y, lag) / tau, v_min, v_last - max_deceleration * dt}));
@@ -177,24 +183,31 @@ bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double
   }
 }
 
-/// A segment to the stress figure `goal`: the approach, then, with the platen at rest and the
-/// averages settled (3 n steps), a slow approach again while the figure at rest misses by more
-/// than the tolerance (the specimen relaxes when the platen stops: by 0.5-1% of a cycle's
-/// range on the tiny case), at most max_nudges times.
+/// A segment to the stress figure `goal`: the approach; then, the platen at rest for 3 n steps
+/// (the averages catch up: e^-3), a slow approach again while the figure misses by more than
+/// the tolerance (the specimen relaxes when the platen stops: by 0.5-1% of a cycle's range on
+/// the tiny case), at most max_nudges times.  The turn is the figure at the end of that: what
+/// the specimen carries where the platen reverses; it relaxes further if held (stress
+/// relaxation at a fixed strain: the next segment starts at once, as in a test whose platen
+/// reverses when its load cell reads the target).  The tolerance at rest is rest_fraction of the range, and never
+/// below floor_fraction of the confining stress (or of a ratio of 1): a short segment has no
+/// scale of its own above the averages' noise.
 bool stress_segment(Stages &stages, const LoadingContext &c, Target::Kind kind, double goal, double limit_strain) {
   const double range = std::abs(goal - controlled(stages, kind)), v_full = c.strain_rate * stages.loading_height();
   const double t_ramp = dem::ramp_time(c.ramp_strain, c.strain_rate);
-  const auto settle_steps = static_cast<std::uint64_t>(3.0 * stages.averaging_steps());
+  const double scale = kind == Target::Kind::stress_ratio ? 1.0 : c.confining_stress;
+  const double at_rest = std::max(rest_fraction * range, floor_fraction * scale);
   double v_cap = v_full, t_up = t_ramp, tolerance = stop_fraction * range;
   for (int attempt = 0;; ++attempt) {
-    if (!approach(stages, c, kind, goal, tolerance, v_cap, t_up, limit_strain))
+    if (!approach(stages, c, kind, goal, tolerance, v_cap, t_up, attempt == 0 ? 0.25 : 1.0 / 16.0, limit_strain))
       return false;
-    for (std::uint64_t k = 0; k < settle_steps; ++k)
-      stages.drive(Stage::shear, 0.0, k + 1 == settle_steps);
-    if (std::abs(goal - controlled(stages, kind)) <= rest_fraction * range || attempt == max_nudges)
+    const auto rest_steps = static_cast<std::uint64_t>(3.0 * stages.averaging_steps());
+    for (std::uint64_t k = 0; k < rest_steps; ++k)
+      stages.drive(Stage::shear, 0.0, k + 1 == rest_steps);
+    if (std::abs(goal - controlled(stages, kind)) <= at_rest || attempt == max_nudges)
       return true;
     v_cap = nudge_speed * v_full, t_up = nudge_speed * t_ramp; // the ramp's acceleration
-    tolerance = rest_fraction * range;
+    tolerance = at_rest;
   }
 }
 

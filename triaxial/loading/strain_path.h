@@ -12,11 +12,13 @@
 // (Stages::averaged_axial), the travel left is estimated as (y* - y) / (dy/dx) less the
 // averages' lag (an exponential mean trails a steady change by n steps of travel), the tangent
 // dy/dx measured over the segment's last ramp strain of travel; the speed is held at
-// min(ramp, max(left / tau, 5% of full)) with tau = T / pi, its deceleration bounded by twice
+// min(ramp, max(left / tau, 2% of full)) with tau = T / pi, its deceleration bounded by twice
 // the ramp's largest acceleration (pi v_full / T): the approach slows exponentially, so that the
-// tangent's error, large where the response softens, is corrected as it goes; within 0.5% of the segment's range of
-// the target the platen comes to rest over T v / v_full.  A stress target not reached before
-// the program's strain limit (a ratio above the peak) ends the program there.
+// tangent's error, large where the response softens, is corrected as it goes.  Within 0.5% of
+// the segment's range of the target the platen comes to rest (over at least T / 4); where the
+// figure then misses by more than 0.25% of the range, slow nudges at 1% of the full speed
+// follow (strain_path.cpp).  A stress target not reached before the program's strain limit (a
+// ratio above the peak) ends the program there.
 #include "loading_program.h"
 
 #include <string>
