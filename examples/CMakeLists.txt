@@ -15,7 +15,14 @@ if(WEDGE_BUILD_TESTS)
     COMMAND triaxial run ${CMAKE_CURRENT_SOURCE_DIR}/wedge_triaxial/wedge_triaxial.prm
             --output ${CMAKE_CURRENT_BINARY_DIR}/wedge_triaxial_out --overwrite
             --set "Loading/Final axial strain=0.005" --set "Numerics/Threads=1")
-  set_tests_properties(example_wedge_triaxial PROPERTIES LABELS "regression;app" TIMEOUT 300)
+  set_tests_properties(example_wedge_triaxial PROPERTIES LABELS "regression;app" TIMEOUT 300
+                       FIXTURES_SETUP wedge_triaxial_out)
+  # Its figures: the shear starts smoothly from the consolidated state (the first row's ratio).
+  add_test(NAME example_wedge_triaxial_figures
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py ${CMAKE_CURRENT_BINARY_DIR}/wedge_triaxial_out
+            --start-within 0.02)
+  set_tests_properties(example_wedge_triaxial_figures PROPERTIES LABELS "regression;app"
+                       FIXTURES_REQUIRED wedge_triaxial_out)
 endif()
 if(WEDGE_BUILD_TESTS)
   # The default example (scripts/setup.sh example: the membrane test of the physical specimen)
@@ -26,7 +33,13 @@ if(WEDGE_BUILD_TESTS)
             --output ${CMAKE_CURRENT_BINARY_DIR}/physical_specimen_out --overwrite
             --set "Geometry/Height=0.05" --set "Preparation/Target porosity=0.41"
             --set "Loading/Final axial strain=0.003" --set "Numerics/Threads=1")
-  set_tests_properties(example_physical_specimen PROPERTIES LABELS "regression;app" TIMEOUT 300)
+  set_tests_properties(example_physical_specimen PROPERTIES LABELS "regression;app" TIMEOUT 300
+                       FIXTURES_SETUP physical_specimen_out)
+  add_test(NAME example_physical_specimen_figures
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py ${CMAKE_CURRENT_BINARY_DIR}/physical_specimen_out
+            --start-within 0.02)
+  set_tests_properties(example_physical_specimen_figures PROPERTIES LABELS "regression;app"
+                       FIXTURES_REQUIRED physical_specimen_out)
 endif()
 if(WEDGE_BUILD_TESTS)
   # The loading programs' examples, each shortened as example_physical_specimen is (a quarter

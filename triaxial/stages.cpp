@@ -134,6 +134,7 @@ bool Stages::wait_at_rest(Stage stage, double stress, bool lateral_servo, double
 void Stages::begin_loading() {
   h0_ = height();
   travel_ = 0.0;
+  start_speed_ = -sys_.wall(top_).velocity().z();
   turns_.clear();
   loading_ = true;
 }

@@ -116,12 +116,24 @@ public:
                     Window &last, const std::function<bool(const Window &)> &also = nullptr);
 
   // --- The loading, the primitives a loading program drives -----------------------------
-  /// From here on strains are measured from the current height H_0; segment 1 begins.
+  /// From here on strains are measured from the current height H_0; segment 1 begins.  The top
+  /// platen's speed then (a servo's, m/s, > 0 compressing) is kept for the first segment's start
+  /// (take_start_speed).
   void begin_loading();
   double loading_height() const { return h0_; } ///< H_0 (m)
   /// 1 - H / H_0 of the platens' commanded travel (m) since begin_loading (compression > 0).
   double commanded_strain() const { return travel_ / h0_; }
   double commanded_travel() const { return travel_; } ///< m, compression > 0
+  /// The speed the first segment starts from (m/s, > 0 compressing), 0 after the first call: a
+  /// segment's speed rises from it, so that the platen's speed stays continuous where the
+  /// consolidation's servo hands over (stopping a platen that moves at v sends a stress wave of
+  /// about rho c v, 1 kPa per mm/s for steel balls: the physical specimen's first shear row read
+  /// 1.020 after a stop).
+  double take_start_speed() {
+    const double v = start_speed_;
+    start_speed_ = 0.0;
+    return v;
+  }
   /// The commanded travel after one more step at `speed` (m): what drive() will make it.
   double travel_after(double speed) const { return travel_ + speed * sys_.time_step(); }
   /// One step of `stage` with the top platen moving at `speed` (m/s, > 0 compresses), the
@@ -169,6 +181,7 @@ private:
   StageSettings settings_;
   StageObserver &observer_;
   double h0_ = 0.0, travel_ = 0.0;                 // the loading's H_0 and commanded travel (m)
+  double start_speed_ = 0.0;                       // the top platen's at begin_loading (m/s)
   double mean_axial_ = 0.0, mean_radial_ = 0.0;    // the control averages (Pa)
   bool averaged_ = false;                          // they have a first value
   bool loading_ = false;                           // begin_loading() was called

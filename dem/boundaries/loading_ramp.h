@@ -13,6 +13,11 @@ inline double ramp_speed(double t, double t_ramp, double v) {
   return t < t_ramp ? 0.5 * v * (1.0 - std::cos(M_PI * t / t_ramp)) : v;
 }
 
+/// The same ramp from the speed v0 (m/s) instead of rest: v0 + ramp_speed(t, t_ramp, v - v0).
+inline double ramp_speed(double t, double t_ramp, double v0, double v) {
+  return v0 + ramp_speed(t, t_ramp, v - v0);
+}
+
 /// The ramp time (s) that reaches the full strain rate at the axial strain ramp_strain.
 inline double ramp_time(double ramp_strain, double strain_rate) { return 2.0 * ramp_strain / strain_rate; }
 

@@ -106,11 +106,12 @@ void strain_segment(Stages &stages, const LoadingContext &c, double goal, bool l
   const double dt = stages.time_step(), v_full = c.strain_rate * stages.loading_height();
   const double t_ramp = dem::ramp_time(c.ramp_strain, c.strain_rate);
   const int direction = goal > stages.commanded_travel() ? 1 : -1;
+  const double v0 = direction * stages.take_start_speed();
   bool falling = false;
   double v_fall = 0.0, t_fall = 0.0;
   std::uint64_t k_fall = 0;
   for (std::uint64_t k = 0;; ++k) {
-    double v = dem::ramp_speed(static_cast<double>(k) * dt, t_ramp, v_full);
+    double v = dem::ramp_speed(static_cast<double>(k) * dt, t_ramp, v0, v_full);
     if (!falling) {
       const double remaining = direction * (goal - stages.commanded_travel());
       if (last && !(remaining > 0.0))
@@ -148,10 +149,10 @@ bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double
   const double tau = t_ramp / M_PI, v_min = std::min(min_speed * v_full, v_cap);
   const double max_deceleration = M_PI * v_full / t_ramp; // twice the ramp's largest acceleration
   const int direction = goal > controlled(stages, kind) ? 1 : -1;
-  const double start = stages.commanded_travel();
+  const double start = stages.commanded_travel(), v0 = direction * stages.take_start_speed();
   TravelLeft left(goal, direction, c.ramp_strain * h0);
   bool falling = false;
-  double v_fall = 0.0, t_fall = 0.0, v_last = 0.0;
+  double v_fall = 0.0, t_fall = 0.0, v_last = v0;
   std::uint64_t k_fall = 0;
   for (std::uint64_t k = 0;; ++k) {
     double v = 0.0;
@@ -163,7 +164,7 @@ bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double
         falling = true, k_fall = k, v_fall = v_last;
         t_fall = std::max(t_ramp * v_last / v_full, shortest_fall * t_ramp);
       } else {
-        v = std::min(dem::ramp_speed(static_cast<double>(k) * dt, t_up, v_cap),
+        v = std::min(dem::ramp_speed(static_cast<double>(k) * dt, t_up, v0, v_cap),
                      std::max({left(y, lag) / tau, v_min, v_last - max_deceleration * dt}));
       }
     }

@@ -1,8 +1,9 @@
 #pragma once
 // The strain-controlled segments the monotonic, reversal and cyclic programs are made of.  In
-// each the top platen starts from rest, its speed rising as a half-cosine in time to rate H_0 at
-// the ramp strain (dem/boundaries/loading_ramp.h); before the segment's end it falls back to
-// rest as the mirror image, so that a change of direction is as smooth as the start (speed and
+// each the top platen starts from rest (the first segment from the speed the consolidation's
+// servo left it with: Stages::take_start_speed), its speed rising as a half-cosine in time to
+// rate H_0 at the ramp strain (dem/boundaries/loading_ramp.h); before the segment's end it falls
+// back to rest as the mirror image, so that a change of direction is as smooth as the start (speed and
 // acceleration continuous; a sudden reversal sends a stress wave rho c v through the specimen).
 //
 // Where a segment ends at an axial strain the fall begins when the distance left equals the
