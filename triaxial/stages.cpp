@@ -25,8 +25,8 @@ const char *stage_name(Stage stage) {
 }
 
 Stages::Stages(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen,
-                               LateralBoundary &lateral, double solid_volume, const StageSettings &settings,
-                               StageObserver &observer)
+               LateralBoundary &lateral, double solid_volume, const StageSettings &settings,
+               StageObserver &observer)
     : sys_(sys), bottom_(bottom_platen), top_(top_platen), lateral_(lateral), solid_volume_(solid_volume),
       settings_(settings), observer_(observer) {}
 
@@ -62,7 +62,11 @@ bool Stages::run_windows(Stage stage, std::uint64_t max_steps, Done done, Window
     }
     // The step is known once the system is initialised (its first step).
     const double h = height(), v = lateral_.volume(), window_time = window * sys_.time_step();
-    last = Window{axial / window, radial / window, bottom / window, unbalanced_force_ratio(sys_), porosity(),
+    last = Window{axial / window,
+                  radial / window,
+                  bottom / window,
+                  unbalanced_force_ratio(sys_),
+                  porosity(),
                   std::max(std::abs(h / h0 - 1.0), std::abs(v / v0 - 1.0)) / window_time,
                   std::sqrt(std::max(top_v2, bottom_v2) / window)};
     h0 = h, v0 = v;
@@ -74,7 +78,7 @@ bool Stages::run_windows(Stage stage, std::uint64_t max_steps, Done done, Window
 }
 
 Stages::Outcome Stages::compact(double stress, double target_porosity, double porosity_tolerance,
-                                                std::uint64_t max_steps, Window &last) {
+                                std::uint64_t max_steps, Window &last) {
   lateral_.fix();
   dem::StressServo servo = settings_.servo;
   servo.target_stress = stress;
@@ -85,22 +89,25 @@ Stages::Outcome Stages::compact(double stress, double target_porosity, double po
   double previous = porosity();
   int still_windows = 0;
   Outcome outcome = Outcome::max_steps;
-  run_windows(Stage::preparation, max_steps, [&](const Window &w) {
-    const bool still = std::abs(w.porosity - previous) < porosity_tolerance &&
-                       std::abs(w.axial / stress - 1.0) < settings_.tolerance;
-    previous = w.porosity;
-    still_windows = still ? still_windows + 1 : 0;
-    if (target_porosity > 0.0 && w.porosity <= target_porosity)
-      outcome = Outcome::target;
-    else if (still_windows >= 3)
-      outcome = Outcome::rest;
-    return outcome != Outcome::max_steps;
-  }, last);
+  run_windows(
+      Stage::preparation, max_steps,
+      [&](const Window &w) {
+        const bool still = std::abs(w.porosity - previous) < porosity_tolerance &&
+                           std::abs(w.axial / stress - 1.0) < settings_.tolerance;
+        previous = w.porosity;
+        still_windows = still ? still_windows + 1 : 0;
+        if (target_porosity > 0.0 && w.porosity <= target_porosity)
+          outcome = Outcome::target;
+        else if (still_windows >= 3)
+          outcome = Outcome::rest;
+        return outcome != Outcome::max_steps;
+      },
+      last);
   return outcome;
 }
 
 bool Stages::consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps,
-                                 Window &last, const std::function<bool(const Window &)> &also) {
+                         Window &last, const std::function<bool(const Window &)> &also) {
   dem::StressServo servo = settings_.servo;
   servo.target_stress = sigma3;
   sys_.wall(top_).set_servo(lateral_.platen_area(), servo);
@@ -111,24 +118,29 @@ bool Stages::consolidate(double sigma3, bool lateral_servo, double shear_rate, s
   const std::uint64_t start = sys_.steps_done();
   bool done = wait_at_rest(Stage::consolidation, sigma3, lateral_servo, shear_rate, max_steps, last, also);
   sys_.wall(bottom_).set_velocity(common::Vec3::Zero()); // the loading's pedestal
-  if (done && settings_.both_platens) // at rest again on it (see the declaration)
+  if (done && settings_.both_platens)                    // at rest again on it (see the declaration)
     done = wait_at_rest(Stage::consolidation, sigma3, lateral_servo, shear_rate,
                         max_steps - (sys_.steps_done() - start), last, also);
   return done;
 }
 
 bool Stages::wait_at_rest(Stage stage, double stress, bool lateral_servo, double shear_rate,
-                          std::uint64_t max_steps, Window &last, const std::function<bool(const Window &)> &also) {
+                          std::uint64_t max_steps, Window &last,
+                          const std::function<bool(const Window &)> &also) {
   const bool both = sys_.wall(bottom_).motion() == dem::PlaneWall::Motion::servo;
   const double tol = settings_.tolerance, max_rate = settings_.creep_fraction * shear_rate;
-  return run_windows(stage, max_steps, [&](const Window &w) {
-    const bool extra = !also || also(w); // every window: `also` may keep a state
-    const bool radial_held = !lateral_servo || !lateral_.holds_measured_stress() || std::abs(w.radial / stress - 1.0) < tol;
-    const bool bottom_held = !both || std::abs(w.bottom / stress - 1.0) < tol;
-    const bool top_still = both || w.platen_speed < max_rate * height();
-    return std::abs(w.axial / stress - 1.0) < tol && bottom_held && radial_held &&
-           w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate && top_still && extra;
-  }, last);
+  return run_windows(
+      stage, max_steps,
+      [&](const Window &w) {
+        const bool extra = !also || also(w); // every window: `also` may keep a state
+        const bool radial_held =
+            !lateral_servo || !lateral_.holds_measured_stress() || std::abs(w.radial / stress - 1.0) < tol;
+        const bool bottom_held = !both || std::abs(w.bottom / stress - 1.0) < tol;
+        const bool top_still = both || w.platen_speed < max_rate * height();
+        return std::abs(w.axial / stress - 1.0) < tol && bottom_held && radial_held &&
+               w.unbalanced < settings_.unbalanced && w.creep_rate < max_rate && top_still && extra;
+      },
+      last);
 }
 
 void Stages::begin_loading() {
@@ -160,7 +172,8 @@ void Stages::confine(Stage stage, double stress) {
 }
 
 void Stages::end_segment(const std::string &target) {
-  turns_.push_back(TurningPoint{segment(), sys_.time(), 1.0 - height() / h0_, mean_axial_, mean_radial_, target});
+  turns_.push_back(
+      TurningPoint{segment(), sys_.time(), 1.0 - height() / h0_, mean_axial_, mean_radial_, target});
 }
 
 } // namespace triaxial

@@ -36,7 +36,7 @@ struct TurningPoint {
   double time = 0.0;        ///< s
   double axial_strain = 0.0;
   double axial = 0.0, radial = 0.0; ///< Pa
-  std::string target;       ///< what the segment aimed at, as the parameter file says it
+  std::string target;               ///< what the segment aimed at, as the parameter file says it
 };
 
 /// The stresses of a window averaged over its steps, and the state at its end.
@@ -45,7 +45,7 @@ struct Window {
   double bottom = 0.0;              ///< Pa, on the bottom platen
   double unbalanced = 0.0;          ///< mean |F_i| / mean |f_c| of the last step
   double porosity = 0.0;
-  double creep_rate = 0.0; ///< max(|dH/H|, |dV/V|) per second over the window (1/s)
+  double creep_rate = 0.0;   ///< max(|dH/H|, |dV/V|) per second over the window (1/s)
   double platen_speed = 0.0; ///< the faster platen's root-mean-square speed over the window (m/s)
 };
 
@@ -60,11 +60,11 @@ public:
 };
 
 struct StageSettings {
-  unsigned int window = 2000;  ///< steps per window
-  double tolerance = 0.01;     ///< |sigma / target - 1| of the window means
-  double unbalanced = 0.01;    ///< unbalanced force ratio at the end of a window
+  unsigned int window = 2000;   ///< steps per window
+  double tolerance = 0.01;      ///< |sigma / target - 1| of the window means
+  double unbalanced = 0.01;     ///< unbalanced force ratio at the end of a window
   double creep_fraction = 0.01; ///< consolidated: creep rate below this fraction of the shearing rate
-  dem::StressServo servo;      ///< gain, speed limit and averaging of the platen servo
+  dem::StressServo servo;       ///< gain, speed limit and averaging of the platen servo
   /// consolidate(): the bottom platen a servo at sigma_3 too, moving up as the top moves down, so
   /// that the specimen is compacted from both ends alike (the bottom fixed, all of the axial
   /// compaction came from the top); fixed again for the shear.  false: the bottom stays fixed
@@ -80,7 +80,7 @@ struct StageSettings {
 class Stages {
 public:
   Stages(dem::DemSystem &sys, std::size_t bottom_platen, std::size_t top_platen, LateralBoundary &lateral,
-                 double solid_volume, const StageSettings &settings, StageObserver &observer);
+         double solid_volume, const StageSettings &settings, StageObserver &observer);
 
   double axial_stress() const { return sys_.wall(top_).normal_stress(); } ///< Pa, last evaluation
   double porosity() const { return 1.0 - solid_volume_ / lateral_.volume(); }
@@ -108,12 +108,13 @@ public:
   /// it from a speed v sends a stress wave of about rho c v through the specimen (1 kPa per
   /// mm/s for steel balls; the rigid cylinder's first shear row read sigma_1/sigma_3 = 0.89).
   /// `also`, if given, is a further condition on each window (a benchmark's own rest criterion).
-  bool consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps, Window &last,
-                   const std::function<bool(const Window &)> &also = nullptr);
+  bool consolidate(double sigma3, bool lateral_servo, double shear_rate, std::uint64_t max_steps,
+                   Window &last, const std::function<bool(const Window &)> &also = nullptr);
   /// The waiting part of consolidate(): windows of `stage` at the servos' current settings
   /// until at rest at `stress` (the same criteria), or max_steps.  A loading program's hold.
-  bool wait_at_rest(Stage stage, double stress, bool lateral_servo, double shear_rate, std::uint64_t max_steps,
-                    Window &last, const std::function<bool(const Window &)> &also = nullptr);
+  bool wait_at_rest(Stage stage, double stress, bool lateral_servo, double shear_rate,
+                    std::uint64_t max_steps, Window &last,
+                    const std::function<bool(const Window &)> &also = nullptr);
 
   // --- The loading, the primitives a loading program drives -----------------------------
   /// From here on strains are measured from the current height H_0; segment 1 begins.  The top
@@ -180,11 +181,11 @@ private:
   double solid_volume_;
   StageSettings settings_;
   StageObserver &observer_;
-  double h0_ = 0.0, travel_ = 0.0;                 // the loading's H_0 and commanded travel (m)
-  double start_speed_ = 0.0;                       // the top platen's at begin_loading (m/s)
-  double mean_axial_ = 0.0, mean_radial_ = 0.0;    // the control averages (Pa)
-  bool averaged_ = false;                          // they have a first value
-  bool loading_ = false;                           // begin_loading() was called
+  double h0_ = 0.0, travel_ = 0.0;              // the loading's H_0 and commanded travel (m)
+  double start_speed_ = 0.0;                    // the top platen's at begin_loading (m/s)
+  double mean_axial_ = 0.0, mean_radial_ = 0.0; // the control averages (Pa)
+  bool averaged_ = false;                       // they have a first value
+  bool loading_ = false;                        // begin_loading() was called
   std::vector<TurningPoint> turns_;
 };
 

@@ -57,8 +57,8 @@ double interval_strain(const Result &r) { return 100.0 * r.summary.at("time_step
 // the segment column counts the five segments in order.
 TEST(LoadingPrograms, ReversalsTurnAtTheListedStrains) {
   const Result r = run_program({"Loading/Program=reversals", "Loading/Reversals/Points=0.004, 0.008",
-                                "Loading/Reversals/Unload to=deviator fraction", "Loading/Reversals/Unload targets=0",
-                                "Loading/Final axial strain=0.012"});
+                                "Loading/Reversals/Unload to=deviator fraction",
+                                "Loading/Reversals/Unload targets=0", "Loading/Final axial strain=0.012"});
   ASSERT_EQ(r.exit_code, 0) << r.log;
   const nlohmann::json &turns = r.summary.at("turning_points");
   ASSERT_EQ(turns.size(), 4u) << r.summary.dump(2);
@@ -86,9 +86,10 @@ TEST(LoadingPrograms, ReversalsTurnAtTheListedStrains) {
 // (measured 0.2%), each unload within 4% of half the q reached (measured 2.3%: the unload's
 // tangent softens as it goes, and the approach steers by it).
 TEST(LoadingPrograms, ReversalsTurnAtTheListedStressRatios) {
-  const Result r = run_program({"Loading/Program=reversals", "Loading/Reversals/Reverse at=stress ratio",
-                                "Loading/Reversals/Points=1.2, 1.3", "Loading/Reversals/Unload to=deviator fraction",
-                                "Loading/Reversals/Unload targets=0.5", "Loading/Final axial strain=0.01"});
+  const Result r =
+      run_program({"Loading/Program=reversals", "Loading/Reversals/Reverse at=stress ratio",
+                   "Loading/Reversals/Points=1.2, 1.3", "Loading/Reversals/Unload to=deviator fraction",
+                   "Loading/Reversals/Unload targets=0.5", "Loading/Final axial strain=0.01"});
   ASSERT_EQ(r.exit_code, 0) << r.log;
   const nlohmann::json &turns = r.summary.at("turning_points");
   ASSERT_EQ(turns.size(), 4u) << r.summary.dump(2);
@@ -103,8 +104,8 @@ TEST(LoadingPrograms, ReversalsTurnAtTheListedStressRatios) {
 // Strain cycles: every turn within 1% of the amplitude of its bound (by construction within one
 // step's travel, 2e-6 of 1e-3; measured 1e-6), five cycles, eleven turns.
 TEST(LoadingPrograms, CyclicStrainAmplitudesHoldOverEveryCycle) {
-  const Result r = run_program({"Loading/Program=cyclic", "Loading/Cyclic/Mean=0.003", "Loading/Cyclic/Amplitude=0.001",
-                                "Loading/Cyclic/Cycles=5"});
+  const Result r = run_program({"Loading/Program=cyclic", "Loading/Cyclic/Mean=0.003",
+                                "Loading/Cyclic/Amplitude=0.001", "Loading/Cyclic/Cycles=5"});
   ASSERT_EQ(r.exit_code, 0) << r.log;
   const nlohmann::json &turns = r.summary.at("turning_points");
   ASSERT_EQ(turns.size(), 10u) << r.summary.dump(2); // the last turn is the test's end
@@ -122,16 +123,18 @@ TEST(LoadingPrograms, CyclicDeviatorAmplitudesHoldOverEveryCycle) {
     const double amplitude = 8e3;
     const Result r = run_program({"Loading/Program=cyclic", "Loading/Cyclic/Control=deviator",
                                   "Loading/Cyclic/Mean=" + std::to_string(mean),
-                                  "Loading/Cyclic/Amplitude=" + std::to_string(amplitude), "Loading/Cyclic/Cycles=3",
-                                  std::string("Loading/Cyclic/Mode=") + mode});
+                                  "Loading/Cyclic/Amplitude=" + std::to_string(amplitude),
+                                  "Loading/Cyclic/Cycles=3", std::string("Loading/Cyclic/Mode=") + mode});
     ASSERT_EQ(r.exit_code, 0) << r.log;
     const nlohmann::json &turns = r.summary.at("turning_points");
     ASSERT_EQ(turns.size(), 7u) << r.summary.dump(2);
     for (std::size_t k = 0; k < turns.size(); ++k) {
-      const double q = turns[k].at("deviator").get<double>(), bound = k % 2 == 0 ? mean + amplitude : mean - amplitude;
+      const double q = turns[k].at("deviator").get<double>(),
+                   bound = k % 2 == 0 ? mean + amplitude : mean - amplitude;
       EXPECT_NEAR(q, bound, 0.01 * amplitude) << mode << " turn " << k;
       if (k > 0) {
-        EXPECT_NEAR(0.5 * std::abs(q - turns[k - 1].at("deviator").get<double>()), amplitude, 0.01 * amplitude)
+        EXPECT_NEAR(0.5 * std::abs(q - turns[k - 1].at("deviator").get<double>()), amplitude,
+                    0.01 * amplitude)
             << mode << " half cycle " << k;
       }
     }
@@ -143,7 +146,8 @@ TEST(LoadingPrograms, CyclicDeviatorAmplitudesHoldOverEveryCycle) {
 // and the reload brings it back to within half the swelling of where it was (measured 6%: the
 // loop of a dense packing far below its yield is mostly elastic).
 TEST(LoadingPrograms, IsotropicLoopReturnsToItsPressure) {
-  const Result r = run_program({"Loading/Program=isotropic", "Loading/Isotropic/Pressures=160e3, 80e3, 160e3"});
+  const Result r =
+      run_program({"Loading/Program=isotropic", "Loading/Isotropic/Pressures=160e3, 80e3, 160e3"});
   ASSERT_EQ(r.exit_code, 0) << r.log;
   const nlohmann::json &turns = r.summary.at("turning_points");
   ASSERT_EQ(turns.size(), 3u) << r.summary.dump(2);
@@ -152,9 +156,10 @@ TEST(LoadingPrograms, IsotropicLoopReturnsToItsPressure) {
     EXPECT_NEAR(turns[k].at("sigma_axial").get<double>(), pressures[k], 0.02 * pressures[k]) << k;
     EXPECT_NEAR(turns[k].at("sigma_radial").get<double>(), pressures[k], 0.02 * pressures[k]) << k;
   }
-  const double first = turns[0].at("axial_strain").get<double>(), unloaded = turns[1].at("axial_strain").get<double>(),
+  const double first = turns[0].at("axial_strain").get<double>(),
+               unloaded = turns[1].at("axial_strain").get<double>(),
                again = turns[2].at("axial_strain").get<double>();
-  EXPECT_GT(first, unloaded); // the unload swells the specimen
+  EXPECT_GT(first, unloaded);                                   // the unload swells the specimen
   EXPECT_LT(std::abs(again - first), 0.5 * (first - unloaded)); // a loop mostly elastic (measured 6%)
   EXPECT_EQ(r.shear.front().at("stage"), "isotropic");
 }
@@ -168,7 +173,8 @@ TEST(LoadingPrograms, BadProgramsAreRefusedNamingTheEntry) {
       {{"Loading/Program=reversals", "Loading/Reversals/Points="}, "Points"},
       {{"Loading/Program=reversals", "Loading/Reversals/Points=0.008, 0.004"}, "Loading/Reversals/Points"},
       {{"Loading/Program=reversals", "Loading/Reversals/Points=0.004, 0.03"}, "Loading/Reversals/Points"},
-      {{"Loading/Program=reversals", "Loading/Reversals/Unload targets=0, 0, 0, 0"}, "Loading/Reversals/Unload targets"},
+      {{"Loading/Program=reversals", "Loading/Reversals/Unload targets=0, 0, 0, 0"},
+       "Loading/Reversals/Unload targets"},
       {{"Loading/Program=cyclic", "Loading/Cyclic/Mean=0.002", "Loading/Cyclic/Amplitude=0.003"},
        "Loading/Cyclic/Amplitude"},
       {{"Loading/Program=cyclic", "Loading/Cyclic/Cycles=0"}, "Cycles"},
@@ -182,8 +188,9 @@ TEST(LoadingPrograms, BadProgramsAreRefusedNamingTheEntry) {
     EXPECT_FALSE(fs::exists(work_dir() / "out")) << c.sets.back();
   }
   // In a file: the message names the file and the line.
-  const std::string prm = write_file("bad.prm", std::string(tiny_case) + "subsection Loading\n  set Program = cyclic\n"
-                                                                         "  subsection Cyclic\n    set Cycles = 0\n  end\nend\n");
+  const std::string prm =
+      write_file("bad.prm", std::string(tiny_case) + "subsection Loading\n  set Program = cyclic\n"
+                                                     "  subsection Cyclic\n    set Cycles = 0\n  end\nend\n");
   std::string log;
   EXPECT_EQ(run_triaxial("run " + prm + " --output " + (work_dir() / "out").string(), log), 2) << log;
   EXPECT_NE(log.find("bad.prm"), std::string::npos) << log;

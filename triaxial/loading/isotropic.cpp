@@ -8,7 +8,8 @@
 
 namespace triaxial {
 
-Isotropic::Isotropic(std::vector<double> pressures, double rate) : pressures_(std::move(pressures)), rate_(rate) {}
+Isotropic::Isotropic(std::vector<double> pressures, double rate)
+    : pressures_(std::move(pressures)), rate_(rate) {}
 
 double Isotropic::path_strain(const LoadingContext &) const { return 0.0; } // stress-controlled
 
@@ -22,15 +23,17 @@ void Isotropic::run(Stages &stages, const LoadingContext &c) const {
     const std::uint64_t steps = static_cast<std::uint64_t>(std::ceil(duration / dt));
     for (std::uint64_t k = 1; k <= steps; ++k)
       stages.confine(Stage::isotropic,
-                     p + (target - p) * 0.5 * (1.0 - std::cos(M_PI * static_cast<double>(k) / static_cast<double>(steps))));
+                     p + (target - p) * 0.5 *
+                             (1.0 - std::cos(M_PI * static_cast<double>(k) / static_cast<double>(steps))));
     p = target;
     Window w;
     if (!stages.wait_at_rest(Stage::isotropic, p, true, c.strain_rate, c.max_hold_steps, w))
       throw std::runtime_error("the isotropic hold at " + std::to_string(p) +
                                " Pa did not come to rest within Loading/Consolidation maximum steps = " +
                                std::to_string(c.max_hold_steps) + ": sigma_axial " + std::to_string(w.axial) +
-                               " Pa, sigma_radial " + std::to_string(w.radial) + " Pa, unbalanced force ratio " +
-                               std::to_string(w.unbalanced) + ", creep rate " + std::to_string(w.creep_rate) + " 1/s");
+                               " Pa, sigma_radial " + std::to_string(w.radial) +
+                               " Pa, unbalanced force ratio " + std::to_string(w.unbalanced) +
+                               ", creep rate " + std::to_string(w.creep_rate) + " 1/s");
     stages.end_segment("pressure " + std::to_string(p));
   }
 }
@@ -40,10 +43,11 @@ void Isotropic::declare(ProgramEntries &e) {
                     "The confining pressures (Pa, each > 0) the path visits in turn from Loading/Confining "
                     "stress, each held until at rest (the consolidation's criteria); a decrease and a rise "
                     "again make an unload-reload loop.");
-  e.declare_double("Pressure rate", 4e6, 0, 1e15,
-                   "Mean rate of each pressure change (Pa/s), > 0: the pressure follows a half-cosine in time "
-                   "over |change| / rate.  The top platen follows as a servo within Loading/Servo speed, on the "
-                   "fixed pedestal.");
+  e.declare_double(
+      "Pressure rate", 4e6, 0, 1e15,
+      "Mean rate of each pressure change (Pa/s), > 0: the pressure follows a half-cosine in time "
+      "over |change| / rate.  The top platen follows as a servo within Loading/Servo speed, on the "
+      "fixed pedestal.");
 }
 
 std::unique_ptr<LoadingProgram> Isotropic::make(const ProgramEntries &e, const LoadingContext &) {

@@ -1,7 +1,7 @@
 #pragma once
 // An isotropic path: the confinement (the top platen's stress servo on the fixed pedestal and
-// the lateral boundary's stress: the membrane's vacuum, the rigid cylinder's servo) moves from sigma_3 to each listed
-// pressure in turn, as a half-cosine in time at the mean rate Pressure rate, and is held there
+// the lateral boundary's stress: the membrane's vacuum, the rigid cylinder's servo) moves from sigma_3 to
+// each listed pressure in turn, as a half-cosine in time at the mean rate Pressure rate, and is held there
 // until the specimen is at rest (Stages::wait_at_rest: the consolidation's criteria).  A list
 // that goes down and up again makes unload-reload loops.
 #include "loading_program.h"

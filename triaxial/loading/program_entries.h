@@ -19,8 +19,8 @@ public:
   virtual void declare_double(const std::string &entry, double default_value, double low, double high,
                               const std::string &documentation) = 0;
   /// A comma-separated list of at least one number, each in [low, high].
-  virtual void declare_doubles(const std::string &entry, const std::string &default_value, double low, double high,
-                               const std::string &documentation) = 0;
+  virtual void declare_doubles(const std::string &entry, const std::string &default_value, double low,
+                               double high, const std::string &documentation) = 0;
   virtual void declare_integer(const std::string &entry, long default_value, long low, long high,
                                const std::string &documentation) = 0;
   /// One of `options`, separated by '|'.

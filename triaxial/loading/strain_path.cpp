@@ -55,7 +55,8 @@ double controlled(const Stages &s, Target::Kind kind) {
 /// lag, from samples (travel, y) of the segment's last ramp strain.
 class TravelLeft {
 public:
-  TravelLeft(double goal, int direction, double baseline) : goal_(goal), direction_(direction), baseline_(baseline) {}
+  TravelLeft(double goal, int direction, double baseline)
+      : goal_(goal), direction_(direction), baseline_(baseline) {}
   /// A sample at `travel` (m, along the segment's direction).
   void add(double travel, double y) {
     samples_.emplace_back(travel, y);
@@ -97,10 +98,6 @@ private:
   std::deque<std::pair<double, double>> samples_;
 };
 
-} // namespace
-
-namespace {
-
 /// A segment to the commanded travel `goal` (m): the ramp up, the fall landing on it.
 void strain_segment(Stages &stages, const LoadingContext &c, double goal, bool last) {
   const double dt = stages.time_step(), v_full = c.strain_rate * stages.loading_height();
@@ -140,8 +137,8 @@ void strain_segment(Stages &stages, const LoadingContext &c, double goal, bool l
 /// for the first approach (longer than the specimen's ringing), a sixteenth for a nudge at 1% of
 /// the full speed (a longer fall travels on into the stiff response about a turn: q = 0 was
 /// missed by 2.6 kPa with a quarter, by 0.3 kPa with a sixteenth; a stop within the nudge's own
-/// ramp rings: deviator cycles then missed by 1.5% of their amplitude, against 0.5%).  False if the
-/// commanded strain left [-limit_strain, limit_strain] first.
+/// ramp rings: deviator cycles then missed by 1.5% of their amplitude, against 0.5%).  False if
+/// the commanded strain left [-limit_strain, limit_strain] first.
 bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double goal, double tolerance,
               double v_cap, double t_up, double shortest_fall, double limit_strain) {
   const double dt = stages.time_step(), h0 = stages.loading_height(), n = stages.averaging_steps();
@@ -190,17 +187,20 @@ bool approach(Stages &stages, const LoadingContext &c, Target::Kind kind, double
 /// the tiny case), at most max_nudges times.  The turn is the figure at the end of that: what
 /// the specimen carries where the platen reverses; it relaxes further if held (stress
 /// relaxation at a fixed strain: the next segment starts at once, as in a test whose platen
-/// reverses when its load cell reads the target).  The tolerance at rest is rest_fraction of the range, and never
-/// below floor_fraction of the confining stress (or of a ratio of 1): a short segment has no
-/// scale of its own above the averages' noise.
-bool stress_segment(Stages &stages, const LoadingContext &c, Target::Kind kind, double goal, double limit_strain) {
-  const double range = std::abs(goal - controlled(stages, kind)), v_full = c.strain_rate * stages.loading_height();
+/// reverses when its load cell reads the target).  The tolerance at rest is rest_fraction of
+/// the range, and never below floor_fraction of the confining stress (or of a ratio of 1): a
+/// short segment has no scale of its own above the averages' noise.
+bool stress_segment(Stages &stages, const LoadingContext &c, Target::Kind kind, double goal,
+                    double limit_strain) {
+  const double range = std::abs(goal - controlled(stages, kind)),
+               v_full = c.strain_rate * stages.loading_height();
   const double t_ramp = dem::ramp_time(c.ramp_strain, c.strain_rate);
   const double scale = kind == Target::Kind::stress_ratio ? 1.0 : c.confining_stress;
   const double at_rest = std::max(rest_fraction * range, floor_fraction * scale);
   double v_cap = v_full, t_up = t_ramp, tolerance = stop_fraction * range;
   for (int attempt = 0;; ++attempt) {
-    if (!approach(stages, c, kind, goal, tolerance, v_cap, t_up, attempt == 0 ? 0.25 : 1.0 / 16.0, limit_strain))
+    if (!approach(stages, c, kind, goal, tolerance, v_cap, t_up, attempt == 0 ? 0.25 : 1.0 / 16.0,
+                  limit_strain))
       return false;
     const auto rest_steps = static_cast<std::uint64_t>(3.0 * stages.averaging_steps());
     for (std::uint64_t k = 0; k < rest_steps; ++k)
@@ -214,7 +214,8 @@ bool stress_segment(Stages &stages, const LoadingContext &c, Target::Kind kind, 
 
 } // namespace
 
-bool run_segment(Stages &stages, const LoadingContext &c, const Target &target, double limit_strain, bool last) {
+bool run_segment(Stages &stages, const LoadingContext &c, const Target &target, double limit_strain,
+                 bool last) {
   const double h0 = stages.loading_height(), start = stages.commanded_travel();
   bool reached = true;
   switch (target.kind) {

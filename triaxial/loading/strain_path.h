@@ -3,8 +3,9 @@
 // each the top platen starts from rest (the first segment from the speed the consolidation's
 // servo left it with: Stages::take_start_speed), its speed rising as a half-cosine in time to
 // rate H_0 at the ramp strain (dem/boundaries/loading_ramp.h); before the segment's end it falls
-// back to rest as the mirror image, so that a change of direction is as smooth as the start (speed and
-// acceleration continuous; a sudden reversal sends a stress wave rho c v through the specimen).
+// back to rest as the mirror image, so that a change of direction is as smooth as the start
+// (speed and acceleration continuous; a sudden reversal sends a stress wave rho c v through the
+// specimen).
 //
 // Where a segment ends at an axial strain the fall begins when the distance left equals the
 // fall's travel v T / 2 (T the ramp time, v the speed then), its time shortened to land on the
@@ -43,6 +44,7 @@ struct Target {
 /// Runs one segment to `target`.  `last`: the program's last segment, a strain target, no fall
 /// at its end (the test stops there).  Returns false if it stopped instead where the commanded strain left
 /// [-limit_strain, limit_strain] (a stress target not reached): the program ends there.
-bool run_segment(Stages &stages, const LoadingContext &c, const Target &target, double limit_strain, bool last);
+bool run_segment(Stages &stages, const LoadingContext &c, const Target &target, double limit_strain,
+                 bool last);
 
 } // namespace triaxial
