@@ -11,7 +11,7 @@ void StageProgress::window(const char *stage, std::uint64_t steps, double axial_
     return;
   printed_ = true;
   last_ = now;
-  std::printf("  %s: step %llu, sigma_axial/target - 1 = %+.4f, sigma_radial/sigma_3 - 1 = %+.4f, unbalanced force "
+  std::printf("  %s: step %llu, sigma_axial/target - 1 = %+.4f, sigma_radial/target - 1 = %+.4f, unbalanced force "
               "ratio %.3g, porosity %.4f\n",
               stage, static_cast<unsigned long long>(steps), axial_error, radial_error, unbalanced, porosity);
 }

@@ -249,10 +249,13 @@ void TriaxialRun::after_step(Stage stage) {
 }
 
 void TriaxialRun::after_window(Stage stage, const triaxial::Window &w) {
+  // The targets: the preparation's stress, an isotropic hold's pressure, else sigma_3.
+  const double sigma3 = prm_.loading.confining_stress;
+  const double lateral = stage == Stage::isotropic ? stages_->held_stress() : sigma3;
   const double target = stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress
-                                                                                      : prm_.loading.confining_stress;
-  progress_.window(triaxial::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0,
-                   w.radial / prm_.loading.confining_stress - 1.0, w.unbalanced, w.porosity);
+                                                                                      : lateral;
+  progress_.window(triaxial::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0, w.radial / lateral - 1.0,
+                   w.unbalanced, w.porosity);
 }
 
 void TriaxialRun::write_row(Stage stage, const StressMean &s) {

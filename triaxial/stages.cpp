@@ -127,6 +127,7 @@ bool Stages::consolidate(double sigma3, bool lateral_servo, double shear_rate, s
 bool Stages::wait_at_rest(Stage stage, double stress, bool lateral_servo, double shear_rate,
                           std::uint64_t max_steps, Window &last,
                           const std::function<bool(const Window &)> &also) {
+  held_stress_ = stress;
   const bool both = sys_.wall(bottom_).motion() == dem::PlaneWall::Motion::servo;
   const double tol = settings_.tolerance, max_rate = settings_.creep_fraction * shear_rate;
   return run_windows(

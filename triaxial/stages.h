@@ -112,6 +112,7 @@ public:
                    Window &last, const std::function<bool(const Window &)> &also = nullptr);
   /// The waiting part of consolidate(): windows of `stage` at the servos' current settings
   /// until at rest at `stress` (the same criteria), or max_steps.  A loading program's hold.
+  /// held_stress() is that stress from then on (the progress lines' target).
   bool wait_at_rest(Stage stage, double stress, bool lateral_servo, double shear_rate,
                     std::uint64_t max_steps, Window &last,
                     const std::function<bool(const Window &)> &also = nullptr);
@@ -159,6 +160,7 @@ public:
   double averaged_axial() const { return mean_axial_; }
   double averaged_radial() const { return mean_radial_; }
   double averaging_steps() const { return settings_.control_averaging_steps; }
+  double held_stress() const { return held_stress_; } ///< Pa, of the last wait_at_rest
   /// The segment now running, from 1 (0 before the loading), and those that ended (their
   /// turning points).
   unsigned int segment() const { return loading_ ? static_cast<unsigned int>(turns_.size()) + 1 : 0; }
@@ -183,6 +185,7 @@ private:
   StageObserver &observer_;
   double h0_ = 0.0, travel_ = 0.0;              // the loading's H_0 and commanded travel (m)
   double start_speed_ = 0.0;                    // the top platen's at begin_loading (m/s)
+  double held_stress_ = 0.0;                    // the stress wait_at_rest waits at (Pa)
   double mean_axial_ = 0.0, mean_radial_ = 0.0; // the control averages (Pa)
   bool averaged_ = false;                       // they have a first value
   bool loading_ = false;                        // begin_loading() was called
