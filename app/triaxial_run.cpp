@@ -561,9 +561,10 @@ double TriaxialRun::astm_correction() const {
 void TriaxialRun::print_timing() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
-  std::printf("peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
-              "ratio %.4f)\n",
-              peak_ratio_, 100.0 * strain_at_peak_, 100.0 * prm_.loading.ramp_strain, shear_start_ratio_);
+  if (prm_.loading.program->stage() == Stage::shear)
+    std::printf("peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
+                "ratio %.4f)\n",
+                peak_ratio_, 100.0 * strain_at_peak_, 100.0 * prm_.loading.ramp_strain, shear_start_ratio_);
   const double membrane_s = membrane_ ? membrane_->membrane_seconds() : 0.0;
   const double coupling_s = membrane_ ? membrane_->coupling_seconds() + t.external : 0.0;
   std::printf("timing (s): setup %.2f, preparation %.2f, consolidation %.2f, shear %.2f (of which history output "

@@ -3,6 +3,7 @@
 #include "common/entry_error.h"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -34,7 +35,9 @@ void Isotropic::run(Stages &stages, const LoadingContext &c) const {
                                " Pa, sigma_radial " + std::to_string(w.radial) +
                                " Pa, unbalanced force ratio " + std::to_string(w.unbalanced) +
                                ", creep rate " + std::to_string(w.creep_rate) + " 1/s");
-    stages.end_segment("pressure " + std::to_string(p));
+    char name[48];
+    std::snprintf(name, sizeof name, "pressure %g Pa", p);
+    stages.end_segment(name);
   }
 }
 
