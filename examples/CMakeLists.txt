@@ -25,27 +25,11 @@ if(WEDGE_BUILD_TESTS)
                        FIXTURES_REQUIRED wedge_triaxial_out)
 endif()
 if(WEDGE_BUILD_TESTS)
-  # The default example (scripts/setup.sh example: the membrane test of the physical specimen)
-  # through the same file, so that it cannot rot: a quarter of the height (H = 50 mm, ~920
-  # spheres, which densify to 0.404 at most there: target 0.41), 0.3% axial strain, one thread.
-  add_test(NAME example_physical_specimen
-    COMMAND triaxial run ${CMAKE_CURRENT_SOURCE_DIR}/wedge_triaxial/physical_specimen.prm
-            --output ${CMAKE_CURRENT_BINARY_DIR}/physical_specimen_out --overwrite
-            --set "Geometry/Height=0.05" --set "Preparation/Target porosity=0.41"
-            --set "Loading/Final axial strain=0.003" --set "Numerics/Threads=1")
-  set_tests_properties(example_physical_specimen PROPERTIES LABELS "regression;app" TIMEOUT 300
-                       FIXTURES_SETUP physical_specimen_out)
-  add_test(NAME example_physical_specimen_figures
-    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py ${CMAKE_CURRENT_BINARY_DIR}/physical_specimen_out
-            --start-within 0.02)
-  set_tests_properties(example_physical_specimen_figures PROPERTIES LABELS "regression;app"
-                       FIXTURES_REQUIRED physical_specimen_out)
-endif()
-if(WEDGE_BUILD_TESTS)
-  # The loading programs' examples, each shortened as example_physical_specimen is (a quarter
-  # of the height, target porosity 0.41, one thread) and run to a fraction of its program; then
-  # check_example.py (standard-library Python) checks its figures: the turns where the program
-  # lists them, the unloads at q = 0, the poly-disperse fractions, the holds at their pressures.
+  # The examples on the physical specimen, each shortened (a quarter of the height, target
+  # porosity 0.41, one thread) and run to a fraction of its program; then check_example.py
+  # (standard-library Python) checks its figures: the first shear row, the turns where the
+  # program lists them, the unloads at q = 0, the poly-disperse fractions, the holds at their
+  # pressures.
   set(short --set "Geometry/Height=0.05" --set "Preparation/Target porosity=0.41" --set "Numerics/Threads=1")
   set(check /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_example.py)
   function(wedge_example name prm check_args)
@@ -56,6 +40,11 @@ if(WEDGE_BUILD_TESTS)
     set_tests_properties(example_${name} PROPERTIES LABELS "regression;app" TIMEOUT 300 FIXTURES_SETUP ${name}_out)
     set_tests_properties(example_${name}_figures PROPERTIES LABELS "regression;app" FIXTURES_REQUIRED ${name}_out)
   endfunction()
+  # The default example (scripts/setup.sh example: the membrane test of the physical specimen)
+  # through the same file, so that it cannot rot: a quarter of the height (H = 50 mm, ~920
+  # spheres, which densify to 0.404 at most there: target 0.41), 0.3% axial strain, one thread.
+  wedge_example(physical_specimen wedge_triaxial/physical_specimen.prm "--start-within=0.02"
+    --set "Loading/Final axial strain=0.003")
   wedge_example(reversals reversals/reversals.prm
     "--turns=6;--strain-turns=0.001,-,0.002,-,0.003,-;--unload-deviator-max=1600;--fractions=0.004:0.3333,0.005:0.3333,0.006:0.3333"
     --set "Loading/Reversals/Points=0.001, 0.002, 0.003" --set "Loading/Final axial strain=0.004")
