@@ -64,7 +64,9 @@ int run(int argc, char **argv) {
   // Everything is parsed and validated before any work starts.
   app::TriaxialParameters prm = app::read_parameters(file, overrides);
   prm.numerics.threads = app::capped_threads(prm.numerics.threads, app::available_cores(), std::cerr);
-  const app::OutputFolder folder(output, {app::history_file, app::summary_file, prm.output.final_packing, app::membrane_series_file, app::membrane_snapshot_files},
+  const app::OutputFolder folder(output,
+                                 {app::history_file, app::summary_file, prm.output.final_packing,
+                                  app::membrane_series_file, app::membrane_snapshot_files},
                                  overwrite);
   app::TriaxialRun(prm, folder).run();
   const int signal = app::interrupt_signal();

@@ -1,7 +1,7 @@
 #include "packing_hdf5.h"
 
-#include "dem/io/atomic_file.h"
 #include "common/error.h"
+#include "dem/io/atomic_file.h"
 
 #include <hdf5.h>
 
@@ -32,8 +32,8 @@ private:
 
 // Reads the dataset `name` of `columns` doubles per row (1: a vector), row-major; an absent
 // optional dataset gives an empty vector and present = false.
-std::vector<double> read_dataset(hid_t file, const std::string &path, const char *name, int columns, bool required,
-                                 bool &present) {
+std::vector<double> read_dataset(hid_t file, const std::string &path, const char *name, int columns,
+                                 bool required, bool &present) {
   present = H5Lexists(file, name, H5P_DEFAULT) > 0;
   if (!present) {
     if (required)
@@ -48,8 +48,8 @@ std::vector<double> read_dataset(hid_t file, const std::string &path, const char
   const int want_rank = columns == 1 ? 1 : 2;
   if (rank != want_rank || (columns > 1 && dims[1] != static_cast<hsize_t>(columns)))
     throw common::InputError(path + ": dataset '/" + name + "' must be " +
-                          (columns == 1 ? std::string("N") : "N x " + std::to_string(columns)) + " (has rank " +
-                          std::to_string(rank) + ")");
+                             (columns == 1 ? std::string("N") : "N x " + std::to_string(columns)) +
+                             " (has rank " + std::to_string(rank) + ")");
   std::vector<double> values(dims[0] * columns);
   if (!values.empty() &&
       H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0)
@@ -70,8 +70,8 @@ void write_dataset(hid_t file, const std::string &path, const char *name, const 
   const Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
   const Handle set(H5Dcreate2(file, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
                    H5Dclose);
-  if (!set.valid() ||
-      (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()) < 0))
+  if (!set.valid() || (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
+                                                   H5P_DEFAULT, values.data()) < 0))
     throw std::runtime_error("cannot write dataset '/" + std::string(name) + "' of '" + path + "'");
 }
 

@@ -3,11 +3,11 @@
 #include "packing_file.h"
 #include "packing_overlaps.h"
 
-#include "dem/system/dem_settings.h"
 #include "common/error.h"
 #include "dem/packing/fcc_lattice.h"
 #include "dem/packing/packing_generator.h"
 #include "dem/packing/wedge_region.h"
+#include "dem/system/dem_settings.h"
 
 #include <cmath>
 #include <memory>
@@ -24,7 +24,8 @@ dem::SizeDistribution size_distribution(const ParticleParameters &p) {
 
 namespace {
 
-dem::PackingData generated(const TriaxialParameters &prm, const std::shared_ptr<const dem::WedgeRegion> &region) {
+dem::PackingData generated(const TriaxialParameters &prm,
+                           const std::shared_ptr<const dem::WedgeRegion> &region) {
   dem::PackingSpec spec;
   spec.region = region;
   spec.sizes = size_distribution(prm.particles);
@@ -56,13 +57,14 @@ dem::PackingData lattice(const TriaxialParameters &prm, const dem::WedgeRegion &
   const double r = 0.5 * prm.particles.diameters.front(), theta = prm.geometry.wedge_angle();
   const unsigned int n = prm.geometry.n_sectors();
   if (n != 1 && n != 2 && n != 4)
-    throw common::InputError("Particles/Source = lattice needs Geometry/Number of sectors 1, 2 or 4 (an FCC lattice is "
-                          "periodic under quarter turns about its cube axis only); it is " +
-                          std::to_string(n));
+    throw common::InputError(
+        "Particles/Source = lattice needs Geometry/Number of sectors 1, 2 or 4 (an FCC lattice is "
+        "periodic under quarter turns about its cube axis only); it is " +
+        std::to_string(n));
   const double eps = 1e-9 * r;
   dem::PackingData p;
-  for (const common::Vec3 &x : dem::FccLattice(r).fill_box(region.lower_corner(), region.upper_corner(),
-                                                        common::Vec3(0, 0, region.lower_corner().z() + r))) {
+  for (const common::Vec3 &x : dem::FccLattice(r).fill_box(
+           region.lower_corner(), region.upper_corner(), common::Vec3(0, 0, region.lower_corner().z() + r))) {
     const double phi = std::atan2(x.y(), x.x()), rho = std::hypot(x.x(), x.y());
     const bool inside_wedge = n == 1 || (phi >= -eps && phi < theta - eps);
     const bool clear_of_images = n == 1 || 2.0 * rho * std::sin(0.5 * theta) >= 2.0 * r - eps;
@@ -87,9 +89,9 @@ dem::PackingData from_file(const std::string &path, const GeometryParameters &ge
     const double r = p.radii[i], eps = allowance * r;
     if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
       throw common::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) +
-                            ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-                            std::to_string(x.z()) +
-                            ") m crosses the cylinder or a platen of the specimen (Geometry)");
+                               ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                               std::to_string(x.z()) +
+                               ") m crosses the cylinder or a platen of the specimen (Geometry)");
   }
   check_packing_overlaps(path, p, allowance);
   return p;

@@ -6,8 +6,8 @@
 #include "parameter_file.h"
 #include "specimen_capacity.h"
 
-#include "dem/contact/contact_models.h"
 #include "common/error.h"
+#include "dem/contact/contact_models.h"
 #include "dem/packing/size_distribution.h"
 #include "triaxial/loading/program_types.h"
 
@@ -23,8 +23,8 @@
 
 namespace app {
 
-using dealii::ParameterHandler;
 using common::InputError;
+using dealii::ParameterHandler;
 namespace Patterns = dealii::Patterns;
 
 namespace {
@@ -48,7 +48,8 @@ std::string number(double x) {
 /// A loading program's entries on the ParameterHandler, inside Loading/<subsection>.
 class HandlerEntries : public triaxial::ProgramEntries {
 public:
-  HandlerEntries(ParameterHandler &prm, std::string subsection) : prm_(prm), subsection_(std::move(subsection)) {}
+  HandlerEntries(ParameterHandler &prm, std::string subsection)
+      : prm_(prm), subsection_(std::move(subsection)) {}
   std::string entry_name(const std::string &entry) const override {
     return std::string(LoadingParameters::section) + "/" + subsection_ + "/" + entry;
   }
@@ -60,16 +61,19 @@ public:
                        const std::string &doc) override {
     prm_.declare_entry(entry, value, Patterns::List(Patterns::Double(low, high), 1), doc);
   }
-  void declare_integer(const std::string &entry, long value, long low, long high, const std::string &doc) override {
-    prm_.declare_entry(entry, std::to_string(value), Patterns::Integer(static_cast<int>(low), static_cast<int>(high)),
-                       doc);
+  void declare_integer(const std::string &entry, long value, long low, long high,
+                       const std::string &doc) override {
+    prm_.declare_entry(entry, std::to_string(value),
+                       Patterns::Integer(static_cast<int>(low), static_cast<int>(high)), doc);
   }
   void declare_selection(const std::string &entry, const std::string &value, const std::string &options,
                          const std::string &doc) override {
     prm_.declare_entry(entry, value, Patterns::Selection(options), doc);
   }
   double get_double(const std::string &entry) const override { return prm_.get_double(entry); }
-  std::vector<double> get_doubles(const std::string &entry) const override { return doubles(prm_.get(entry)); }
+  std::vector<double> get_doubles(const std::string &entry) const override {
+    return doubles(prm_.get(entry));
+  }
   long get_integer(const std::string &entry) const override { return prm_.get_integer(entry); }
   std::string get(const std::string &entry) const override { return prm_.get(entry); }
 
@@ -189,7 +193,9 @@ void ParticleParameters::parse_parameters(ParameterHandler &prm) {
   min_diameter = prm.get_double("Minimum diameter");
   max_diameter = prm.get_double("Maximum diameter");
   const std::string s = prm.get("Source");
-  source = s == "lattice" ? PackingSource::lattice : s == "file" ? PackingSource::file : PackingSource::generation;
+  source = s == "lattice" ? PackingSource::lattice
+           : s == "file"  ? PackingSource::file
+                          : PackingSource::generation;
   porosity = prm.get_double("Porosity");
   file = prm.get("File");
   prm.leave_subsection();
@@ -232,12 +238,13 @@ void ContactLawParameters::parse_parameters(ParameterHandler &prm) {
 // ---------------------------------------------------------------------- Lateral boundary
 void LateralBoundaryParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Type", "membrane", Patterns::Selection("membrane|rigid cylinder|fixed cylinder"),
-                    "membrane: the latex membrane of section Membrane under the vacuum sigma_3 (a follower "
-                    "pressure), coupled to the particles as section Coupling says; the specimen is prepared in a "
-                    "rigid mould of radius R, which is then taken off.  rigid cylinder: a rigid cylinder rho = R "
-                    "holding the radial stress sigma_3 (a stress servo).  fixed cylinder: rho = R throughout "
-                    "(only the axial stress reaches sigma_3).");
+  prm.declare_entry(
+      "Type", "membrane", Patterns::Selection("membrane|rigid cylinder|fixed cylinder"),
+      "membrane: the latex membrane of section Membrane under the vacuum sigma_3 (a follower "
+      "pressure), coupled to the particles as section Coupling says; the specimen is prepared in a "
+      "rigid mould of radius R, which is then taken off.  rigid cylinder: a rigid cylinder rho = R "
+      "holding the radial stress sigma_3 (a stress servo).  fixed cylinder: rho = R throughout "
+      "(only the axial stress reaches sigma_3).");
   prm.declare_entry("Friction", "0", Patterns::Double(0, max_double),
                     "Particle-cylinder Coulomb coefficient of the rigid cylinders (the membrane's is "
                     "Membrane/Contact/Friction).");
@@ -247,8 +254,9 @@ void LateralBoundaryParameters::declare_parameters(ParameterHandler &prm) {
 void LateralBoundaryParameters::parse_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
   const std::string t = prm.get("Type");
-  type = t == "membrane" ? LateralKind::membrane : t == "rigid cylinder" ? LateralKind::rigid_cylinder
-                                                                         : LateralKind::fixed_cylinder;
+  type = t == "membrane"         ? LateralKind::membrane
+         : t == "rigid cylinder" ? LateralKind::rigid_cylinder
+                                 : LateralKind::fixed_cylinder;
   friction = prm.get_double("Friction");
   prm.leave_subsection();
 }
@@ -267,12 +275,13 @@ void MembraneSectionParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection("Contact");
   prm.declare_entry("Friction", "0.3", Patterns::Double(0, max_double),
                     "Particle-membrane Coulomb coefficient (latex on steel).");
-  prm.declare_entry("Contact modulus", "2e9", Patterns::Double(0, max_double),
-                    "Young's modulus (Pa) of the membrane in the particles' contact law (Hertz-Mindlin or the "
-                    "linear law's stiffnesses of Contact law), a penalty: the latex itself is far softer, its "
-                    "indentation by a sphere is the FE membrane's, at the scale of its cells.  2e9 keeps the "
-                    "deepest overlap at sigma_3 = 80 kPa below 1% of r (0.3% on average) for steel balls; the "
-                    "results do not depend on it (README: penalty stiffness).");
+  prm.declare_entry(
+      "Contact modulus", "2e9", Patterns::Double(0, max_double),
+      "Young's modulus (Pa) of the membrane in the particles' contact law (Hertz-Mindlin or the "
+      "linear law's stiffnesses of Contact law), a penalty: the latex itself is far softer, its "
+      "indentation by a sphere is the FE membrane's, at the scale of its cells.  2e9 keeps the "
+      "deepest overlap at sigma_3 = 80 kPa below 1% of r (0.3% on average) for steel balls; the "
+      "results do not depend on it (README: penalty stiffness).");
   prm.leave_subsection();
   fem::NewtonParameters::declare_parameters(prm);
   fem::ExplicitParameters::declare_parameters(prm);
@@ -325,37 +334,43 @@ fem::MembraneParameters MembraneSectionParameters::fem_parameters(double R, doub
 void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
   const coupling::CouplingParameters d;
   prm.enter_subsection(section);
-  prm.declare_entry("Scheme", "stabilised", Patterns::Selection("stabilised|explicit"),
-                    "stabilised: the membrane quasi-static, solved by Newton at each exchange with the contacts "
-                    "linearised in its tangent (stable at any interval).  explicit: the membrane an explicit "
-                    "dynamic body sub-cycled under the lagged contact loads (unstable once the interval exceeds "
-                    "about 1/omega of a node on its contacts; for comparison).");
-  prm.declare_entry("Interval", std::to_string(d.interval), Patterns::Integer(0),
-                    "DEM steps between exchanges of loads and geometry; 0 = automatic: a twentieth of the period "
-                    "2 pi sqrt(m/k) of the lightest particle on the stiffest membrane contact, capped by the "
-                    "scheme's stable interval.");
-  prm.declare_entry("Contact hold", std::to_string(d.contact_hold), Patterns::Integer(0),
-                    "DEM steps the particle-membrane contacts' forces are held between their evaluations (the "
-                    "particles' own contacts are evaluated every step); 0 = automatic: a sixtieth of the period "
-                    "2 pi sqrt(m/k) above, and at most zeta T / (2 pi) (zeta the contacts' least damping ratio: a held "
-                    "force lags by half the hold), never more than the interval; 1 = every step.");
-  prm.declare_entry("Resolve tolerance", dealii::Utilities::to_string(d.resolve_tolerance), Patterns::Double(0, 1),
-                    "The stabilised scheme keeps the membrane as it is while it balances its new loads to this "
-                    "(out-of-balance nodal force over the largest nodal load) and the platens did not move.");
-  prm.declare_entry("Maximum motion fraction", dealii::Utilities::to_string(d.max_motion_fraction),
-                    Patterns::Double(0, max_double),
-                    "The run stops (exit 3) when the membrane moves in one interval by more than this fraction "
-                    "of the largest contact overlap, five exchanges in a row: the contacts cannot follow it, the "
-                    "interval is too long.");
-  prm.declare_entry("Membrane speed limit", dealii::Utilities::to_string(d.approach_speed),
-                    Patterns::Double(0, max_double),
-                    "The fastest a membrane node moves towards or away from the axis (m/s): an exchange that would "
-                    "move it farther in one interval is scaled back (as the servo walls' Loading/Servo speed).  "
-                    "Along the axis the membrane follows the platens.");
-  prm.declare_entry("Axial pre-stretch", dealii::Utilities::to_string(d.axial_prestretch), Patterns::Double(1, 2),
-                    "The membrane is mounted stretched axially by this factor (its stress-free length is the "
-                    "specimen's height over it); 1 = mounted slack-free.  Its tension adds a hoop confinement of "
-                    "about mu t (1 - lambda^-2) / R (0.7 kPa for the default latex, 1.15 and R = 50 mm).");
+  prm.declare_entry(
+      "Scheme", "stabilised", Patterns::Selection("stabilised|explicit"),
+      "stabilised: the membrane quasi-static, solved by Newton at each exchange with the contacts "
+      "linearised in its tangent (stable at any interval).  explicit: the membrane an explicit "
+      "dynamic body sub-cycled under the lagged contact loads (unstable once the interval exceeds "
+      "about 1/omega of a node on its contacts; for comparison).");
+  prm.declare_entry(
+      "Interval", std::to_string(d.interval), Patterns::Integer(0),
+      "DEM steps between exchanges of loads and geometry; 0 = automatic: a twentieth of the period "
+      "2 pi sqrt(m/k) of the lightest particle on the stiffest membrane contact, capped by the "
+      "scheme's stable interval.");
+  prm.declare_entry(
+      "Contact hold", std::to_string(d.contact_hold), Patterns::Integer(0),
+      "DEM steps the particle-membrane contacts' forces are held between their evaluations (the "
+      "particles' own contacts are evaluated every step); 0 = automatic: a sixtieth of the period "
+      "2 pi sqrt(m/k) above, and at most zeta T / (2 pi) (zeta the contacts' least damping ratio: a held "
+      "force lags by half the hold), never more than the interval; 1 = every step.");
+  prm.declare_entry(
+      "Resolve tolerance", dealii::Utilities::to_string(d.resolve_tolerance), Patterns::Double(0, 1),
+      "The stabilised scheme keeps the membrane as it is while it balances its new loads to this "
+      "(out-of-balance nodal force over the largest nodal load) and the platens did not move.");
+  prm.declare_entry(
+      "Maximum motion fraction", dealii::Utilities::to_string(d.max_motion_fraction),
+      Patterns::Double(0, max_double),
+      "The run stops (exit 3) when the membrane moves in one interval by more than this fraction "
+      "of the largest contact overlap, five exchanges in a row: the contacts cannot follow it, the "
+      "interval is too long.");
+  prm.declare_entry(
+      "Membrane speed limit", dealii::Utilities::to_string(d.approach_speed), Patterns::Double(0, max_double),
+      "The fastest a membrane node moves towards or away from the axis (m/s): an exchange that would "
+      "move it farther in one interval is scaled back (as the servo walls' Loading/Servo speed).  "
+      "Along the axis the membrane follows the platens.");
+  prm.declare_entry(
+      "Axial pre-stretch", dealii::Utilities::to_string(d.axial_prestretch), Patterns::Double(1, 2),
+      "The membrane is mounted stretched axially by this factor (its stress-free length is the "
+      "specimen's height over it); 1 = mounted slack-free.  Its tension adds a hoop confinement of "
+      "about mu t (1 - lambda^-2) / R (0.7 kPa for the default latex, 1.15 and R = 50 mm).");
   prm.declare_entry("Measured height fraction", dealii::Utilities::to_string(d.measured_height_fraction),
                     Patterns::Double(0, 1),
                     "sigma_radial and the band's Love-Weber stresses (history lw_*_band) are measured on the "
@@ -402,25 +417,29 @@ void PreparationParameters::validate() const {
 
 void PreparationParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Method", "none", Patterns::Selection("none|compaction"),
-                    "none: the packing is consolidated as it is. compaction: it is first densified in the "
-                    "mould (lateral wall fixed at Geometry/Radius, bottom platen fixed, top platen a stress servo "
-                    "at Stress) with Friction on every contact, until the porosity reaches Target porosity or "
-                    "the packing comes to rest; then the test frictions are restored with the tangential "
-                    "histories cleared, and the consolidation follows.  With a target porosity a generated "
-                    "packing is made in a mould taller by (1 - target) / (1 - Particles/Porosity), so that the "
-                    "prepared specimen is Geometry/Height high.");
-  prm.declare_entry("Friction", "0", Patterns::Double(0, max_double),
-                    "Coulomb coefficient of every contact while compacting: 0 gives the densest state (porosity "
-                    "~0.39 for equal spheres in a cylinder 20 diameters wide), larger values looser ones.");
-  prm.declare_entry("Target porosity", "0", Patterns::Double(0, 1),
-                    "Compaction stops when the porosity 1 - solid volume / (theta/2 R^2 H) reaches it, or when "
-                    "the packing is at rest (for three Loading/Consolidation windows in a row the platen stress "
-                    "within Loading/Consolidation tolerance of Stress and the porosity changing by less than "
-                    "Porosity tolerance); 0: at rest, the densest state of Friction.  A target that the packing comes to "
-                    "rest above is an error.  The compaction moves the platen at most at Loading/Servo speed.");
-  prm.declare_entry("Porosity tolerance", "1e-4", Patterns::Double(0, 1),
-                    "At rest (see Target porosity) when the porosity changes by less than this over a window.");
+  prm.declare_entry(
+      "Method", "none", Patterns::Selection("none|compaction"),
+      "none: the packing is consolidated as it is. compaction: it is first densified in the "
+      "mould (lateral wall fixed at Geometry/Radius, bottom platen fixed, top platen a stress servo "
+      "at Stress) with Friction on every contact, until the porosity reaches Target porosity or "
+      "the packing comes to rest; then the test frictions are restored with the tangential "
+      "histories cleared, and the consolidation follows.  With a target porosity a generated "
+      "packing is made in a mould taller by (1 - target) / (1 - Particles/Porosity), so that the "
+      "prepared specimen is Geometry/Height high.");
+  prm.declare_entry(
+      "Friction", "0", Patterns::Double(0, max_double),
+      "Coulomb coefficient of every contact while compacting: 0 gives the densest state (porosity "
+      "~0.39 for equal spheres in a cylinder 20 diameters wide), larger values looser ones.");
+  prm.declare_entry(
+      "Target porosity", "0", Patterns::Double(0, 1),
+      "Compaction stops when the porosity 1 - solid volume / (theta/2 R^2 H) reaches it, or when "
+      "the packing is at rest (for three Loading/Consolidation windows in a row the platen stress "
+      "within Loading/Consolidation tolerance of Stress and the porosity changing by less than "
+      "Porosity tolerance); 0: at rest, the densest state of Friction.  A target that the packing comes to "
+      "rest above is an error.  The compaction moves the platen at most at Loading/Servo speed.");
+  prm.declare_entry(
+      "Porosity tolerance", "1e-4", Patterns::Double(0, 1),
+      "At rest (see Target porosity) when the porosity changes by less than this over a window.");
   prm.declare_entry("Stress", "0", Patterns::Double(0, max_double),
                     "Compaction stress of the top platen (Pa); 0 uses Loading/Confining stress.");
   prm.declare_entry("Maximum steps", "1000000", Patterns::Integer(1),
@@ -455,12 +474,13 @@ triaxial::LoadingContext LoadingParameters::context() const {
 
 void LoadingParameters::declare_parameters(ParameterHandler &prm) {
   prm.enter_subsection(section);
-  prm.declare_entry("Program", "monotonic", Patterns::Selection(triaxial::program_keywords()),
-                    "What follows the consolidation: monotonic (shear to Final axial strain), reversals "
-                    "(unload-reload loops at listed strains or stress ratios, subsection Reversals), cyclic (N "
-                    "cycles of strain or deviator about a mean, subsection Cyclic), isotropic (a list of "
-                    "confining pressures, each held until at rest, subsection Isotropic).  Every change of "
-                    "direction is as smooth as the start (Ramp strain); history.csv numbers the segments.");
+  prm.declare_entry(
+      "Program", "monotonic", Patterns::Selection(triaxial::program_keywords()),
+      "What follows the consolidation: monotonic (shear to Final axial strain), reversals "
+      "(unload-reload loops at listed strains or stress ratios, subsection Reversals), cyclic (N "
+      "cycles of strain or deviator about a mean, subsection Cyclic), isotropic (a list of "
+      "confining pressures, each held until at rest, subsection Isotropic).  Every change of "
+      "direction is as smooth as the start (Ramp strain); history.csv numbers the segments.");
   for (const triaxial::ProgramType &t : triaxial::program_types())
     if (t.subsection) {
       prm.enter_subsection(t.subsection);
@@ -476,42 +496,48 @@ void LoadingParameters::declare_parameters(ParameterHandler &prm) {
                     "step at the summed normal stiffness of its contacts, in (0, 1].");
   prm.declare_entry("Servo speed", "0.05", Patterns::Double(0, max_double),
                     "Speed limit (m/s) of the stress-servo walls, > 0.");
-  prm.declare_entry("Servo averaging steps", "25", Patterns::Double(0, max_double),
-                    "A servo wall holds its measured (total) stress on average: a slow integral of the stress "
-                    "error with this time constant (steps) corrects the fast loop, which acts on the elastic "
-                    "contact force (the viscous part follows the wall's own speed and, fed back step by step, "
-                    "makes the wall oscillate); about 4 / Servo gain is critically damped.  0: no integral, the "
-                    "elastic force is held and the viscous forces add 2-12% to sigma_3 in shear.");
-  prm.declare_entry("Consolidation tolerance", "0.01", Patterns::Double(0, 1),
-                    "Consolidated when |sigma / sigma_3 - 1| is below this for each servo platen's stress and "
-                    "the (servo) radial stress, averaged over a window (under the membrane the vacuum is sigma_3 "
-                    "exactly: the radial stress its contacts carry is reported, not waited for).");
-  prm.declare_entry("Consolidation unbalanced force ratio", "0.01", Patterns::Double(0, 1),
-                    "Consolidated (and, with Preparation/Target porosity = 0, compacted) also needs the mean net "
-                    "force on a particle below this fraction of the mean contact force, at the end of a window: "
-                    "the shear then starts from equilibrium.");
-  prm.declare_entry("Consolidation creep fraction", "0.01", Patterns::Double(0, 1),
-                    "Consolidated also needs the specimen at rest: its axial and volumetric strain rates over a "
-                    "window below this fraction of Loading/Strain rate (a loose specimen can creep at the "
-                    "shearing rate with balanced forces; the shear would then start from a moving state).");
+  prm.declare_entry(
+      "Servo averaging steps", "25", Patterns::Double(0, max_double),
+      "A servo wall holds its measured (total) stress on average: a slow integral of the stress "
+      "error with this time constant (steps) corrects the fast loop, which acts on the elastic "
+      "contact force (the viscous part follows the wall's own speed and, fed back step by step, "
+      "makes the wall oscillate); about 4 / Servo gain is critically damped.  0: no integral, the "
+      "elastic force is held and the viscous forces add 2-12% to sigma_3 in shear.");
+  prm.declare_entry(
+      "Consolidation tolerance", "0.01", Patterns::Double(0, 1),
+      "Consolidated when |sigma / sigma_3 - 1| is below this for each servo platen's stress and "
+      "the (servo) radial stress, averaged over a window (under the membrane the vacuum is sigma_3 "
+      "exactly: the radial stress its contacts carry is reported, not waited for).");
+  prm.declare_entry(
+      "Consolidation unbalanced force ratio", "0.01", Patterns::Double(0, 1),
+      "Consolidated (and, with Preparation/Target porosity = 0, compacted) also needs the mean net "
+      "force on a particle below this fraction of the mean contact force, at the end of a window: "
+      "the shear then starts from equilibrium.");
+  prm.declare_entry(
+      "Consolidation creep fraction", "0.01", Patterns::Double(0, 1),
+      "Consolidated also needs the specimen at rest: its axial and volumetric strain rates over a "
+      "window below this fraction of Loading/Strain rate (a loose specimen can creep at the "
+      "shearing rate with balanced forces; the shear would then start from a moving state).");
   prm.declare_entry("Consolidation window", "2000", Patterns::Integer(1),
                     "Steps over which the stresses are averaged for each consolidation check.");
   prm.declare_entry("Consolidation maximum steps", "400000", Patterns::Integer(1),
                     "Reaching it unconsolidated stops the run with an error.");
-  prm.declare_entry("Consolidation platens", "both", Patterns::Selection("both|top"),
-                    "both: in the consolidation under sigma_3 the bottom platen is a stress servo too, moving "
-                    "up as the top moves down, and each platen's stress must reach sigma_3 (the specimen is "
-                    "compacted from both ends alike); top: the bottom stays fixed (a pedestal).  The bottom is "
-                    "fixed for the shear either way.  (Under the membrane, the consolidation in the mould "
-                    "that comes first keeps the bottom at z = 0, where the membrane is mounted.)");
+  prm.declare_entry(
+      "Consolidation platens", "both", Patterns::Selection("both|top"),
+      "both: in the consolidation under sigma_3 the bottom platen is a stress servo too, moving "
+      "up as the top moves down, and each platen's stress must reach sigma_3 (the specimen is "
+      "compacted from both ends alike); top: the bottom stays fixed (a pedestal).  The bottom is "
+      "fixed for the shear either way.  (Under the membrane, the consolidation in the mould "
+      "that comes first keeps the bottom at z = 0, where the membrane is mounted.)");
   prm.declare_entry("Strain rate", "1", Patterns::Double(0, max_double),
                     "Axial strain rate of the shearing (1/s), > 0: the top platen moves at -rate H_0.  "
                     "Quasi-static needs the inertial number rate d sqrt(rho / sigma_3) below ~1e-3.");
-  prm.declare_entry("Ramp strain", "0.002", Patterns::Double(0, 1),
-                    "The top platen starts from rest and reaches the full speed -rate H_0 smoothly (half-cosine in "
-                    "time) when the axial strain reaches this value: a sudden start sends a stress wave of "
-                    "rho c v through the specimen (for steel balls at 0.1 m/s of the order of sigma_3).  The "
-                    "peak stress ratio is taken past the ramp.");
+  prm.declare_entry(
+      "Ramp strain", "0.002", Patterns::Double(0, 1),
+      "The top platen starts from rest and reaches the full speed -rate H_0 smoothly (half-cosine in "
+      "time) when the axial strain reaches this value: a sudden start sends a stress wave of "
+      "rho c v through the specimen (for steel balls at 0.1 m/s of the order of sigma_3).  The "
+      "peak stress ratio is taken past the ramp.");
   prm.declare_entry("Final axial strain", "0.05", Patterns::Double(0, 1),
                     "Shearing ends at this axial strain, in (0, 1] (measured from the consolidated height).");
   prm.leave_subsection();
@@ -564,9 +590,10 @@ void OutputParameters::declare_parameters(ParameterHandler &prm) {
       "The final packing (positions wrapped into the wedge), a file name in the output directory: "
       ".csv (CSV text) or .h5 / .hdf5 (HDF5), not history.csv or summary.json.  An interrupted run "
       "(SIGINT, SIGTERM) writes the packing it reached.");
-  prm.declare_entry("Membrane snapshot rows", "10", Patterns::Integer(0),
-                    "With the membrane: its deformed shape as membrane_NNNNN.vtu every this many history rows "
-                    "(and at the end of each stage), listed with their times in membrane.pvd; 0 = none.");
+  prm.declare_entry(
+      "Membrane snapshot rows", "10", Patterns::Integer(0),
+      "With the membrane: its deformed shape as membrane_NNNNN.vtu every this many history rows "
+      "(and at the end of each stage), listed with their times in membrane.pvd; 0 = none.");
   prm.leave_subsection();
 }
 
@@ -620,9 +647,10 @@ void TriaxialParameters::validate() const {
   output.validate();
   membrane.validate();
   if (loading.program->stage() == triaxial::Stage::isotropic && lateral.type == LateralKind::fixed_cylinder)
-    throw EntryError("Loading/Program", "Loading/Program = isotropic needs a lateral boundary that follows the "
-                                        "pressure: Lateral boundary/Type = membrane or rigid cylinder (in a fixed "
-                                        "cylinder the path is oedometric)");
+    throw EntryError("Loading/Program",
+                     "Loading/Program = isotropic needs a lateral boundary that follows the "
+                     "pressure: Lateral boundary/Type = membrane or rigid cylinder (in a fixed "
+                     "cylinder the path is oedometric)");
   if (preparation.method == PreparationMethod::compaction && preparation.target_porosity > 0.0 &&
       particles.source == PackingSource::generation)
     require_entry(preparation.target_porosity < particles.porosity, "Preparation/Target porosity",
@@ -646,7 +674,8 @@ void TriaxialParameters::validate() const {
       d = particles.size_kind == SizeKind::uniform
               ? particles.max_diameter
               : *std::max_element(particles.diameters.begin(), particles.diameters.end());
-    require_entry(membrane.mesh.element_size >= 1.5 * d, "Membrane/Mesh/Element size", membrane.mesh.element_size,
+    require_entry(membrane.mesh.element_size >= 1.5 * d, "Membrane/Mesh/Element size",
+                  membrane.mesh.element_size,
                   ">= 1.5 x the largest particle diameter (" + std::to_string(1.5 * d) + " m" +
                       (particles.source == PackingSource::file ? " in " + particles.file : std::string()) +
                       "), or 0 (twice it): a membrane finer than its contacts has shapes no particle holds");
@@ -751,8 +780,9 @@ void print_tree(std::ostream &out, const boost::property_tree::ptree &tree, cons
     const std::string name = demangle(key);
     if (node.count("value")) {
       comment(out, indent, node.get<std::string>("documentation"));
-      comment(out, indent, "Default: " + node.get<std::string>("default_value") +
-                               "; range: " + node.get<std::string>("pattern_description"));
+      comment(out, indent,
+              "Default: " + node.get<std::string>("default_value") +
+                  "; range: " + node.get<std::string>("pattern_description"));
       out << indent << "set " << name << " = " << node.get<std::string>("value") << "\n\n";
     } else {
       out << indent << "subsection " << name << '\n';

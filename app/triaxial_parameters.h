@@ -23,10 +23,10 @@ namespace app {
 /// The specimen: the wedge 0 <= phi <= theta of the cylinder of radius R, height H.
 struct GeometryParameters {
   static constexpr const char *section = "Geometry";
-  double radius = 0.0505;      ///< R (m)
-  double height = 0.1;         ///< H (m), the initial distance between the platens
-  unsigned int sectors = 4;    ///< n: theta = 360/n degrees
-  double wedge_angle_deg = 0;  ///< theta (degrees); 0 = from the sectors, else 360/theta must be an integer
+  double radius = 0.0505;     ///< R (m)
+  double height = 0.1;        ///< H (m), the initial distance between the platens
+  unsigned int sectors = 4;   ///< n: theta = 360/n degrees
+  double wedge_angle_deg = 0; ///< theta (degrees); 0 = from the sectors, else 360/theta must be an integer
 
   unsigned int n_sectors() const; ///< n after the wedge angle is applied
   double wedge_angle() const;     ///< theta (rad)
@@ -42,17 +42,17 @@ enum class PackingSource { generation, lattice, file };
 /// The spheres: material, size distribution and where the initial packing comes from.
 struct ParticleParameters {
   static constexpr const char *section = "Particles";
-  double density = 7800.0;        ///< kg/m^3
-  double youngs_modulus = 210e9;  ///< E (Pa)
-  double poisson_ratio = 0.28;    ///< nu
+  double density = 7800.0;       ///< kg/m^3
+  double youngs_modulus = 210e9; ///< E (Pa)
+  double poisson_ratio = 0.28;   ///< nu
   SizeKind size_kind = SizeKind::classes;
   std::vector<double> diameters{5e-3}; ///< class diameters (m)
   std::vector<double> fractions{1.0};  ///< class fractions, summing to 1
   FractionBasis basis = FractionBasis::number;
   double min_diameter = 4e-3, max_diameter = 6e-3; ///< uniform range (m)
   PackingSource source = PackingSource::generation;
-  double porosity = 0.42;  ///< target porosity of a generated packing
-  std::string file;        ///< a .csv or .h5 packing (source = file)
+  double porosity = 0.42; ///< target porosity of a generated packing
+  std::string file;       ///< a .csv or .h5 packing (source = file)
 
   void validate() const;
   static void declare_parameters(dealii::ParameterHandler &prm);
@@ -63,11 +63,11 @@ struct ParticleParameters {
 struct ContactLawParameters {
   static constexpr const char *section = "Contact law";
   dem::ContactModel model = dem::ContactModel::hertz_mindlin; ///< keywords: dem/contact/contact_models.h
-  double friction = 0.096;            ///< particle-particle mu
-  double restitution = 0.5;           ///< e, every contact
-  double normal_stiffness = 1e6;      ///< k_n (N/m), linear only
-  double tangential_stiffness = 0.8e6; ///< k_t (N/m), linear only
-  double rolling_friction = 0.0;      ///< particle-particle mu_r (dimensionless); walls: 0
+  double friction = 0.096;                                    ///< particle-particle mu
+  double restitution = 0.5;                                   ///< e, every contact
+  double normal_stiffness = 1e6;                              ///< k_n (N/m), linear only
+  double tangential_stiffness = 0.8e6;                        ///< k_t (N/m), linear only
+  double rolling_friction = 0.0; ///< particle-particle mu_r (dimensionless); walls: 0
 
   static void declare_parameters(dealii::ParameterHandler &prm);
   void parse_parameters(dealii::ParameterHandler &prm);
@@ -98,8 +98,8 @@ struct MembraneSectionParameters {
   /// Mesh/Element size (m; 0 = twice the largest particle diameter) and Polynomial degree; the
   /// sleeve's R, H and n are the specimen's (Geometry, fem_parameters).
   fem::MeshParameters mesh;
-  double friction = 0.3;         ///< Contact/Friction, particle-membrane mu
-  double contact_modulus = 2e9;  ///< Contact/Contact modulus: E of the membrane in the contact law (Pa)
+  double friction = 0.3;        ///< Contact/Friction, particle-membrane mu
+  double contact_modulus = 2e9; ///< Contact/Contact modulus: E of the membrane in the contact law (Pa)
 
   /// The fem parameters for a sleeve of radius R and height H in a wedge of n sectors, with
   /// elements of about `element` (m).
@@ -136,9 +136,9 @@ enum class PreparationMethod { none, compaction };
 struct PreparationParameters {
   static constexpr const char *section = "Preparation";
   PreparationMethod method = PreparationMethod::none;
-  double friction = 0.0;        ///< mu of every contact while compacting
-  double target_porosity = 0.0; ///< 0: compact until at rest (the densest state)
-  double stress = 0.0;          ///< compaction stress of the top platen (Pa); 0: Loading/Confining stress
+  double friction = 0.0;            ///< mu of every contact while compacting
+  double target_porosity = 0.0;     ///< 0: compact until at rest (the densest state)
+  double stress = 0.0;              ///< compaction stress of the top platen (Pa); 0: Loading/Confining stress
   double porosity_tolerance = 1e-4; ///< at rest: the porosity changes less than this per window
   unsigned int max_steps = 1000000;
 
@@ -151,19 +151,19 @@ struct PreparationParameters {
 /// program's entries in its own subsection).
 struct LoadingParameters {
   static constexpr const char *section = "Loading";
-  double confining_stress = 80e3;        ///< sigma_3 (Pa)
-  double servo_gain = 0.2;               ///< fraction of the force error removed per step, (0, 1]
-  double servo_speed = 0.05;             ///< speed limit of the servo walls (m/s)
-  double servo_window = 25;              ///< time constant (steps) of the servo's integral (StressServo)
-  double consolidation_tolerance = 0.01; ///< |sigma / sigma_3 - 1| to reach, averaged over a window
-  double consolidation_unbalanced = 0.01; ///< unbalanced force ratio to reach at the window's end
-  double consolidation_creep = 0.01;     ///< strain rates to reach, as a fraction of strain_rate
-  unsigned int consolidation_window = 2000;       ///< steps averaged per check
-  unsigned int consolidation_max_steps = 400000;  ///< an unreached target is an error
-  bool both_platens = true;              ///< consolidation: both platens servos (else the top only)
-  double strain_rate = 1.0;              ///< axial strain rate (1/s)
-  double ramp_strain = 0.002;            ///< axial strain at which the platen reaches full speed
-  double final_axial_strain = 0.05;      ///< shearing ends here
+  double confining_stress = 80e3;           ///< sigma_3 (Pa)
+  double servo_gain = 0.2;                  ///< fraction of the force error removed per step, (0, 1]
+  double servo_speed = 0.05;                ///< speed limit of the servo walls (m/s)
+  double servo_window = 25;                 ///< time constant (steps) of the servo's integral (StressServo)
+  double consolidation_tolerance = 0.01;    ///< |sigma / sigma_3 - 1| to reach, averaged over a window
+  double consolidation_unbalanced = 0.01;   ///< unbalanced force ratio to reach at the window's end
+  double consolidation_creep = 0.01;        ///< strain rates to reach, as a fraction of strain_rate
+  unsigned int consolidation_window = 2000; ///< steps averaged per check
+  unsigned int consolidation_max_steps = 400000; ///< an unreached target is an error
+  bool both_platens = true;                      ///< consolidation: both platens servos (else the top only)
+  double strain_rate = 1.0;                      ///< axial strain rate (1/s)
+  double ramp_strain = 0.002;                    ///< axial strain at which the platen reaches full speed
+  double final_axial_strain = 0.05;              ///< shearing ends here
   /// Program's keyword, and the program made from its subsection (read and checked on parsing).
   std::string program_name = "monotonic";
   std::shared_ptr<const triaxial::LoadingProgram> program;
@@ -179,7 +179,7 @@ enum class IntervalUnit { steps, seconds };
 
 struct OutputParameters {
   static constexpr const char *section = "Output";
-  double interval = 1000;                  ///< between history rows, in `unit`
+  double interval = 1000; ///< between history rows, in `unit`
   IntervalUnit unit = IntervalUnit::steps;
   std::string final_packing = "final_packing.csv"; ///< in the output directory
   unsigned int membrane_rows = 10; ///< a membrane snapshot (.vtu) every this many history rows; 0: none
@@ -191,10 +191,10 @@ struct OutputParameters {
 
 struct NumericsParameters {
   static constexpr const char *section = "Numerics";
-  double time_step_factor = 0.2;        ///< dt = factor * critical step
-  double consolidation_damping = 0.3;   ///< Cundall alpha while consolidating
-  double shear_damping = 0.0;           ///< Cundall alpha while shearing
-  unsigned long seed = 2026;            ///< of the packing generation
+  double time_step_factor = 0.2;      ///< dt = factor * critical step
+  double consolidation_damping = 0.3; ///< Cundall alpha while consolidating
+  double shear_damping = 0.0;         ///< Cundall alpha while shearing
+  unsigned long seed = 2026;          ///< of the packing generation
   unsigned int threads = 1;
 
   static void declare_parameters(dealii::ParameterHandler &prm);

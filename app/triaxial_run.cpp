@@ -7,9 +7,9 @@
 #include "version.h"
 
 #include "coupling/membrane_boundary.h"
-#include "triaxial/unbalanced_force.h"
 #include "dem/io/atomic_file.h"
 #include "fem/output/membrane_output.h"
+#include "triaxial/unbalanced_force.h"
 
 #include <deal.II/base/data_out_base.h>
 
@@ -17,8 +17,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <numeric>
 #include <stdexcept>
@@ -46,9 +46,11 @@ TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &outp
   history_ = std::fopen(path.c_str(), "w");
   if (!history_)
     throw std::runtime_error("cannot create '" + path + "'");
-  std::fprintf(history_, "time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
-                         "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral,"
-                         "lw_axial_band,lw_lateral_band,segment,inertial_number\n");
+  std::fprintf(
+      history_,
+      "time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
+      "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral,"
+      "lw_axial_band,lw_lateral_band,segment,inertial_number\n");
   t_setup_ = seconds_since(start);
 }
 
@@ -123,7 +125,7 @@ void TriaxialRun::make_specimen() {
     if (prm_.particles.source != PackingSource::file)
       throw;
     throw common::InputError(prm_.particles.file + ": " + e.what() + " (particle i is " +
-                          packing_row_rule(prm_.particles.file) + ")");
+                             packing_row_rule(prm_.particles.file) + ")");
   }
   cylinder_ = std::make_unique<triaxial::RigidCylinder>(*sys_, servo(sigma3));
   lateral_ = cylinder_.get();
@@ -136,8 +138,8 @@ void TriaxialRun::make_specimen() {
   previous_row_height_ = h_ref_;
   std::printf("specimen: %zu particles in a %.1f degree wedge, R = %.2f mm, H = %.2f mm, porosity %.4f, "
               "dt = %.3g s\n",
-              packing.size(), 180.0 / M_PI * sys_->wedge().angle(), 1e3 * R, 1e3 * H, 1.0 - solid_volume_ / v_ref_,
-              sys_->time_step());
+              packing.size(), 180.0 / M_PI * sys_->wedge().angle(), 1e3 * R, 1e3 * H,
+              1.0 - solid_volume_ / v_ref_, sys_->time_step());
 }
 
 void TriaxialRun::make_stages(bool bottom_servo) {
@@ -157,10 +159,12 @@ void TriaxialRun::attach_membrane() {
   sys_->remove_cylinder_wall();
   const auto &radii = sys_->particles().r;
   const double largest = 2.0 * *std::max_element(radii.begin(), radii.begin() + sys_->particles().size());
-  const double element = prm_.membrane.mesh.element_size > 0.0 ? prm_.membrane.mesh.element_size : 2.0 * largest;
+  const double element =
+      prm_.membrane.mesh.element_size > 0.0 ? prm_.membrane.mesh.element_size : 2.0 * largest;
   const unsigned int n = static_cast<unsigned int>(sys_->wedge().sectors());
-  membrane_ = std::make_unique<coupling::MembraneBoundary>(
-      *sys_, bottom_, top_, prm_.membrane.fem_parameters(R, H, n, element), membrane_material_, prm_.coupling.values);
+  membrane_ = std::make_unique<coupling::MembraneBoundary>(*sys_, bottom_, top_,
+                                                           prm_.membrane.fem_parameters(R, H, n, element),
+                                                           membrane_material_, prm_.coupling.values);
   lateral_ = membrane_.get();
   make_stages(true);
   const fem::Membrane &m = membrane_->membrane();
@@ -169,8 +173,9 @@ void TriaxialRun::attach_membrane() {
               m.n_cells(), m.parameters().mesh.n_phi(), m.parameters().mesh.n_z(), m.parameters().mesh.degree,
               static_cast<unsigned int>(m.n_dofs()), m.parameters().material.youngs_modulus,
               1e3 * m.parameters().material.thickness, membrane_->scheme().name(),
-              prm_.coupling.values.interval > 0 ? (std::to_string(prm_.coupling.values.interval) + " DEM steps").c_str()
-                                                : "automatic");
+              prm_.coupling.values.interval > 0
+                  ? (std::to_string(prm_.coupling.values.interval) + " DEM steps").c_str()
+                  : "automatic");
   t_setup_ += seconds_since(start);
 }
 
@@ -200,7 +205,7 @@ std::array<double, 4> TriaxialRun::love_weber() const {
       in_band += moments[i];
   }
   const common::Mat3 s = sys_->wedge().cylinder_average(all) / volume(),
-                  b = sys_->wedge().cylinder_average(in_band) / band.volume;
+                     b = sys_->wedge().cylinder_average(in_band) / band.volume;
   return {s(2, 2), 0.5 * (s(0, 0) + s(1, 1)), b(2, 2), 0.5 * (b(0, 0) + b(1, 1))};
 }
 
@@ -252,10 +257,10 @@ void TriaxialRun::after_window(Stage stage, const triaxial::Window &w) {
   // The targets: the preparation's stress, an isotropic hold's pressure, else sigma_3.
   const double sigma3 = prm_.loading.confining_stress;
   const double lateral = stage == Stage::isotropic ? stages_->held_stress() : sigma3;
-  const double target = stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress
-                                                                                      : lateral;
-  progress_.window(triaxial::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0, w.radial / lateral - 1.0,
-                   w.unbalanced, w.porosity);
+  const double target =
+      stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress : lateral;
+  progress_.window(triaxial::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0,
+                   w.radial / lateral - 1.0, w.unbalanced, w.porosity);
 }
 
 void TriaxialRun::write_row(Stage stage, const StressMean &s) {
@@ -265,14 +270,15 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   const double ratio = sa / sr, eps_a = 1.0 - height() / h_ref_;
   const std::array<double, 4> lw = love_weber();
   const double row_time = sys_->time() - previous_row_time_;
-  const double strain_rate = row_time > 0.0 ? std::abs(std::log(height() / previous_row_height_)) / row_time : 0.0;
+  const double strain_rate =
+      row_time > 0.0 ? std::abs(std::log(height() / previous_row_height_)) / row_time : 0.0;
   const double inertial = strain_rate * mean_diameter_ * std::sqrt(prm_.particles.density / p);
   previous_row_time_ = sys_->time(), previous_row_height_ = height();
   std::fprintf(history_,
                "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%u,%.6g\n",
                sys_->time(), triaxial::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), triaxial::unbalanced_force_ratio(*sys_), lw[0],
-               lw[1], lw[2], lw[3], stages_->segment(), inertial);
+               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), triaxial::unbalanced_force_ratio(*sys_),
+               lw[0], lw[1], lw[2], lw[3], stages_->segment(), inertial);
   std::fflush(history_);
   if (membrane_ && prm_.output.membrane_rows > 0 && ++rows_written_ % prm_.output.membrane_rows == 0)
     write_membrane_snapshot(sys_->time());
@@ -280,15 +286,16 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   if (loading && progress_rows_ > 0 && ++shear_rows_ % progress_rows_ == 0)
     std::printf("  %s: segment %u, axial strain %.2f%%, volumetric strain %+.3f%%, sigma_axial %.2f kPa, "
                 "sigma_radial %.2f kPa, ratio %.3f\n",
-                triaxial::stage_name(stage), stages_->segment(), 100.0 * eps_a, 100.0 * (1.0 - v / v_ref_), sa / 1e3,
-                sr / 1e3, ratio);
+                triaxial::stage_name(stage), stages_->segment(), 100.0 * eps_a, 100.0 * (1.0 - v / v_ref_),
+                sa / 1e3, sr / 1e3, ratio);
   if (loading) {
     max_inertial_number_ = std::max(max_inertial_number_, inertial);
     if (inertial > 1e-3 && !warned_inertial_) {
       warned_inertial_ = true;
-      std::printf("warning: inertial number I = %.2g > 1e-3 at axial strain %.3f%% (strain rate %.3g 1/s): the "
-                  "loading is not quasi-static; lower Loading/Strain rate\n",
-                  inertial, 100.0 * eps_a, strain_rate);
+      std::printf(
+          "warning: inertial number I = %.2g > 1e-3 at axial strain %.3f%% (strain rate %.3g 1/s): the "
+          "loading is not quasi-static; lower Loading/Strain rate\n",
+          inertial, 100.0 * eps_a, strain_rate);
     }
   }
   // The peak is a property of the material response: rows within the start-up ramp are
@@ -323,14 +330,14 @@ void TriaxialRun::prepare() {
                              (to_target ? "Preparation/Target porosity = " + fmt(p.target_porosity)
                                         : std::string("rest (Preparation/Target porosity = 0)")) +
                              " within Preparation/Maximum steps = " + std::to_string(p.max_steps) +
-                             ": porosity " + fmt(w.porosity) + ", sigma_axial " +
-                             fmt(w.axial) + " Pa, unbalanced force ratio " + fmt(w.unbalanced));
+                             ": porosity " + fmt(w.porosity) + ", sigma_axial " + fmt(w.axial) +
+                             " Pa, unbalanced force ratio " + fmt(w.unbalanced));
   if (to_target && outcome == triaxial::Stages::Outcome::rest)
-    throw common::InputError("Preparation/Target porosity = " + fmt(p.target_porosity) +
-                          " is denser than this preparation reaches: the packing came to rest at porosity " +
-                          fmt(w.porosity) + " with Preparation/Friction = " + fmt(p.friction) +
-                          " under " + fmt(stress) +
-                          " Pa; lower Preparation/Friction or raise the target porosity");
+    throw common::InputError(
+        "Preparation/Target porosity = " + fmt(p.target_porosity) +
+        " is denser than this preparation reaches: the packing came to rest at porosity " + fmt(w.porosity) +
+        " with Preparation/Friction = " + fmt(p.friction) + " under " + fmt(stress) +
+        " Pa; lower Preparation/Friction or raise the target porosity");
   if (std::abs(sys_->cylinder_wall().radius() - R) > 0.0)
     throw std::logic_error("TriaxialRun::prepare: the mould moved");
   // The test: its frictions from zero tangential forces (the consolidation sets the walls).
@@ -343,10 +350,11 @@ void TriaxialRun::prepare() {
   prepared_porosity_ = w.porosity;
   prepared_height_ = height();
   t_preparation_ = seconds_since(start);
-  std::printf("prepared after %llu steps (%.2f s): porosity %.4f, H = %.3f mm, sigma_axial = %.2f kPa, unbalanced "
-              "force ratio %.2g\n",
-              static_cast<unsigned long long>(preparation_steps_), t_preparation_, prepared_porosity_,
-              1e3 * height(), w.axial / 1e3, w.unbalanced);
+  std::printf(
+      "prepared after %llu steps (%.2f s): porosity %.4f, H = %.3f mm, sigma_axial = %.2f kPa, unbalanced "
+      "force ratio %.2g\n",
+      static_cast<unsigned long long>(preparation_steps_), t_preparation_, prepared_porosity_, 1e3 * height(),
+      w.axial / 1e3, w.unbalanced);
 }
 
 triaxial::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
@@ -355,17 +363,16 @@ triaxial::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
   triaxial::Window w;
   const bool done = stages_->consolidate(s3, lateral_servo, l.strain_rate, l.consolidation_max_steps, w);
   if (!done)
-    throw std::runtime_error("consolidation" + std::string(membrane_ ? " under the membrane" : "") +
-                             " did not reach Loading/Confining stress = " + fmt(s3) +
-                             " Pa within Loading/Consolidation tolerance = " + fmt(tol) +
-                             " and Loading/Consolidation unbalanced force ratio = " +
-                             fmt(l.consolidation_unbalanced) + " and Loading/Consolidation creep fraction = " +
-                             fmt(l.consolidation_creep) + " in Loading/Consolidation maximum steps = " +
-                             std::to_string(l.consolidation_max_steps) + ": last window sigma_axial = " +
-                             fmt(w.axial) + " Pa (the bottom platen " + fmt(w.bottom) + " Pa), sigma_radial = " +
-                             fmt(w.radial) +
-                             " Pa, unbalanced force ratio " + fmt(w.unbalanced) + ", creep rate " +
-                             fmt(w.creep_rate) + " 1/s");
+    throw std::runtime_error(
+        "consolidation" + std::string(membrane_ ? " under the membrane" : "") +
+        " did not reach Loading/Confining stress = " + fmt(s3) +
+        " Pa within Loading/Consolidation tolerance = " + fmt(tol) +
+        " and Loading/Consolidation unbalanced force ratio = " + fmt(l.consolidation_unbalanced) +
+        " and Loading/Consolidation creep fraction = " + fmt(l.consolidation_creep) +
+        " in Loading/Consolidation maximum steps = " + std::to_string(l.consolidation_max_steps) +
+        ": last window sigma_axial = " + fmt(w.axial) + " Pa (the bottom platen " + fmt(w.bottom) +
+        " Pa), sigma_radial = " + fmt(w.radial) + " Pa, unbalanced force ratio " + fmt(w.unbalanced) +
+        ", creep rate " + fmt(w.creep_rate) + " 1/s");
   return w;
 }
 
@@ -390,9 +397,10 @@ void TriaxialRun::consolidate() {
                             bottom_, top_);
   triaxial::Window w = consolidate_stage(prm_.lateral.type != LateralKind::fixed_cylinder);
   if (prm_.lateral.membrane()) {
-    std::printf("consolidated in the mould after %llu steps: sigma_axial = %.2f kPa, sigma_radial = %.2f kPa\n",
-                static_cast<unsigned long long>(sys_->steps_done() - preparation_steps_), w.axial / 1e3,
-                w.radial / 1e3);
+    std::printf(
+        "consolidated in the mould after %llu steps: sigma_axial = %.2f kPa, sigma_radial = %.2f kPa\n",
+        static_cast<unsigned long long>(sys_->steps_done() - preparation_steps_), w.axial / 1e3,
+        w.radial / 1e3);
     attach_membrane();
     w = consolidate_stage(true);
   }
@@ -405,9 +413,9 @@ void TriaxialRun::consolidate() {
   std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa (bottom platen %.2f kPa), "
               "sigma_radial = %.2f kPa, H = %.3f mm (the platens moved %+.1f / %+.1f um), porosity %.4f, "
               "coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
-              static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3, w.bottom / 1e3,
-              w.radial / 1e3, 1e3 * height(), 1e6 * bottom_travel_, 1e6 * top_travel_, consolidated_porosity_,
-              sys_->coordination_number(), w.unbalanced, w.creep_rate);
+              static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3,
+              w.bottom / 1e3, w.radial / 1e3, 1e3 * height(), 1e6 * bottom_travel_, 1e6 * top_travel_,
+              consolidated_porosity_, sys_->coordination_number(), w.unbalanced, w.creep_rate);
   write_membrane_snapshot(sys_->time());
 }
 
@@ -424,7 +432,8 @@ void TriaxialRun::load() {
   // About ten progress lines, each with the stresses of a history row (interval averages); a
   // stress-controlled path prints its windows instead.
   const double steps = program.path_strain(c) / (c.strain_rate * sys_->time_step());
-  progress_rows_ = steps > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(steps / interval_steps_ / 10)) : 0;
+  progress_rows_ =
+      steps > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(steps / interval_steps_ / 10)) : 0;
   stages_->begin_loading();
   program.run(*stages_, c);
   if (row_.n > 0)
@@ -432,15 +441,17 @@ void TriaxialRun::load() {
   t_shear_ = seconds_since(start);
   write_membrane_snapshot(sys_->time());
   if (program.stage() == Stage::shear && ramp_peak_ratio_ > peak_ratio_)
-    std::printf("warning: the stress ratio within the start-up ramp (%.3f, Loading/Ramp strain = %g) exceeds the "
-                "peak past it (%.3f): the start-up is not quasi-static; lower Loading/Strain rate or raise "
-                "Loading/Ramp strain\n",
-                ramp_peak_ratio_, c.ramp_strain, peak_ratio_);
+    std::printf(
+        "warning: the stress ratio within the start-up ramp (%.3f, Loading/Ramp strain = %g) exceeds the "
+        "peak past it (%.3f): the start-up is not quasi-static; lower Loading/Strain rate or raise "
+        "Loading/Ramp strain\n",
+        ramp_peak_ratio_, c.ramp_strain, peak_ratio_);
   for (const triaxial::TurningPoint &t : stages_->turning_points())
-    std::printf("  turning point %u (%s): axial strain %.4f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, q %.2f "
-                "kPa\n",
-                t.segment, t.target.c_str(), 100.0 * t.axial_strain, t.axial / 1e3, t.radial / 1e3,
-                (t.axial - t.radial) / 1e3);
+    std::printf(
+        "  turning point %u (%s): axial strain %.4f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa, q %.2f "
+        "kPa\n",
+        t.segment, t.target.c_str(), 100.0 * t.axial_strain, t.axial / 1e3, t.radial / 1e3,
+        (t.axial - t.radial) / 1e3);
 }
 
 void TriaxialRun::write_final_packing() const {
@@ -463,7 +474,8 @@ void TriaxialRun::write_final_packing() const {
 void TriaxialRun::write_summary() const {
   const dem::PhaseTimes &t = sys_->phase_times();
   const double wall = t_setup_ + t_preparation_ + t_consolidation_ + t_shear_;
-  const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
+  const double n = static_cast<double>(sys_->particles().size()),
+               steps = static_cast<double>(sys_->steps_done());
   // nlohmann::json writes a NaN (or an infinity) as null: a reader sees "not measured".
   using Json = nlohmann::ordered_json;
   Json lateral = "rigid cylinder";
@@ -560,31 +572,36 @@ double TriaxialRun::astm_correction() const {
 
 void TriaxialRun::print_timing() const {
   const dem::PhaseTimes &t = sys_->phase_times();
-  const double n = static_cast<double>(sys_->particles().size()), steps = static_cast<double>(sys_->steps_done());
+  const double n = static_cast<double>(sys_->particles().size()),
+               steps = static_cast<double>(sys_->steps_done());
   if (prm_.loading.program->stage() == Stage::shear)
-    std::printf("peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
-                "ratio %.4f)\n",
-                peak_ratio_, 100.0 * strain_at_peak_, 100.0 * prm_.loading.ramp_strain, shear_start_ratio_);
+    std::printf(
+        "peak stress ratio %.3f at %.2f%% axial strain (past the %.2f%% start-up ramp; shear started at "
+        "ratio %.4f)\n",
+        peak_ratio_, 100.0 * strain_at_peak_, 100.0 * prm_.loading.ramp_strain, shear_start_ratio_);
   const double membrane_s = membrane_ ? membrane_->membrane_seconds() : 0.0;
   const double coupling_s = membrane_ ? membrane_->coupling_seconds() + t.external : 0.0;
-  std::printf("timing (s): setup %.2f, preparation %.2f, consolidation %.2f, shear %.2f (of which history output "
-              "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f, images %.2f, membrane %.2f, "
-              "coupling %.2f "
-              "(contacts %.2f, exchanges %.2f); %.0f steps, %.3g particle-steps/s\n",
-              t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces - t.external,
-              t.integration, t.images, membrane_s, coupling_s, t.external, coupling_s - t.external, steps,
-              n * steps / t.total());
+  std::printf(
+      "timing (s): setup %.2f, preparation %.2f, consolidation %.2f, shear %.2f (of which history output "
+      "%.2f); stepping: neighbour search %.2f, forces %.2f, integration %.2f, images %.2f, membrane %.2f, "
+      "coupling %.2f "
+      "(contacts %.2f, exchanges %.2f); %.0f steps, %.3g particle-steps/s\n",
+      t_setup_, t_preparation_, t_consolidation_, t_shear_, t_output_, t.search, t.forces - t.external,
+      t.integration, t.images, membrane_s, coupling_s, t.external, coupling_s - t.external, steps,
+      n * steps / t.total());
   if (membrane_)
-    std::printf("the membrane's own axial stress %.1f Pa at its shortening of %.2f%% (ASTM D4767's correction "
-                "4 E t eps / D: %.1f Pa)\n",
-                membrane_->membrane_axial_stress(), 100.0 * membrane_->membrane_axial_strain(), astm_correction());
+    std::printf(
+        "the membrane's own axial stress %.1f Pa at its shortening of %.2f%% (ASTM D4767's correction "
+        "4 E t eps / D: %.1f Pa)\n",
+        membrane_->membrane_axial_stress(), 100.0 * membrane_->membrane_axial_strain(), astm_correction());
   if (membrane_)
-    std::printf("membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps, the membrane "
-                "contacts evaluated every %u; %lu re-solved with their fastest nodes held at Coupling/Membrane speed "
-                "limit)\n",
-                100.0 * (membrane_s + coupling_s) / (t_setup_ + t_preparation_ + t_consolidation_ + t_shear_),
-                membrane_->exchanges(), membrane_->interval(), membrane_->contacts().hold_steps(),
-                membrane_->held_exchanges());
+    std::printf(
+        "membrane and coupling: %.1f%% of the run's time (%lu exchanges every %u DEM steps, the membrane "
+        "contacts evaluated every %u; %lu re-solved with their fastest nodes held at Coupling/Membrane speed "
+        "limit)\n",
+        100.0 * (membrane_s + coupling_s) / (t_setup_ + t_preparation_ + t_consolidation_ + t_shear_),
+        membrane_->exchanges(), membrane_->interval(), membrane_->contacts().hold_steps(),
+        membrane_->held_exchanges());
 }
 
 void TriaxialRun::run() {

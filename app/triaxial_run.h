@@ -44,10 +44,10 @@
 #include "stage_progress.h"
 #include "triaxial_parameters.h"
 
+#include "dem/system/dem_system.h"
 #include "triaxial/lateral_boundary.h"
 #include "triaxial/rigid_cylinder.h"
 #include "triaxial/stages.h"
-#include "dem/system/dem_system.h"
 
 #include <array>
 #include <cmath>
@@ -103,7 +103,7 @@ private:
   /// Stress servo at `stress` with the Loading entries (gain, speed limit, integral).
   dem::StressServo servo(double stress) const;
   double volume() const { return lateral_->volume(); } ///< enclosed by the lateral boundary (m^3)
-  double height() const { return stages_->height(); }   ///< between the platens (m)
+  double height() const { return stages_->height(); }  ///< between the platens (m)
   /// The Love-Weber average stress over V of the last (recorded) step: sigma_zz and
   /// (sigma_xx + sigma_yy) / 2 of the full cylinder's average (Pa).
   /// lw_axial, lw_lateral, lw_axial_band, lw_lateral_band (Pa) of the last step.
@@ -125,14 +125,15 @@ private:
   TriaxialParameters prm_;
   std::string dir_;
   std::unique_ptr<dem::DemSystem> sys_;
-  std::unique_ptr<triaxial::RigidCylinder> cylinder_;     // the rigid lateral boundary, or the mould
+  std::unique_ptr<triaxial::RigidCylinder> cylinder_; // the rigid lateral boundary, or the mould
   std::unique_ptr<coupling::MembraneBoundary> membrane_;
-  triaxial::LateralBoundary *lateral_ = nullptr;          // the one in use
+  triaxial::LateralBoundary *lateral_ = nullptr; // the one in use
   std::unique_ptr<triaxial::Stages> stages_;
   StageProgress progress_;
   bool signalled_ = false; // a signal was seen before the step now running
   std::size_t bottom_ = 0, top_ = 0;
-  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0, soft_mould_material_ = 0;
+  int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0,
+      soft_mould_material_ = 0;
   unsigned int rows_written_ = 0, snapshots_ = 0;
   std::vector<std::pair<double, std::string>> series_; // membrane.pvd so far: (time (s), .vtu file)
   double solid_volume_ = 0.0;
@@ -146,9 +147,9 @@ private:
   double shear_start_ratio_ = 0.0;                 // sigma_a / sigma_r of the last consolidation window
   double mean_diameter_ = 0.0;                     // of the particles (m): the inertial number's d
   double previous_row_time_ = 0.0, previous_row_height_ = 0.0; // the last history row's (s, m)
-  double max_inertial_number_ = 0.0;               // of the loading's rows
+  double max_inertial_number_ = 0.0;                           // of the loading's rows
   bool warned_inertial_ = false;
-  double bottom_travel_ = 0.0, top_travel_ = 0.0;  // the platens' z motion over the consolidation (m)
+  double bottom_travel_ = 0.0, top_travel_ = 0.0; // the platens' z motion over the consolidation (m)
   double prepared_porosity_ = std::nan(""), prepared_height_ = std::nan(""), consolidated_porosity_ = 0.0;
   bool interrupted_ = false; // by SIGINT / SIGTERM
   // wall-clock seconds per stage

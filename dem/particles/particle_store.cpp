@@ -65,7 +65,8 @@ template <class T> void apply_permutation(std::vector<T> &a, const std::vector<s
 
 void ParticleStore::reorder(const std::vector<std::uint32_t> &perm) {
   if (perm.size() != n_owned_ || n_rows() != n_owned_)
-    throw std::logic_error("ParticleStore::reorder: a permutation of the owned particles, without image rows");
+    throw std::logic_error(
+        "ParticleStore::reorder: a permutation of the owned particles, without image rows");
   apply_permutation(x, perm);
   apply_permutation(v, perm);
   apply_permutation(w, perm);
@@ -86,7 +87,8 @@ std::ptrdiff_t ParticleStore::index_of(std::int64_t particle_id) const {
 }
 
 double ParticleStore::max_radius() const {
-  return n_owned_ == 0 ? 0.0 : *std::max_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(n_owned_));
+  return n_owned_ == 0 ? 0.0
+                       : *std::max_element(r.begin(), r.begin() + static_cast<std::ptrdiff_t>(n_owned_));
 }
 
 void ParticleStore::reserve(std::size_t n) {

@@ -15,13 +15,13 @@ namespace dem {
 
 class ParticleStore {
 public:
-  std::vector<Vec3> x;     ///< centre position (m)
-  std::vector<Vec3> v;     ///< translational velocity (m/s)
-  std::vector<Vec3> w;     ///< spin, angular velocity (rad/s)
-  std::vector<Vec3> f;     ///< force (N)
-  std::vector<Vec3> t;     ///< torque (N m)
-  std::vector<double> r;   ///< radius (m)
-  std::vector<double> m;   ///< mass (kg)
+  std::vector<Vec3> x;             ///< centre position (m)
+  std::vector<Vec3> v;             ///< translational velocity (m/s)
+  std::vector<Vec3> w;             ///< spin, angular velocity (rad/s)
+  std::vector<Vec3> f;             ///< force (N)
+  std::vector<Vec3> t;             ///< torque (N m)
+  std::vector<double> r;           ///< radius (m)
+  std::vector<double> m;           ///< mass (kg)
   std::vector<double> inv_m;       ///< 1/m (1/kg)
   std::vector<double> inv_inertia; ///< 1/I with I = 2/5 m r^2 (1/(kg m^2))
   std::vector<int> material;       ///< index into the MaterialTable

@@ -197,8 +197,8 @@ TEST(TriaxialInputs, IncludedFileNamesItsOwnLines) {
 
   const std::string twice =
       write_file("twice.prm", "subsection Loading\n  set Strain rate = 0.1\n  include " + inner + "\nend\n");
-  EXPECT_EQ(input_error(twice),
-            inner + ":2: Loading/Strain rate is set a second time (first at " + twice + ":2): keep one of them");
+  EXPECT_EQ(input_error(twice), inner + ":2: Loading/Strain rate is set a second time (first at " + twice +
+                                    ":2): keep one of them");
 
   const std::string self = (work_dir() / "self.prm").string();
   write_file("self.prm", "subsection Loading\n  include " + self + "\nend\n");
@@ -307,22 +307,26 @@ TEST(TriaxialInputs, PackingFileWithADuplicatedParticleNamesFileAndLines) {
 // generated sizes and for a packing file's (which the membrane runs of that size failed from:
 // 5 mm cells on the physical specimen's 5 mm balls exit 3 in the consolidation).
 TEST(TriaxialInputs, MembraneFinerThanItsParticlesIsRefusedNamingTheEntry) {
-  const std::string membrane = "subsection Lateral boundary\n  set Type = membrane\nend\n"
-                               "subsection Membrane\n  subsection Mesh\n    set Element size = 0.004\n  end\nend\n";
+  const std::string membrane =
+      "subsection Lateral boundary\n  set Type = membrane\nend\n"
+      "subsection Membrane\n  subsection Mesh\n    set Element size = 0.004\n  end\nend\n";
   const std::string generated = write_file("fine_generated.prm", membrane);
   EXPECT_EQ(input_error(generated),
-            generated + ":6: Membrane/Mesh/Element size = 0.004 is out of range: must be >= 1.5 x the largest "
-                        "particle diameter (0.007500 m), or 0 (twice it): a membrane finer than its contacts has "
-                        "shapes no particle holds");
+            generated +
+                ":6: Membrane/Mesh/Element size = 0.004 is out of range: must be >= 1.5 x the largest "
+                "particle diameter (0.007500 m), or 0 (twice it): a membrane finer than its contacts has "
+                "shapes no particle holds");
   // The packing file's largest sphere (d = 3.2 mm) sets the bound, not Particles/Diameters.
-  const std::string csv = write_file("two.csv", "x,y,z,r\n0.01,0.005,0.003,0.0015\n0.012,0.009,0.01,0.0016\n");
+  const std::string csv =
+      write_file("two.csv", "x,y,z,r\n0.01,0.005,0.003,0.0015\n0.012,0.009,0.01,0.0016\n");
   const std::string from_file =
-      write_file("fine_file.prm", membrane + "subsection Particles\n  set Source = file\n  set File = " + csv +
-                                      "\nend\n");
+      write_file("fine_file.prm",
+                 membrane + "subsection Particles\n  set Source = file\n  set File = " + csv + "\nend\n");
   const std::string log = refused_before_any_work(from_file);
-  EXPECT_TRUE(contains(log, from_file + ":6: Membrane/Mesh/Element size = 0.004 is out of range: must be >= 1.5 x "
-                                        "the largest particle diameter (0.004800 m in " +
-                                        csv + ")"))
+  EXPECT_TRUE(contains(log, from_file +
+                                ":6: Membrane/Mesh/Element size = 0.004 is out of range: must be >= 1.5 x "
+                                "the largest particle diameter (0.004800 m in " +
+                                csv + ")"))
       << log;
   EXPECT_NO_THROW(app::read_parameters(from_file, {"Membrane/Mesh/Element size=0.00481"}));
   EXPECT_NO_THROW(app::read_parameters(from_file, {"Membrane/Mesh/Element size=0"}));
@@ -373,7 +377,7 @@ TEST(TriaxialInputs, ThreadsAreCappedAtTheCores) {
   std::string log;
   EXPECT_EQ(
       run_triaxial("run " + short_case() + " --output " + full.string() + " --set \"Numerics/Threads=1024\"",
-               log),
+                   log),
       2);
   EXPECT_TRUE(contains(log, "triaxial: warning: Numerics/Threads = 1024 is more than the " +
                                 std::to_string(cores) + " cores this run may use; using " +
@@ -400,8 +404,8 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
   // A rerun that fails (consolidation not reached: exit 1) leaves no old summary beside its
   // new history: --overwrite removed the program's files first, and nothing else.
   EXPECT_EQ(run_triaxial("run " + prm + " --output " + out.string() +
-                         " --overwrite --set \"Loading/Consolidation maximum steps=1000\"",
-                     log),
+                             " --overwrite --set \"Loading/Consolidation maximum steps=1000\"",
+                         log),
             1)
       << log;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
@@ -438,8 +442,8 @@ TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
   fs::remove_all(out);
   std::string log;
   ASSERT_EQ(run_triaxial("run " + short_case() + " --output " + out.string() +
-                         " --set \"Output/Final packing=final.h5\"",
-                     log),
+                             " --set \"Output/Final packing=final.h5\"",
+                         log),
             0)
       << log;
   const std::string summary = read_text(out / "summary.json");
