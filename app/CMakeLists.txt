@@ -17,12 +17,16 @@ find_package(MPI REQUIRED COMPONENTS C)
 add_library(wedge_app
   stage_progress.cpp
   entry_checks.cpp
+  hdf5_file.cpp
   interrupt.cpp
   output_folder.cpp
   packing_file.cpp
   packing_hdf5.cpp
   packing_overlaps.cpp
   parameter_file.cpp
+  plots.cpp
+  results_file.cpp
+  snapshot.cpp
   specimen_capacity.cpp
   specimen_packing.cpp
   thread_limit.cpp
@@ -34,7 +38,8 @@ target_include_directories(wedge_app SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
 # Public: the HDF5 tests write malformed files with the C API.
 target_include_directories(wedge_app SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(wedge_app PRIVATE ${DEAL_II_USER_DEFINITIONS} ${HDF5_DEFINITIONS}
-                                             WEDGE_TRIAX_VERSION="${PROJECT_VERSION}")
+                                             WEDGE_TRIAX_VERSION="${PROJECT_VERSION}"
+                                             WEDGE_PLOT_SCRIPT="${PROJECT_SOURCE_DIR}/scripts/plot_results.py")
 target_link_libraries(wedge_app PUBLIC nlohmann_json::nlohmann_json wedge_membrane_coupling wedge_triaxial wedge_packing wedge_io wedge_dem ${HDF5_C_LIBRARIES} MPI::MPI_C
   PRIVATE $<IF:$<CONFIG:Debug>,${DEAL_II_TARGET_DEBUG},${DEAL_II_TARGET_RELEASE}>)
 

@@ -1,7 +1,10 @@
 #include "entry_checks.h"
 
 #include "entry_error.h"
+#include "output_folder.h"
 #include "packing_file.h"
+#include "plots.h"
+#include "results_file.h"
 
 #include "dem/contact/contact_models.h"
 
@@ -15,6 +18,20 @@ void fraction(double value, const char *entry) {
   require_entry(value > 0.0 && value <= 1.0, entry, value, "in (0, 1]");
 }
 } // namespace
+
+std::vector<std::string> program_outputs() {
+  return {history_file,
+          summary_file,
+          parameters_file,
+          membrane_series_file,
+          membrane_snapshot_files,
+          ResultsFile::table_file,
+          ResultsFile::xdmf_file,
+          ResultsFile::snapshot_files,
+          ResultsFile::profiles_file,
+          plot_files[0],
+          plot_files[1]};
+}
 
 void check_entries(const TriaxialParameters &prm) {
   const GeometryParameters &g = prm.geometry;
@@ -50,6 +67,10 @@ void check_entries(const TriaxialParameters &prm) {
   if (prm.preparation.method == PreparationMethod::compaction)
     positive(prm.preparation.porosity_tolerance, "Preparation/Porosity tolerance", "per window");
 
+  if (prm.lateral.membrane()) // 0 would freeze the membrane where it is mounted
+    positive(prm.coupling.values.approach_speed, "Coupling/Membrane speed limit", "m/s");
+
+  positive(prm.output.progress_interval, "Output/Progress interval", "s");
   positive(prm.output.interval, "Output/Interval", prm.output.unit == IntervalUnit::seconds ? "s" : "steps");
   fraction(prm.numerics.time_step_factor, "Numerics/Time step factor");
 
@@ -63,9 +84,14 @@ void check_entries(const TriaxialParameters &prm) {
   };
   if (f.find('/') != std::string::npos || f == "." || f == "..")
     refuse("must be a file name in the output folder (--output), without '/'");
-  if (f == history_file || f == summary_file)
-    refuse("is the name of another output of the program (" + std::string(history_file) + ", " +
-           summary_file + ")");
+  std::string others;
+  bool taken = false;
+  for (const std::string &o : program_outputs()) {
+    others += (others.empty() ? "" : ", ") + o;
+    taken = taken || is_output(f, o);
+  }
+  if (taken)
+    refuse("is the name of another output of the program (" + others + ")");
   if (packing_format(f) == PackingFormat::unknown)
     refuse("must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)");
 }

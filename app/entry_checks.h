@@ -7,6 +7,9 @@
 // a file of the output folder that is none of the program's other outputs.
 #include "triaxial_parameters.h"
 
+#include <string>
+#include <vector>
+
 namespace app {
 
 /// The outputs the program writes beside Output/Final packing, in the output folder.
@@ -15,6 +18,12 @@ constexpr const char *history_file = "history.csv";
 constexpr const char *membrane_snapshot_files = "membrane_*.vtu";
 constexpr const char *membrane_series_file = "membrane.pvd";
 constexpr const char *summary_file = "summary.json";
+/// The run's effective parameters (TriaxialParameters::effective).
+constexpr const char *parameters_file = "parameters.prm";
+
+/// The program's outputs beside Output/Final packing in the output folder ("prefix*suffix": a
+/// numbered series): what --overwrite removes, and what the final packing may not be called.
+std::vector<std::string> program_outputs();
 
 /// Throws EntryError naming the first "Section/Entry" out of its range.
 void check_entries(const TriaxialParameters &prm);

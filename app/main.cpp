@@ -1,5 +1,5 @@
 // triaxial: the command line of the DEM triaxial test on the periodic wedge.
-//   triaxial run CASE.prm [--output DIR] [--overwrite] [--set "Section/Entry=value"]...
+//   triaxial run CASE.prm [--output DIR] [--overwrite] [--quiet] [--set "Section/Entry=value"]...
 //   triaxial print-parameters | --help | --version
 // Exit codes: 0 success, 1 other failure (I/O, consolidation not reached), 2 bad input
 // (command line, parameter file, packing file, output folder), 3 numerical instability,
@@ -21,6 +21,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <unistd.h>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -29,12 +30,15 @@ namespace {
 
 const char *const usage =
     "usage:\n"
-    "  triaxial run CASE.prm [--output DIR] [--overwrite] [--set \"Section/Entry=value\"]...\n"
+    "  triaxial run CASE.prm [--output DIR] [--overwrite] [--quiet] [--set \"Section/Entry=value\"]...\n"
     "  triaxial print-parameters   every parameter with its default, range and documentation\n"
     "  triaxial --help | --version\n"
-    "Outputs in DIR (default ./output): history.csv, summary.json, the final packing.  A DIR\n"
-    "that is not empty is refused unless --overwrite is given, which first removes exactly\n"
-    "those files of an earlier run.\n"
+    "Outputs in DIR (default ./output): parameters.prm, history.csv, summary.json, the final\n"
+    "packing, results.h5 + results.xdmf (snapshots of particles, contacts, membrane),\n"
+    "profiles.csv, the plots.  A DIR that is not empty is refused unless --overwrite is given,\n"
+    "which first removes exactly those files of an earlier run.\n"
+    "Progress: on a terminal a line per stage updated in place, in a log a line every\n"
+    "Output/Progress interval seconds; --quiet prints none.\n"
     "SIGINT / SIGTERM stop the run after the current history row and write the state reached\n"
     "(summary.json \"interrupted\": true).\n"
     "Exit codes: 0 success, 1 failure, 2 bad input (parameters, packing file, output folder),\n"
@@ -49,11 +53,15 @@ int run(int argc, char **argv) {
   std::string output = "output";
   std::vector<std::string> overrides;
   bool overwrite = false;
+  app::StageProgress::Mode progress = ::isatty(STDOUT_FILENO) ? app::StageProgress::Mode::terminal
+                                                                : app::StageProgress::Mode::log;
   for (int a = 3; a < argc; ++a) {
     if (!std::strcmp(argv[a], "--output") && a + 1 < argc) {
       output = argv[++a];
     } else if (!std::strcmp(argv[a], "--overwrite")) {
       overwrite = true;
+    } else if (!std::strcmp(argv[a], "--quiet")) {
+      progress = app::StageProgress::Mode::quiet;
     } else if (!std::strcmp(argv[a], "--set") && a + 1 < argc) {
       overrides.emplace_back(argv[++a]);
     } else {
@@ -64,11 +72,10 @@ int run(int argc, char **argv) {
   // Everything is parsed and validated before any work starts.
   app::TriaxialParameters prm = app::read_parameters(file, overrides);
   prm.numerics.threads = app::capped_threads(prm.numerics.threads, app::available_cores(), std::cerr);
-  const app::OutputFolder folder(output,
-                                 {app::history_file, app::summary_file, prm.output.final_packing,
-                                  app::membrane_series_file, app::membrane_snapshot_files},
-                                 overwrite);
-  app::TriaxialRun(prm, folder).run();
+  std::vector<std::string> outputs = app::program_outputs();
+  outputs.insert(outputs.begin() + 3, prm.output.final_packing);
+  const app::OutputFolder folder(output, outputs, overwrite);
+  app::TriaxialRun(prm, folder, progress).run();
   const int signal = app::interrupt_signal();
   return signal != 0 ? app::interrupted_exit_code(signal) : 0;
 }

@@ -79,24 +79,23 @@ void OutputFolder::prepare() const {
   fs::create_directories(path_);
   if (!overwrite_)
     return;
-  for (const std::string &o : outputs_) {
-    const std::size_t star = o.find('*');
-    if (star == std::string::npos) {
-      fs::remove(file(o));
-      continue;
-    }
-    // "prefix*suffix": a numbered series (membrane_00012.vtu).
-    const std::string prefix = o.substr(0, star), suffix = o.substr(star + 1);
-    std::vector<fs::path> series;
-    for (const fs::directory_entry &e : fs::directory_iterator(path_)) {
-      const std::string name = e.path().filename().string();
-      if (e.is_regular_file() && name.size() >= prefix.size() + suffix.size() && name.rfind(prefix, 0) == 0 &&
-          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
-        series.push_back(e.path());
-    }
-    for (const fs::path &f : series)
-      fs::remove(f);
-  }
+  // A numbered series ("prefix*suffix") is every file that matches it.
+  std::vector<fs::path> own;
+  for (const fs::directory_entry &e : fs::directory_iterator(path_))
+    for (const std::string &o : outputs_)
+      if (e.is_regular_file() && is_output(e.path().filename().string(), o))
+        own.push_back(e.path());
+  for (const fs::path &f : own)
+    fs::remove(f);
+}
+
+bool is_output(const std::string &name, const std::string &output) {
+  const std::size_t star = output.find('*');
+  if (star == std::string::npos)
+    return name == output;
+  const std::string prefix = output.substr(0, star), suffix = output.substr(star + 1);
+  return name.size() >= prefix.size() + suffix.size() && name.rfind(prefix, 0) == 0 &&
+         name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 } // namespace app

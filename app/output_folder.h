@@ -9,6 +9,9 @@
 
 namespace app {
 
+/// Whether the file `name` is the output `output` ("prefix*suffix": one of its numbered series).
+bool is_output(const std::string &name, const std::string &output);
+
 class OutputFolder {
 public:
   /// Checks, leaving no trace: the folder is empty or absent (or `overwrite`), and it can be

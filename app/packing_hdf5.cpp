@@ -1,9 +1,9 @@
 #include "packing_hdf5.h"
 
+#include "hdf5_file.h"
+
 #include "common/error.h"
 #include "dem/io/atomic_file.h"
-
-#include <hdf5.h>
 
 #include <stdexcept>
 #include <vector>
@@ -11,24 +11,6 @@
 namespace app {
 
 namespace {
-
-// Closes an HDF5 handle on scope exit with the matching H5*close.
-class Handle {
-public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(const Handle &) = delete;
-  Handle &operator=(const Handle &) = delete;
-  ~Handle() {
-    if (id_ >= 0)
-      close_(id_);
-  }
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-
-private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
 
 // Reads the dataset `name` of `columns` doubles per row (1: a vector), row-major; an absent
 // optional dataset gives an empty vector and present = false.
@@ -40,8 +22,8 @@ std::vector<double> read_dataset(hid_t file, const std::string &path, const char
       throw common::InputError(path + ": dataset '/" + name + "' is missing");
     return {};
   }
-  const Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  const Handle space(H5Dget_space(set.get()), H5Sclose);
+  const Hdf5Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
+  const Hdf5Handle space(H5Dget_space(set.get()), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.get());
   hsize_t dims[2] = {0, 0};
   H5Sget_simple_extent_dims(space.get(), dims, nullptr);
@@ -64,17 +46,6 @@ std::vector<common::Vec3> rows_of_three(const std::vector<double> &v) {
   return out;
 }
 
-void write_dataset(hid_t file, const std::string &path, const char *name, const std::vector<double> &values,
-                   int columns) {
-  const hsize_t dims[2] = {values.size() / columns, static_cast<hsize_t>(columns)};
-  const Handle space(H5Screate_simple(columns == 1 ? 1 : 2, dims, nullptr), H5Sclose);
-  const Handle set(H5Dcreate2(file, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-                   H5Dclose);
-  if (!set.valid() || (!values.empty() && H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL,
-                                                   H5P_DEFAULT, values.data()) < 0))
-    throw std::runtime_error("cannot write dataset '/" + std::string(name) + "' of '" + path + "'");
-}
-
 std::vector<double> flatten(const std::vector<common::Vec3> &v) {
   std::vector<double> out;
   out.reserve(3 * v.size());
@@ -90,7 +61,7 @@ dem::PackingData read_packing_hdf5(const std::string &path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   if (H5Fis_hdf5(path.c_str()) <= 0)
     throw common::InputError("packing file '" + path + "' does not exist or is not an HDF5 file");
-  const Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
+  const Hdf5Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!file.valid())
     throw common::InputError("cannot open packing file '" + path + "'");
   bool present = false, has_velocities = false, has_spins = false;
@@ -107,19 +78,15 @@ dem::PackingData read_packing_hdf5(const std::string &path) {
 
 void write_packing_hdf5(const std::string &path, const dem::PackingData &p) {
   p.validate(path);
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   dem::write_atomically(path, [&](const std::string &temporary) {
-    const Handle file(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-    if (!file.valid())
-      throw std::runtime_error("cannot create '" + temporary + "' (for '" + path + "')");
-    write_dataset(file.get(), path, "positions", flatten(p.positions), 3);
-    write_dataset(file.get(), path, "radii", p.radii, 1);
+    Hdf5Writer file(temporary, path);
+    file.write("positions", flatten(p.positions), 3);
+    file.write("radii", p.radii);
     if (p.has_motion()) {
-      write_dataset(file.get(), path, "velocities", flatten(p.velocities), 3);
-      write_dataset(file.get(), path, "spins", flatten(p.spins), 3);
+      file.write("velocities", flatten(p.velocities), 3);
+      file.write("spins", flatten(p.spins), 3);
     }
-    if (H5Fflush(file.get(), H5F_SCOPE_GLOBAL) < 0)
-      throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
+    file.flush();
   });
 }
 

@@ -9,6 +9,7 @@
 #include "dem/packing/wedge_region.h"
 #include "dem/system/dem_settings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -76,22 +77,32 @@ dem::PackingData lattice(const TriaxialParameters &prm, const dem::WedgeRegion &
   return p;
 }
 
-dem::PackingData from_file(const std::string &path, const GeometryParameters &geometry) {
+dem::PackingData from_file(const std::string &path, const TriaxialParameters &prm) {
   const dem::PackingData p = read_packing_file(path);
   // A sphere may straddle the periodic planes (its image covers the other side), not a wall:
-  // rho + r <= R and r <= z <= H - r, up to the overlap the DEM accepts in an input packing (a
-  // packing saved under stress touches its walls with the contact overlaps; the DEM then checks
-  // every overlap against the same limit).
-  const double R = geometry.radius, H = geometry.height;
+  // r <= z <= H - r and, in a rigid cylinder, rho + r <= R, up to the overlap the DEM accepts in
+  // an input packing (a packing saved under stress touches its walls with the contact overlaps;
+  // the DEM then checks every overlap against the same limit).  Under the membrane the lateral
+  // surface is the membrane's: a packing it let bulge past R starts in a mould fitted to it
+  // (mould_radius).
+  const double R = prm.geometry.radius, H = prm.geometry.height;
   const double allowance = dem::DemSettings().input_overlap_limit;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const common::Vec3 &x = p.positions[i];
-    const double r = p.radii[i], eps = allowance * r;
-    if (std::hypot(x.x(), x.y()) + r > R + eps || x.z() - r < -eps || x.z() + r > H + eps)
-      throw common::InputError(path + ": particle " + std::to_string(i) + " (" + packing_row(path, i) +
-                               ") at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-                               std::to_string(x.z()) +
-                               ") m crosses the cylinder or a platen of the specimen (Geometry)");
+    const double r = p.radii[i], eps = allowance * r, rho = std::hypot(x.x(), x.y());
+    const bool radial = !prm.lateral.membrane() && rho + r > R + eps;
+    if (radial || x.z() - r < -eps || x.z() + r > H + eps) {
+      std::ostringstream s;
+      s << path << ": particle " << i << " (" << packing_row(path, i) << ") at (" << x.x() << ", " << x.y()
+        << ", " << x.z() << ") m crosses the " << (radial ? "cylinder" : "platens")
+        << " of the specimen (Geometry): ";
+      if (radial)
+        s << "it reaches rho + r = " << rho + r << " m; set Geometry/Radius to at least that";
+      else
+        s << "it spans z = " << x.z() - r << " to " << x.z() + r << " m; set Geometry/Height to at least "
+          << x.z() + r << " m, with every sphere above z = 0";
+      throw common::InputError(s.str());
+    }
   }
   check_packing_overlaps(path, p, allowance);
   return p;
@@ -107,6 +118,21 @@ double mould_height(const TriaxialParameters &prm) {
   return prm.geometry.height * (1.0 - p.target_porosity) / (1.0 - prm.particles.porosity);
 }
 
+double mould_radius(const TriaxialParameters &prm, const dem::PackingData &packing) {
+  // Past R by more than the overlap an input packing may have with its walls (a packing saved
+  // under stress touches them with its contact overlaps): the mould is fitted to it.
+  const double R = prm.geometry.radius, allowance = dem::DemSettings().input_overlap_limit;
+  double outer = R;
+  bool beyond = false;
+  if (prm.lateral.membrane() && prm.particles.source == PackingSource::file)
+    for (std::size_t i = 0; i < packing.size(); ++i) {
+      const double reach = std::hypot(packing.positions[i].x(), packing.positions[i].y()) + packing.radii[i];
+      outer = std::max(outer, reach);
+      beyond = beyond || reach > R + allowance * packing.radii[i];
+    }
+  return beyond ? outer : R;
+}
+
 dem::PackingData specimen_packing(const TriaxialParameters &prm) {
   const auto region = std::make_shared<const dem::WedgeRegion>(prm.geometry.radius, 0.0, mould_height(prm),
                                                                static_cast<int>(prm.geometry.n_sectors()));
@@ -114,7 +140,7 @@ dem::PackingData specimen_packing(const TriaxialParameters &prm) {
   case PackingSource::lattice:
     return lattice(prm, *region);
   case PackingSource::file:
-    return from_file(prm.particles.file, prm.geometry);
+    return from_file(prm.particles.file, prm);
   case PackingSource::generation:
     break;
   }

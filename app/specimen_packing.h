@@ -14,6 +14,12 @@ namespace app {
 /// H (1 - n_target) / (1 - n_generated).
 double mould_height(const TriaxialParameters &prm);
 
+/// The radius (m) of the mould the packing starts in: Geometry/Radius, or under the membrane
+/// the packing file's outer extent max(rho + r) where a sphere reaches past R by more than the
+/// input overlap limit (a packing a membrane let bulge, e.g. the final packing of a membrane
+/// run): the mould, a stress servo in the consolidation, then closes on it to sigma_3.
+double mould_radius(const TriaxialParameters &prm, const dem::PackingData &packing);
+
 /// The size distribution of Particles (classes by number or mass, or a uniform range).
 dem::SizeDistribution size_distribution(const ParticleParameters &p);
 

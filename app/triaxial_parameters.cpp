@@ -18,6 +18,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -38,10 +41,15 @@ std::vector<double> doubles(const std::string &list) {
   return out;
 }
 
-/// %g: a default as a user writes it.
+/// A default as a user writes it: the shortest %g that reads back as the same double (0.15,
+/// not 0.14999999999999999), so that print-parameters and parameters.prm lose nothing.
 std::string number(double x) {
   char text[32];
-  std::snprintf(text, sizeof text, "%g", x);
+  for (int digits = 1; digits <= 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x)
+      break;
+  }
   return text;
 }
 
@@ -352,27 +360,25 @@ void CouplingSectionParameters::declare_parameters(ParameterHandler &prm) {
       "2 pi sqrt(m/k) above, and at most zeta T / (2 pi) (zeta the contacts' least damping ratio: a held "
       "force lags by half the hold), never more than the interval; 1 = every step.");
   prm.declare_entry(
-      "Resolve tolerance", dealii::Utilities::to_string(d.resolve_tolerance), Patterns::Double(0, 1),
+      "Resolve tolerance", number(d.resolve_tolerance), Patterns::Double(0, 1),
       "The stabilised scheme keeps the membrane as it is while it balances its new loads to this "
       "(out-of-balance nodal force over the largest nodal load) and the platens did not move.");
   prm.declare_entry(
-      "Maximum motion fraction", dealii::Utilities::to_string(d.max_motion_fraction),
-      Patterns::Double(0, max_double),
+      "Maximum motion fraction", number(d.max_motion_fraction), Patterns::Double(0, max_double),
       "The run stops (exit 3) when the membrane moves in one interval by more than this fraction "
       "of the largest contact overlap, five exchanges in a row: the contacts cannot follow it, the "
       "interval is too long.");
   prm.declare_entry(
-      "Membrane speed limit", dealii::Utilities::to_string(d.approach_speed), Patterns::Double(0, max_double),
+      "Membrane speed limit", number(d.approach_speed), Patterns::Double(0, max_double),
       "The fastest a membrane node moves towards or away from the axis (m/s): an exchange that would "
       "move it farther in one interval is scaled back (as the servo walls' Loading/Servo speed).  "
       "Along the axis the membrane follows the platens.");
   prm.declare_entry(
-      "Axial pre-stretch", dealii::Utilities::to_string(d.axial_prestretch), Patterns::Double(1, 2),
+      "Axial pre-stretch", number(d.axial_prestretch), Patterns::Double(1, 2),
       "The membrane is mounted stretched axially by this factor (its stress-free length is the "
       "specimen's height over it); 1 = mounted slack-free.  Its tension adds a hoop confinement of "
       "about mu t (1 - lambda^-2) / R (0.7 kPa for the default latex, 1.15 and R = 50 mm).");
-  prm.declare_entry("Measured height fraction", dealii::Utilities::to_string(d.measured_height_fraction),
-                    Patterns::Double(0, 1),
+  prm.declare_entry("Measured height fraction", number(d.measured_height_fraction), Patterns::Double(0, 1),
                     "sigma_radial and the band's Love-Weber stresses (history lw_*_band) are measured on the "
                     "membrane's cells whose centres lie within this fraction of the height about mid-height "
                     "(at least the middle row): away from the platens, whose sealed edges carry part of the "
@@ -591,9 +597,28 @@ void OutputParameters::declare_parameters(ParameterHandler &prm) {
       ".csv (CSV text) or .h5 / .hdf5 (HDF5), not history.csv or summary.json.  An interrupted run "
       "(SIGINT, SIGTERM) writes the packing it reached.");
   prm.declare_entry(
-      "Membrane snapshot rows", "10", Patterns::Integer(0),
-      "With the membrane: its deformed shape as membrane_NNNNN.vtu every this many history rows "
-      "(and at the end of each stage), listed with their times in membrane.pvd; 0 = none.");
+      "Snapshot rows", std::to_string(OutputParameters().snapshot_rows), Patterns::Integer(0),
+      "A snapshot of the specimen every this many history rows and at the end of each stage: "
+      "results_NNNNN.h5 (particles, contacts, membrane), listed in results.h5 and results.xdmf "
+      "(ParaView), and with the membrane membrane_NNNNN.vtu in membrane.pvd; 0 = none (results.h5 "
+      "then holds the history only).");
+  prm.declare_entry(
+      "Profile height bins", std::to_string(OutputParameters().height_bins), Patterns::Integer(0, 1000),
+      "At each snapshot, profiles along the height in this many equal slices between the platens "
+      "(porosity, coordination, Love-Weber sigma_zz, sigma_rr, sigma_theta and q, mean particle "
+      "rotation since the stage began, the membrane's radial displacement) into profiles.csv and "
+      "the snapshot's /profiles; 0 = none.");
+  prm.declare_entry("Progress interval", number(OutputParameters().progress_interval), Patterns::Double(0, max_double),
+                    "Wall-clock seconds between progress lines when stdout is a file or a pipe (on a terminal one "
+                    "line per stage is updated in place; --quiet prints none); > 0.");
+  prm.declare_entry("Plots", OutputParameters().plots ? "true" : "false", Patterns::Bool(),
+                    "At the end, stress_strain.png (the stress ratio and the volumetric strain against the axial "
+                    "strain) and profiles.png (the height profiles), by scripts/plot_results.py with Debian's "
+                    "python3-matplotlib; skipped with a message where it is missing.");
+  prm.declare_entry(
+      "Profile radial bins", std::to_string(OutputParameters().radial_bins), Patterns::Integer(0, 1000),
+      "The same along the radius in this many annuli of equal width out to the lateral boundary; 0 = "
+      "none.");
   prm.leave_subsection();
 }
 
@@ -602,7 +627,11 @@ void OutputParameters::parse_parameters(ParameterHandler &prm) {
   interval = prm.get_double("Interval");
   unit = prm.get("Interval unit") == "seconds" ? IntervalUnit::seconds : IntervalUnit::steps;
   final_packing = prm.get("Final packing");
-  membrane_rows = static_cast<unsigned int>(prm.get_integer("Membrane snapshot rows"));
+  snapshot_rows = static_cast<unsigned int>(prm.get_integer("Snapshot rows"));
+  plots = prm.get_bool("Plots");
+  progress_interval = prm.get_double("Progress interval");
+  height_bins = static_cast<unsigned int>(prm.get_integer("Profile height bins"));
+  radial_bins = static_cast<unsigned int>(prm.get_integer("Profile radial bins"));
   prm.leave_subsection();
 }
 
@@ -791,6 +820,15 @@ void print_tree(std::ostream &out, const boost::property_tree::ptree &tree, cons
     }
   }
 }
+
+// Every entry of `prm` with its value, documentation, default and range, as a .prm text.
+void print_handler(std::ostream &out, const ParameterHandler &prm) {
+  std::stringstream json;
+  prm.print_parameters(json, ParameterHandler::JSON | ParameterHandler::KeepDeclarationOrder);
+  boost::property_tree::ptree tree;
+  boost::property_tree::read_json(json, tree);
+  print_tree(out, tree, "");
+}
 } // namespace
 
 TriaxialParameters read_parameters(const std::string &file, const std::vector<std::string> &overrides) {
@@ -831,18 +869,30 @@ TriaxialParameters read_parameters(const std::string &file, const std::vector<st
   } catch (const EntryError &e) {
     throw InputError(source.origin(e.entry()) + ": " + e.what());
   }
+  // The effective parameters re-run from any folder: the packing file by its absolute path; the
+  // wedge by both of its entries, consistent.
+  prm.enter_subsection(ParticleParameters::section);
+  if (!p.particles.file.empty())
+    prm.set("File", std::filesystem::absolute(p.particles.file).lexically_normal().string());
+  prm.leave_subsection();
+  prm.enter_subsection(GeometryParameters::section);
+  prm.set("Number of sectors", static_cast<long int>(p.geometry.n_sectors()));
+  prm.leave_subsection();
+  std::ostringstream effective;
+  effective << "# The effective parameters of a `triaxial run` (deal.II ParameterHandler syntax): " << file;
+  for (const std::string &o : overrides)
+    effective << " --set '" << o << "'";
+  effective << "\n# Re-run as is: triaxial run parameters.prm --output DIR\n\n";
+  print_handler(effective, prm);
+  p.effective = effective.str();
   return p;
 }
 
 void print_parameters(std::ostream &out) {
   ParameterHandler prm;
   TriaxialParameters::declare_parameters(prm);
-  std::stringstream json;
-  prm.print_parameters(json, ParameterHandler::JSON | ParameterHandler::KeepDeclarationOrder);
-  boost::property_tree::ptree tree;
-  boost::property_tree::read_json(json, tree);
   out << "# Parameters of `triaxial run` (deal.II ParameterHandler syntax), every entry at its default.\n\n";
-  print_tree(out, tree, "");
+  print_handler(out, prm);
 }
 
 } // namespace app

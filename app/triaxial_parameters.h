@@ -182,7 +182,11 @@ struct OutputParameters {
   double interval = 1000; ///< between history rows, in `unit`
   IntervalUnit unit = IntervalUnit::steps;
   std::string final_packing = "final_packing.csv"; ///< in the output directory
-  unsigned int membrane_rows = 10; ///< a membrane snapshot (.vtu) every this many history rows; 0: none
+  double progress_interval = 10.0; ///< s of wall time between progress lines in a log
+  bool plots = true; ///< stress_strain.png and profiles.png at the end (plots.h)
+  unsigned int height_bins = 10, radial_bins = 5;  ///< profiles at each snapshot; 0: none that way
+  unsigned int snapshot_rows =
+      20; ///< a snapshot (results_NNNNN.h5, membrane .vtu) every this many history rows; 0: none
 
   void validate() const;
   static void declare_parameters(dealii::ParameterHandler &prm);
@@ -213,6 +217,9 @@ struct TriaxialParameters {
   LoadingParameters loading;
   OutputParameters output;
   NumericsParameters numerics;
+  /// The run's effective parameters (the file with the overrides applied) as a .prm text that
+  /// re-runs it as is: every entry, documented, Particles/File an absolute path (read_parameters).
+  std::string effective;
 
   void validate() const;
   static void declare_parameters(dealii::ParameterHandler &prm);

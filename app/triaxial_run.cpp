@@ -1,13 +1,16 @@
 #include "triaxial_run.h"
 
 #include "entry_checks.h"
+#include "history_columns.h"
 #include "interrupt.h"
 #include "packing_file.h"
+#include "plots.h"
 #include "specimen_packing.h"
 #include "version.h"
 
 #include "coupling/membrane_boundary.h"
 #include "dem/io/atomic_file.h"
+#include "fem/output/membrane_fields.h"
 #include "fem/output/membrane_output.h"
 #include "triaxial/unbalanced_force.h"
 
@@ -19,8 +22,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <map>
 #include <numeric>
+#include <sstream>
 #include <stdexcept>
 
 namespace app {
@@ -37,20 +41,19 @@ std::string fmt(double x) {
 }
 } // namespace
 
-TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output)
-    : prm_(prm), dir_(output.path()) {
+TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output, StageProgress::Mode progress)
+    : prm_(prm), dir_(output.path()), progress_(progress, prm.output.progress_interval), results_(dir_) {
   const auto start = Clock::now();
   make_specimen();
   output.prepare();
+  dem::write_text_atomically(output.file(parameters_file), prm_.effective);
   const std::string path = output.file(history_file);
   history_ = std::fopen(path.c_str(), "w");
   if (!history_)
     throw std::runtime_error("cannot create '" + path + "'");
-  std::fprintf(
-      history_,
-      "time,stage,axial_strain,volumetric_strain,sigma_axial,sigma_radial,deviator,stress_ratio,"
-      "mean_stress,porosity,coordination_number,kinetic_energy,unbalanced_force_ratio,lw_axial,lw_lateral,"
-      "lw_axial_band,lw_lateral_band,segment,inertial_number\n");
+  for (std::size_t c = 0; c < n_history_columns; ++c)
+    std::fprintf(history_, "%s%s", c > 0 ? "," : "", history_columns[c].name);
+  std::fputc('\n', history_);
   t_setup_ = seconds_since(start);
 }
 
@@ -98,6 +101,9 @@ void TriaxialRun::make_specimen() {
   settings.local_damping = prm_.numerics.consolidation_damping;
   settings.threads = static_cast<int>(prm_.numerics.threads);
   settings.wedge_sectors = static_cast<int>(prm_.geometry.n_sectors());
+  const OutputParameters &o = prm_.output;
+  settings.track_rotation =
+      o.snapshot_rows > 0 && o.height_bins + o.radial_bins > 0; // the profiles' rotation
   sys_ = std::make_unique<dem::DemSystem>(mats, settings);
   for (std::size_t i = 0; i < packing.size(); ++i) {
     sys_->add_particle(packing.positions[i], packing.radii[i], ball,
@@ -108,7 +114,12 @@ void TriaxialRun::make_specimen() {
   }
 
   // The walls start as the consolidation wants them; prepare() changes them for its stage.
-  const double R = prm_.geometry.radius, H = mould_height(prm_), sigma3 = prm_.loading.confining_stress;
+  const double R = mould_radius(prm_, packing), H = mould_height(prm_),
+               sigma3 = prm_.loading.confining_stress;
+  if (R > prm_.geometry.radius)
+    std::printf("the packing reaches %.3f mm from the axis, past Geometry/Radius = %.3f mm: the mould starts "
+                "there\n",
+                1e3 * R, 1e3 * prm_.geometry.radius);
   bottom_ = sys_->add_wall(dem::PlaneWall::fixed(common::Vec3::Zero(), common::Vec3::UnitZ(), platen));
   top_ = sys_->add_wall(dem::PlaneWall::servo(common::Vec3(0, 0, H), -common::Vec3::UnitZ(), platen,
                                               0.5 * sys_->wedge().angle() * R * R, servo(sigma3)));
@@ -168,6 +179,7 @@ void TriaxialRun::attach_membrane() {
   lateral_ = membrane_.get();
   make_stages(true);
   const fem::Membrane &m = membrane_->membrane();
+  progress_.end_stage();
   std::printf("membrane: %u cells (%u x %u, degree %u), %u dofs, E = %g Pa, t = %g mm; the mould taken off; "
               "coupling: %s scheme, interval %s\n",
               m.n_cells(), m.parameters().mesh.n_phi(), m.parameters().mesh.n_z(), m.parameters().mesh.degree,
@@ -209,23 +221,93 @@ std::array<double, 4> TriaxialRun::love_weber() const {
   return {s(2, 2), 0.5 * (s(0, 0) + s(1, 1)), b(2, 2), 0.5 * (b(0, 0) + b(1, 1))};
 }
 
-void TriaxialRun::write_membrane_snapshot(double time) {
-  if (!membrane_ || prm_.output.membrane_rows == 0)
+void TriaxialRun::write_snapshot(Stage stage) {
+  // After the last history row, once: a stage's end that is also a periodic snapshot's row
+  // is written once.
+  if (prm_.output.snapshot_rows == 0 || results_.rows() == 0 || results_.has_snapshot_at(results_.rows() - 1))
     return;
-  char name[32];
-  std::snprintf(name, sizeof name, "membrane_%05u.vtu", snapshots_++);
-  fem::write_membrane_vtu(membrane_->membrane_for_output(), dir_ + "/" + name);
-  series_.emplace_back(time, name);
-  // The whole series again at each snapshot, atomically: a reader (ParaView while the run goes
-  // on, or after an interrupted run) sees the last complete one.
-  const std::string path = dir_ + "/" + membrane_series_file;
-  dem::write_atomically(path, [&](const std::string &temporary) {
-    std::ofstream out(temporary);
-    dealii::DataOutBase::write_pvd_record(out, series_);
-    out.close();
-    if (!out)
-      throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
+  const auto start = Clock::now();
+  Snapshot snapshot = particle_snapshot(*sys_, [&](std::size_t j) {
+    return j < sys_->n_walls()         ? sys_->wall(j).material()
+           : sys_->has_cylinder_wall() ? sys_->cylinder_wall().material()
+                                       : membrane_material_;
   });
+  snapshot.stage = triaxial::stage_name(stage);
+  snapshot.history_row = results_.rows() - 1;
+  if (membrane_) {
+    fem::Membrane &m = membrane_->membrane_for_output();
+    const fem::MembraneFields f = fem::membrane_fields(m, membrane_->contact_forces());
+    for (std::size_t I = 0; I < f.position.size(); ++I)
+      for (unsigned int i = 0; i < 3; ++i) {
+        snapshot.node_position.push_back(f.position[I][i]);
+        snapshot.node_displacement.push_back(f.displacement[I][i]);
+      }
+    snapshot.contact_pressure = f.contact_pressure;
+    for (const auto &q : f.quads)
+      snapshot.quads.insert(snapshot.quads.end(), q.begin(), q.end());
+    snapshot.stretch_1 = f.stretch_1;
+    snapshot.stretch_2 = f.stretch_2;
+    membrane_profile(f, snapshot);
+    // The same state as a .vtu series (ParaView's own reader, the curved cells and the stresses).
+    char name[32];
+    std::snprintf(name, sizeof name, "membrane_%05zu.vtu", series_.size());
+    fem::write_membrane_vtu(m, dir_ + "/" + name, membrane_->contact_forces());
+    series_.emplace_back(sys_->time(), name);
+    // The whole series again at each snapshot, atomically: a reader (ParaView while the run goes
+    // on, or after an interrupted run) sees the last complete one.
+    std::ostringstream pvd;
+    dealii::DataOutBase::write_pvd_record(pvd, series_);
+    dem::write_text_atomically(dir_ + "/" + membrane_series_file, pvd.str());
+  }
+  const double z_low = sys_->wall(bottom_).point().z(), z_high = sys_->wall(top_).point().z();
+  if (prm_.output.height_bins > 0) {
+    std::vector<double> area = snapshot.height_area;
+    if (area.empty()) // the rigid boundary's cross-section
+      area.assign(prm_.output.height_bins, lateral_->platen_area());
+    snapshot.height = triaxial::height_profile(*sys_, z_low, z_high, area);
+  }
+  if (prm_.output.radial_bins > 0)
+    snapshot.radial = triaxial::radial_profile(
+        *sys_, prm_.output.radial_bins, membrane_ ? snapshot.membrane_radius : sys_->cylinder_wall().radius(),
+        z_low, z_high);
+  results_.write_snapshot(snapshot);
+  t_output_ += seconds_since(start);
+}
+
+void TriaxialRun::membrane_profile(const fem::MembraneFields &f, Snapshot &snapshot) const {
+  // The membrane's rings of nodes (one reference height each): their mean distance from the axis
+  // and radial displacement, at their mean deformed height.
+  std::map<long long, std::array<double, 4>> rings; // reference z (nm) -> sums of z, rho, u_r, count
+  for (std::size_t I = 0; I < f.position.size(); ++I) {
+    const dealii::Point<3> &x = f.position[I];
+    const dealii::Tensor<1, 3> &u = f.displacement[I];
+    const double rho = std::hypot(x[0], x[1]), ur = (x[0] * u[0] + x[1] * u[1]) / rho;
+    std::array<double, 4> &ring = rings[std::llround(1e9 * (x[2] - u[2]))];
+    ring[0] += x[2], ring[1] += rho, ring[2] += ur, ring[3] += 1.0;
+  }
+  std::vector<double> z, rho, ur;
+  for (const auto &[key, ring] : rings) {
+    z.push_back(ring[0] / ring[3]);
+    rho.push_back(ring[1] / ring[3]);
+    ur.push_back(ring[2] / ring[3]);
+  }
+  // At each height bin's middle, linearly between the rings: the bin's cross-section theta/2
+  // rho^2 and the radial displacement; the whole membrane's mean radius for the radial bins.
+  const unsigned int bins = prm_.output.height_bins;
+  const double z_low = sys_->wall(bottom_).point().z(), z_high = sys_->wall(top_).point().z();
+  const auto at = [&](const std::vector<double> &v, double zm) {
+    const std::size_t k = std::min<std::size_t>(
+        std::max<std::ptrdiff_t>(std::upper_bound(z.begin(), z.end(), zm) - z.begin(), 1), z.size() - 1);
+    const double s = std::clamp((zm - z[k - 1]) / (z[k] - z[k - 1]), 0.0, 1.0);
+    return (1.0 - s) * v[k - 1] + s * v[k];
+  };
+  for (unsigned int b = 0; b < bins; ++b) {
+    const double zm = z_low + (b + 0.5) * (z_high - z_low) / bins;
+    const double r = at(rho, zm);
+    snapshot.height_area.push_back(0.5 * sys_->wedge().angle() * r * r);
+    snapshot.membrane_radial_displacement.push_back(at(ur, zm));
+  }
+  snapshot.membrane_radius = std::accumulate(rho.begin(), rho.end(), 0.0) / static_cast<double>(rho.size());
 }
 
 bool TriaxialRun::record_contacts(Stage, bool last) {
@@ -237,6 +319,8 @@ bool TriaxialRun::record_contacts(Stage, bool last) {
 
 void TriaxialRun::after_step(Stage stage) {
   row_.add(stages_->axial_stress(), lateral_->radial_stress());
+  if (sys_->steps_done() % 64 == 0) // a clock read and a few divisions: negligible every 64 steps
+    report_progress(stage);
   if (row_.n == interval_steps_) {
     write_row(stage, row_);
     row_ = StressMean();
@@ -259,8 +343,29 @@ void TriaxialRun::after_window(Stage stage, const triaxial::Window &w) {
   const double lateral = stage == Stage::isotropic ? stages_->held_stress() : sigma3;
   const double target =
       stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress : lateral;
-  progress_.window(triaxial::stage_name(stage), sys_->steps_done(), w.axial / target - 1.0,
-                   w.radial / lateral - 1.0, w.unbalanced, w.porosity);
+  char text[160];
+  std::snprintf(text, sizeof text,
+                "sigma_axial/target - 1 = %+.4f, sigma_radial/target - 1 = %+.4f, unbalanced force ratio %.3g, "
+                "porosity %.4f",
+                w.axial / target - 1.0, w.radial / lateral - 1.0, w.unbalanced, w.porosity);
+  progress_detail_ = text;
+  report_progress(stage);
+}
+
+void TriaxialRun::report_progress(Stage stage) {
+  const double eps_a = 1.0 - height() / h_ref_;
+  const bool loading = stage == Stage::shear || stage == Stage::isotropic;
+  if (stage != progress_stage_) { // the strain restarts at 0; the last stage's figures are gone
+    progress_stage_ = stage;
+    progress_strain_ = eps_a;
+    progress_detail_.clear();
+  }
+  if (loading) // the path travelled: strain turns count both ways
+    loading_travel_ += std::abs(eps_a - progress_strain_);
+  progress_strain_ = eps_a;
+  const double ratio = row_.n > 0 ? row_.mean_axial() / row_.mean_radial() : stages_->axial_stress() / lateral_->radial_stress();
+  const double done = loading && loading_path_ > 0.0 ? std::min(1.0, loading_travel_ / loading_path_) : std::nan("");
+  progress_.update(triaxial::stage_name(stage), sys_->steps_done(), eps_a, ratio, done, progress_detail_);
 }
 
 void TriaxialRun::write_row(Stage stage, const StressMean &s) {
@@ -274,16 +379,49 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
       row_time > 0.0 ? std::abs(std::log(height() / previous_row_height_)) / row_time : 0.0;
   const double inertial = strain_rate * mean_diameter_ * std::sqrt(prm_.particles.density / p);
   previous_row_time_ = sys_->time(), previous_row_height_ = height();
-  std::fprintf(history_,
-               "%.9g,%s,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.6g,%.9g,%.6g,%.9g,%.9g,%.9g,%.9g,%u,%.6g\n",
-               sys_->time(), triaxial::stage_name(stage), eps_a, 1.0 - v / v_ref_, sa, sr, sa - sr, ratio, p,
-               1.0 - solid_volume_ / v, z, sys_->energy().kinetic(), triaxial::unbalanced_force_ratio(*sys_),
-               lw[0], lw[1], lw[2], lw[3], stages_->segment(), inertial);
+  HistoryRow row;
+  row.stage = triaxial::stage_name(stage);
+  row.value = {sys_->time(),
+               std::nan(""),
+               eps_a,
+               1.0 - v / v_ref_,
+               sa,
+               sr,
+               sa - sr,
+               ratio,
+               p,
+               1.0 - solid_volume_ / v,
+               z,
+               sys_->energy().kinetic(),
+               triaxial::unbalanced_force_ratio(*sys_),
+               lw[0],
+               lw[1],
+               lw[2],
+               lw[3],
+               static_cast<double>(stages_->segment()),
+               inertial};
+  for (std::size_t c = 0; c < n_history_columns; ++c) {
+    if (c > 0)
+      std::fputc(',', history_);
+    if (c == stage_column)
+      std::fputs(row.stage.c_str(), history_);
+    else
+      std::fprintf(history_, history_columns[c].format, row.value[c]);
+  }
+  std::fputc('\n', history_);
   std::fflush(history_);
-  if (membrane_ && prm_.output.membrane_rows > 0 && ++rows_written_ % prm_.output.membrane_rows == 0)
-    write_membrane_snapshot(sys_->time());
+  results_.add_row(row);
+  if (prm_.output.snapshot_rows > 0 && results_.rows() % prm_.output.snapshot_rows == 0)
+    write_snapshot(stage);
   const bool loading = stage == Stage::shear || stage == Stage::isotropic;
-  if (loading && progress_rows_ > 0 && ++shear_rows_ % progress_rows_ == 0)
+  if (loading) {
+    char text[160];
+    std::snprintf(text, sizeof text, "segment %u, volumetric strain %+.3f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa",
+                  stages_->segment(), 100.0 * (1.0 - v / v_ref_), sa / 1e3, sr / 1e3);
+    progress_detail_ = text;
+  }
+  if (loading && progress_rows_ > 0 && ++shear_rows_ % progress_rows_ == 0 &&
+      progress_.mode() != StageProgress::Mode::quiet && (progress_.clear_line(), true))
     std::printf("  %s: segment %u, axial strain %.2f%%, volumetric strain %+.3f%%, sigma_axial %.2f kPa, "
                 "sigma_radial %.2f kPa, ratio %.3f\n",
                 triaxial::stage_name(stage), stages_->segment(), 100.0 * eps_a, 100.0 * (1.0 - v / v_ref_),
@@ -292,6 +430,7 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
     max_inertial_number_ = std::max(max_inertial_number_, inertial);
     if (inertial > 1e-3 && !warned_inertial_) {
       warned_inertial_ = true;
+      progress_.clear_line();
       std::printf(
           "warning: inertial number I = %.2g > 1e-3 at axial strain %.3f%% (strain rate %.3g 1/s): the "
           "loading is not quasi-static; lower Loading/Strain rate\n",
@@ -319,6 +458,7 @@ void TriaxialRun::prepare() {
   // In the mould: the lateral wall fixed at R, the top platen compacting, every contact at the
   // preparation friction.
   set_frictions(p.friction, p.friction, p.friction);
+  sys_->reset_rotations(); // the profiles' rotation: since the stage began
   const double R = sys_->cylinder_wall().radius();
   triaxial::Window w;
   const bool to_target = p.target_porosity > 0.0;
@@ -346,10 +486,12 @@ void TriaxialRun::prepare() {
   if (row_.n > 0) // the partial interval closes the preparation
     write_row(Stage::preparation, row_);
   row_ = StressMean();
+  write_snapshot(Stage::preparation);
   preparation_steps_ = sys_->steps_done();
   prepared_porosity_ = w.porosity;
   prepared_height_ = height();
   t_preparation_ = seconds_since(start);
+  progress_.end_stage();
   std::printf(
       "prepared after %llu steps (%.2f s): porosity %.4f, H = %.3f mm, sigma_axial = %.2f kPa, unbalanced "
       "force ratio %.2g\n",
@@ -378,6 +520,7 @@ triaxial::Window TriaxialRun::consolidate_stage(bool lateral_servo) {
 
 void TriaxialRun::consolidate() {
   const auto start = Clock::now();
+  sys_->reset_rotations(); // the profiles' rotation: since the stage began
   const double z_bottom = sys_->wall(bottom_).point().z(), z_top = sys_->wall(top_).point().z();
   h_ref_ = height();
   v_ref_ = volume();
@@ -397,6 +540,7 @@ void TriaxialRun::consolidate() {
                             bottom_, top_);
   triaxial::Window w = consolidate_stage(prm_.lateral.type != LateralKind::fixed_cylinder);
   if (prm_.lateral.membrane()) {
+    progress_.end_stage();
     std::printf(
         "consolidated in the mould after %llu steps: sigma_axial = %.2f kPa, sigma_radial = %.2f kPa\n",
         static_cast<unsigned long long>(sys_->steps_done() - preparation_steps_), w.axial / 1e3,
@@ -410,36 +554,40 @@ void TriaxialRun::consolidate() {
   shear_start_ratio_ = w.axial / w.radial;
   bottom_travel_ = sys_->wall(bottom_).point().z() - z_bottom;
   top_travel_ = sys_->wall(top_).point().z() - z_top;
+  progress_.end_stage();
   std::printf("consolidated after %llu steps (%.2f s): sigma_axial = %.2f kPa (bottom platen %.2f kPa), "
               "sigma_radial = %.2f kPa, H = %.3f mm (the platens moved %+.1f / %+.1f um), porosity %.4f, "
               "coordination %.3f, unbalanced force ratio %.2g, creep rate %.2g 1/s\n",
               static_cast<unsigned long long>(consolidation_steps_), t_consolidation_, w.axial / 1e3,
               w.bottom / 1e3, w.radial / 1e3, 1e3 * height(), 1e6 * bottom_travel_, 1e6 * top_travel_,
               consolidated_porosity_, sys_->coordination_number(), w.unbalanced, w.creep_rate);
-  write_membrane_snapshot(sys_->time());
+  if (row_.n > 0) // the partial interval closes the consolidation
+    write_row(Stage::consolidation, row_);
+  row_ = StressMean();
+  write_snapshot(Stage::consolidation);
 }
 
 void TriaxialRun::load() {
   const auto start = Clock::now();
-  if (row_.n > 0) // the partial interval closes the consolidation
-    write_row(Stage::consolidation, row_);
-  row_ = StressMean();
   h_ref_ = height();
   v_ref_ = volume();
   sys_->set_local_damping(prm_.numerics.shear_damping);
+  sys_->reset_rotations(); // the profiles' rotation: since the stage began
   const triaxial::LoadingProgram &program = *prm_.loading.program;
   const triaxial::LoadingContext c = prm_.loading.context();
   // About ten progress lines, each with the stresses of a history row (interval averages); a
   // stress-controlled path prints its windows instead.
   const double steps = program.path_strain(c) / (c.strain_rate * sys_->time_step());
+  loading_path_ = program.path_strain(c);
   progress_rows_ =
       steps > 0.0 ? std::max<std::uint64_t>(1, static_cast<std::uint64_t>(steps / interval_steps_ / 10)) : 0;
   stages_->begin_loading();
   program.run(*stages_, c);
+  progress_.end_stage();
   if (row_.n > 0)
     write_row(program.stage(), row_);
   t_shear_ = seconds_since(start);
-  write_membrane_snapshot(sys_->time());
+  write_snapshot(program.stage());
   if (program.stage() == Stage::shear && ramp_peak_ratio_ > peak_ratio_)
     std::printf(
         "warning: the stress ratio within the start-up ramp (%.3f, Loading/Ramp strain = %g) exceeds the "
@@ -552,14 +700,7 @@ void TriaxialRun::write_summary() const {
                  {"images", t.images},
                  {"membrane", membrane_s},
                  {"coupling", coupling_s}}}};
-  const std::string path = dir_ + "/" + summary_file;
-  dem::write_atomically(path, [&](const std::string &temporary) {
-    std::ofstream out(temporary);
-    out << summary.dump(2) << '\n';
-    out.close();
-    if (!out)
-      throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
-  });
+  dem::write_text_atomically(dir_ + "/" + summary_file, summary.dump(2) + '\n');
 }
 
 double TriaxialRun::astm_correction() const {
@@ -612,12 +753,16 @@ void TriaxialRun::run() {
     load();
   } catch (const RunInterrupted &) {
     interrupted_ = true;
+    progress_.end_stage();
     std::printf("interrupted by signal %d after %llu steps: writing the state reached\n", interrupt_signal(),
                 static_cast<unsigned long long>(sys_->steps_done()));
   }
+  results_.write_table();
   write_final_packing();
   write_summary();
   print_timing();
+  if (prm_.output.plots)
+    make_plots(dir_);
 }
 
 } // namespace app

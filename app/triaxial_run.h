@@ -41,6 +41,7 @@
 // The stress columns of a history row are averages over the output interval (single steps see
 // the stresses fluctuate as contacts make and break); the others are the state at its end.
 #include "output_folder.h"
+#include "results_file.h"
 #include "stage_progress.h"
 #include "triaxial_parameters.h"
 
@@ -61,6 +62,9 @@
 namespace coupling {
 class MembraneBoundary;
 }
+namespace fem {
+struct MembraneFields;
+}
 
 namespace app {
 
@@ -68,7 +72,7 @@ class TriaxialRun : public triaxial::StageObserver {
 public:
   /// Builds the specimen (throws common::InputError for a bad packing), then prepares the output
   /// folder (checked already: OutputFolder).
-  TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output);
+  TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output, StageProgress::Mode progress);
   ~TriaxialRun() override;
   /// Consolidates, shears and writes the outputs; prints progress and the timing report.
   /// Throws common::NumericalInstability, or std::runtime_error if consolidation fails.  SIGINT
@@ -108,7 +112,12 @@ private:
   /// (sigma_xx + sigma_yy) / 2 of the full cylinder's average (Pa).
   /// lw_axial, lw_lateral, lw_axial_band, lw_lateral_band (Pa) of the last step.
   std::array<double, 4> love_weber() const;
-  void write_membrane_snapshot(double time);
+  /// A snapshot (results_file.h: particles, contacts, the membrane; with the membrane also its
+  /// .vtu) of the state after the last history row; Output/Snapshot rows = 0: none.
+  void write_snapshot(Stage stage);
+  /// The membrane's share of a snapshot's profiles: each height bin's cross-section and radial
+  /// displacement, its mean radius.
+  void membrane_profile(const fem::MembraneFields &fields, Snapshot &snapshot) const;
 
   // The stages' observer: a history row per output interval (its last step's contacts
   // recorded), a progress line per window when due, a signal ends the stepping after the step.
@@ -116,6 +125,8 @@ private:
   void after_step(Stage stage) override;
   void after_window(Stage stage, const triaxial::Window &w) override;
   void write_row(Stage stage, const StressMean &s);
+  /// The progress line (stage_progress.h) after a step of `stage`, printed when due.
+  void report_progress(Stage stage);
   void write_final_packing() const;
   void write_summary() const;
   void print_timing() const;
@@ -134,13 +145,16 @@ private:
   std::size_t bottom_ = 0, top_ = 0;
   int ball_ = 0, cylinder_material_ = 0, platen_material_ = 0, membrane_material_ = 0,
       soft_mould_material_ = 0;
-  unsigned int rows_written_ = 0, snapshots_ = 0;
+  ResultsFile results_;
   std::vector<std::pair<double, std::string>> series_; // membrane.pvd so far: (time (s), .vtu file)
   double solid_volume_ = 0.0;
   double h_ref_ = 0.0, v_ref_ = 0.0;
   std::uint64_t interval_steps_ = 1, preparation_steps_ = 0, consolidation_steps_ = 0;
   StressMean row_;
   std::uint64_t shear_rows_ = 0, progress_rows_ = 1; // history rows written in shear; rows per progress line
+  std::string progress_detail_; // the stage's own figures for the progress line
+  Stage progress_stage_ = Stage::preparation;
+  double loading_path_ = 0.0, loading_travel_ = 0.0, progress_strain_ = 0.0; // the program's strain path (ETA)
   std::FILE *history_ = nullptr;
   double peak_ratio_ = 0.0, strain_at_peak_ = 0.0; // past the ramp
   double ramp_peak_ratio_ = 0.0;                   // the largest ratio within the ramp

@@ -404,6 +404,7 @@ fem::MembraneLoads MembraneBoundary::gather_loads() {
   loads.pressure = pressure_;
   loads.bottom_displacement = sys_.wall(bottom_).point().z() - z_bottom0_;
   loads.top_displacement = sys_.wall(top_).point().z() - z_top0_;
+  contact_forces_ = gathered.nodal_forces;
   loads.nodal_forces = std::move(gathered.nodal_forces);
   loads.springs = std::move(gathered.springs);
   add_support_floor(loads);

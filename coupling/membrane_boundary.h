@@ -87,6 +87,9 @@ public:
   /// Per node (by its x dof): the share of its area int N_I dA in the cells measured, by which
   /// radial_stress() counts the contacts' loads on it.
   const std::vector<double> &measured_node_weights() const { return contacts_->band_weights(); }
+  /// The particles' contact forces on the membrane averaged over the last interval, per raw dof
+  /// (N; empty before the first exchange under load): what the membrane was last solved under.
+  const dealii::Vector<double> &contact_forces() const { return contact_forces_; }
   /// For output: writing a snapshot refreshes the membrane's stress cache (its state stays).
   fem::Membrane &membrane_for_output() { return *membrane_; }
   const fem::SurfaceQueries &surface() const { return *surface_; }
@@ -188,6 +191,7 @@ private:
   std::unique_ptr<CouplingScheme> scheme_;
   double z_bottom0_ = 0.0, z_top0_ = 0.0;
   double pressure_ = 0.0;
+  dealii::Vector<double> contact_forces_; // contact_forces()
   double top_w_ = 0.0, bottom_w_ = 0.0; // the platens' displacements at the last exchange (m)
   double r_min_ = 0.0; // smallest particle radius (m)
   bool fixed_ = false;

@@ -21,6 +21,7 @@ add_library(wedge_fem
   material/tension_field_neo_hookean.cpp
   membrane/membrane.cpp
   membrane/membrane_parameters.cpp
+  output/membrane_fields.cpp
   output/membrane_output.cpp
   solvers/explicit_dynamic_solver.cpp
   solvers/quasi_static_solver.cpp

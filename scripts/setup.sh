@@ -24,8 +24,11 @@ case "$what" in
   *) usage ;;
 esac
 
+# python3-h5py, python3-paraview (pvpython) and python3-matplotlib read and plot the outputs: the
+# tests that open them with these are skipped where they are missing.
 packages=(build-essential cmake pkg-config libeigen3-dev libgtest-dev libgmock-dev libbenchmark-dev
-          libdeal.ii-dev libsuitesparse-dev libhdf5-dev nlohmann-json3-dev)
+          libdeal.ii-dev libsuitesparse-dev libhdf5-dev nlohmann-json3-dev
+          python3-h5py python3-matplotlib python3-paraview)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -65,6 +65,9 @@ target_link_libraries(test_coupling_thornton_membrane PRIVATE wedge_packing) # t
 
 # dem: packing files.
 wedge_add_test(test_dem_packing_csv dem/test_packing_csv.cpp unit dem)
+# triaxial: the profiles' partition of the spheres among their bins.
+wedge_add_test(test_dem_profiles dem/test_profiles.cpp unit dem)
+target_link_libraries(test_dem_profiles PRIVATE wedge_triaxial)
 
 # app: the `triaxial` program.  HDF5 packing files (unit) and the program end to end (its
 # short wedge run is a regression test; the parameter checks run the program as a user does).
@@ -75,7 +78,9 @@ function(wedge_add_app_test name source tier)
   target_compile_definitions(${name} PRIVATE TRIAXIAL_EXE="$<TARGET_FILE:triaxial>")
   add_dependencies(${name} triaxial)
   gtest_add_tests(TARGET ${name} SOURCES ${source} TEST_LIST tests)
-  set_tests_properties(${tests} PROPERTIES LABELS "${tier};app" TIMEOUT 600)
+  # A test that finds its tool missing (GTEST_SKIP) is reported skipped, not passed.
+  set_tests_properties(${tests} PROPERTIES LABELS "${tier};app" TIMEOUT 600
+                                           SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endfunction()
 
 wedge_add_app_test(test_app_packing_hdf5 app/test_packing_hdf5.cpp unit)
@@ -83,3 +88,6 @@ wedge_add_app_test(test_app_triaxial_cli app/test_triaxial_cli.cpp regression)
 # The inputs and outputs of `triaxial run`: short runs of the program.
 wedge_add_app_test(test_app_triaxial_inputs app/test_triaxial_inputs.cpp regression)
 wedge_add_app_test(test_app_loading_programs app/test_loading_programs.cpp regression)
+# results.h5 (h5py), results.xdmf (pvpython), summary.json, parameters.prm: a test whose tool
+# is missing reports itself skipped.
+wedge_add_app_test(test_app_results_output app/test_results_output.cpp regression)

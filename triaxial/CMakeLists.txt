@@ -10,6 +10,7 @@ add_library(wedge_triaxial
   loading/strain_path.cpp
   rigid_cylinder.cpp
   stages.cpp
+  profiles.cpp
   unbalanced_force.cpp
 )
 target_include_directories(wedge_triaxial PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <system_error>
 #include <unistd.h>
@@ -21,6 +22,16 @@ void write_atomically(const std::string &path, const std::function<void(const st
     std::remove(temporary.c_str());
     throw;
   }
+}
+
+void write_text_atomically(const std::string &path, const std::string &text) {
+  write_atomically(path, [&](const std::string &temporary) {
+    std::ofstream out(temporary, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out)
+      throw std::runtime_error("cannot write '" + temporary + "' (for '" + path + "')");
+  });
 }
 
 } // namespace dem

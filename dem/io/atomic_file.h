@@ -12,5 +12,7 @@ namespace dem {
 /// exception from `write` (or a failed rename, std::runtime_error naming the file) propagates
 /// after the temporary has been removed.
 void write_atomically(const std::string &path, const std::function<void(const std::string &temporary_path)> &write);
+/// Writes `text` to `path` atomically; throws std::runtime_error naming the file if it fails.
+void write_text_atomically(const std::string &path, const std::string &text);
 
 } // namespace dem

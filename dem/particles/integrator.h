@@ -23,13 +23,18 @@ struct DriftResult {
   double sum_d2; ///< their sum: non-finite exactly when some position is (NaN propagates)
 };
 
-/// Moves the particles and measures how far they are from `x_ref` (the last neighbour build).
-inline DriftResult drift(ParticleStore &p, double dt, const std::vector<Vec3> &x_ref, int threads) {
+/// Moves the particles and measures how far they are from `x_ref` (the last neighbour build);
+/// `rotation`: integrates the spin into ParticleStore::rotation too.
+inline DriftResult drift(ParticleStore &p, double dt, const std::vector<Vec3> &x_ref, int threads,
+                         bool rotation) {
   const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(p.size());
+
   double worst = 0.0, sum = 0.0;
 #pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1) reduction(max : worst) reduction(+ : sum)
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     p.x[i] += dt * p.v[i];
+    if (rotation) // loop-invariant: predicted, or unswitched by the compiler
+      p.rotation[i] += dt * p.w[i];
     const double d2 = (p.x[i] - x_ref[i]).squaredNorm();
     worst = std::max(worst, d2);
     sum += d2;

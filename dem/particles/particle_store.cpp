@@ -22,6 +22,7 @@ std::size_t ParticleStore::add(const Vec3 &position, double radius, double densi
   inv_inertia.push_back(1.0 / (0.4 * mass * radius * radius));
   material.push_back(material_id);
   id.push_back(particle_id);
+  rotation.push_back(Vec3::Zero());
   return n_owned_++;
 }
 
@@ -78,6 +79,7 @@ void ParticleStore::reorder(const std::vector<std::uint32_t> &perm) {
   apply_permutation(inv_inertia, perm);
   apply_permutation(material, perm);
   apply_permutation(id, perm);
+  apply_permutation(rotation, perm);
 }
 
 std::ptrdiff_t ParticleStore::index_of(std::int64_t particle_id) const {

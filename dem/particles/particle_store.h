@@ -26,6 +26,10 @@ public:
   std::vector<double> inv_inertia; ///< 1/I with I = 2/5 m r^2 (1/(kg m^2))
   std::vector<int> material;       ///< index into the MaterialTable
   std::vector<std::int64_t> id;    ///< stable particle id, unchanged by re-ordering
+  /// The integrated spin int w dt (rad) of each owned particle (no image rows) since
+  /// DemSystem::reset_rotations, when DemSettings::track_rotation: the rotation vector for a
+  /// spin about a fixed axis, its length the turn about it; zero otherwise.
+  std::vector<Vec3> rotation;
 
   /// Owned particles (image rows excluded).
   std::size_t size() const { return n_owned_; }

@@ -24,6 +24,9 @@ struct DemSettings {
   double local_damping = 0.0;
   /// Book the energy balance every step (costs a little; off by default).
   bool track_energy = false;
+  /// Integrate each particle's spin into ParticleStore::rotation (a pass over the spins a step;
+  /// off by default).
+  bool track_rotation = false;
   /// A contact overlap above this fraction of the smaller radius stops the run as unstable.
   double overlap_limit = 0.1;
   /// The largest overlap, as a fraction of the smaller radius, accepted in an input packing.

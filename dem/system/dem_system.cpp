@@ -251,6 +251,7 @@ void DemSystem::turn_into_wedge() {
     p_.x[i] = R * p_.x[i];
     p_.v[i] = R * p_.v[i];
     p_.w[i] = R * p_.w[i];
+    p_.rotation[i] = R * p_.rotation[i];
     turn_of_row[i] = m;
     turn_of_id_[static_cast<std::size_t>(p_.id[i])] = m;
   }
@@ -573,7 +574,7 @@ void DemSystem::step() {
   PhaseClock clock;
   const int threads = settings_.threads;
   kick(p_, 0.5 * dt_, threads);
-  const DriftResult moved = drift(p_, dt_, x_ref_, threads);
+  const DriftResult moved = drift(p_, dt_, x_ref_, threads, settings_.track_rotation);
   for (PlaneWall &w : walls_)
     w.advance(dt_);
   if (cylinder_)

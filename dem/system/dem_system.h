@@ -37,6 +37,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <algorithm>
 #include <vector>
 
 namespace dem {
@@ -85,6 +86,8 @@ public:
 
   /// Switches Cundall local damping (alpha in [0, 1)) between stages, e.g. on for settling.
   void set_local_damping(double alpha);
+  /// Zeroes every particle's integrated spin (ParticleStore::rotation; settings.track_rotation).
+  void reset_rotations() { std::fill(p_.rotation.begin(), p_.rotation.end(), Vec3::Zero()); }
   /// Changes the Coulomb friction of the material pair (a, b) between stages (e.g. a specimen
   /// densified with a preparation friction, then tested with its own); restitution and
   /// stiffness stay.  Existing tangential forces keep their values until capped at the new

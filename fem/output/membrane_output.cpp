@@ -1,6 +1,9 @@
 #include "fem/output/membrane_output.h"
 
 #include "fem/membrane/fem_error.h"
+#include "fem/output/membrane_fields.h"
+
+#include <deal.II/base/quadrature_lib.h>
 
 #include <deal.II/numerics/data_out.h>
 
@@ -11,15 +14,17 @@ namespace fem {
 
 using namespace dealii;
 
-void write_membrane_vtu(Membrane &membrane, const std::string &filename) {
-  Vector<double> scratch;
-  membrane.assemble_residual(membrane.displacement(), scratch);
+void write_membrane_vtu(Membrane &membrane, const std::string &filename,
+                        const Vector<double> &contact_forces) {
+  const MembraneFields fields = membrane_fields(membrane, contact_forces); // the stress cache at u too
 
   const unsigned int n_cells = membrane.n_cells(), n_q = membrane.quadrature_points_per_cell();
   const double t0 = membrane.parameters().material.thickness;
+  const QGauss<2> quadrature(membrane.basis().degree() + 1);
   Vector<double> stretch[2] = {Vector<double>(n_cells), Vector<double>(n_cells)};
   Vector<double> stress[2] = {Vector<double>(n_cells), Vector<double>(n_cells)};
   Vector<double> thickness(n_cells), contact_pressure(n_cells), area(n_cells);
+  double N[9];
   for (unsigned int c = 0; c < n_cells; ++c)
     for (unsigned int q = 0; q < n_q; ++q) {
       const QuadraturePointData &d = membrane.quadrature_data(c, q);
@@ -33,11 +38,14 @@ void write_membrane_vtu(Membrane &membrane, const std::string &filename) {
       }
       thickness[c] += t0 * l3 / n_q;
       area[c] += d.JxW;
+      // The nodal contact pressure interpolated, averaged over the cell's reference area.
+      membrane.basis().values(quadrature.point(q), N);
+      for (unsigned int b = 0; b < membrane.nodes_per_cell(); ++b)
+        contact_pressure[c] +=
+            N[b] * fields.contact_pressure[fields.node_of_dof[membrane.dof(c, b, 0)]] * d.JxW;
     }
-  for (const PointForce &f : membrane.loads().point_forces) {
-    const QuadraturePointData &d = membrane.quadrature_data(f.cell, 0);
-    contact_pressure[f.cell] += -(f.force * cross_product_3d(d.A[0], d.A[1])) / area[f.cell];
-  }
+  for (unsigned int c = 0; c < n_cells; ++c)
+    contact_pressure[c] /= area[c];
 
   DataOut<2, 3> data_out;
   data_out.attach_dof_handler(membrane.dof_handler());

@@ -179,7 +179,7 @@ TEST(TriaxialCli, MembraneHoldsTheVacuum) {
 TEST(TriaxialCli, MembraneContactsHeldAsEvaluatedEveryStep) {
   const std::string prm = write_file("membrane_hold.prm", tiny_case);
   const std::string common = " --set \"Lateral boundary/Type=membrane\" --set \"Particles/Young's modulus=200e9\""
-                             " --set \"Loading/Final axial strain=0.03\" --set \"Output/Membrane snapshot rows=0\"";
+                             " --set \"Loading/Final axial strain=0.03\" --set \"Output/Snapshot rows=0\"";
   std::map<std::string, double> means[2];
   for (int k = 0; k < 2; ++k) {
     const fs::path out = work_dir() / (k == 0 ? "every_step" : "held");
@@ -380,7 +380,7 @@ TEST(TriaxialCli, PackingFileCrossingAWallExitsWithCode2) {
   std::string log;
   EXPECT_EQ(run_triaxial("run " + prm + " --output " + (work_dir() / "never").string(), log), 2);
   EXPECT_NE(log.find("crossing.csv: particle 1 (data line 2)"), std::string::npos) << log;
-  EXPECT_NE(log.find("crosses the cylinder or a platen"), std::string::npos) << log;
+  EXPECT_NE(log.find("crosses the platens of the specimen (Geometry)"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(work_dir() / "never"));
 }
 

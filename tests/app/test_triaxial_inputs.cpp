@@ -333,6 +333,10 @@ TEST(TriaxialInputs, MembraneFinerThanItsParticlesIsRefusedNamingTheEntry) {
 }
 
 TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
+  const char *const others =
+      "is the name of another output of the program (history.csv, summary.json, parameters.prm, "
+      "membrane.pvd, membrane_*.vtu, results.h5, results.xdmf, results_*.h5, profiles.csv, "
+      "stress_strain.png, profiles.png)";
   const std::string path =
       write_file("names.prm", "subsection Output\n  set Final packing = packing.csv\nend\n");
   const std::pair<const char *, const char *> cases[] = {
@@ -340,8 +344,11 @@ TEST(TriaxialInputs, OutputFileNamesAreCheckedBeforeAnyWork) {
       {"packing.txt", "must end in .csv (CSV text) or .h5 / .hdf5 (HDF5)"},
       {"sub/packing.csv", "must be a file name in the output folder (--output), without '/'"},
       {"../packing.csv", "must be a file name in the output folder (--output), without '/'"},
-      {"history.csv", "is the name of another output of the program (history.csv, summary.json)"},
-      {"summary.json", "is the name of another output of the program (history.csv, summary.json)"},
+      {"history.csv", others},
+      {"summary.json", others},
+      {"profiles.csv", others},
+      {"results.h5", others},
+      {"results_00003.h5", others},
   };
   for (const auto &[name, why] : cases) {
     const std::string set = std::string("Output/Final packing=") + name;
@@ -395,9 +402,10 @@ TEST(TriaxialInputs, NonEmptyOutputFolderIsRefusedUnlessOverwrite) {
   std::string log;
   EXPECT_EQ(run_triaxial("run " + prm + " --output " + out.string(), log), 2);
   EXPECT_TRUE(contains(log, "output folder '" + out.string() + "' (--output) is not empty")) << log;
-  EXPECT_TRUE(
-      contains(log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
-                    "final_packing.csv, membrane.pvd, membrane_*.vtu)"))
+  EXPECT_TRUE(contains(
+      log, "give --overwrite to replace the program's own files in it (history.csv, summary.json, "
+           "parameters.prm, final_packing.csv, membrane.pvd, membrane_*.vtu, results.h5, results.xdmf, "
+           "results_*.h5, profiles.csv, stress_strain.png, profiles.png)"))
       << log;
   EXPECT_EQ(read_text(out / "summary.json"), "old\n");
 
@@ -451,8 +459,40 @@ TEST(TriaxialInputs, FinalPackingInHdf5AndProgressDuringConsolidation) {
   const dem::PackingData p = app::read_packing_hdf5((out / "final.h5").string());
   EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
   EXPECT_TRUE(p.has_motion());
-  EXPECT_TRUE(contains(log, "  consolidation: step 1000, sigma_axial/target - 1 = ")) << log;
+  // The log's progress: the stage's first window at once, its figures against the targets.
+  EXPECT_TRUE(contains(log, "  consolidation: step 1000, axial strain ")) << log;
+  EXPECT_TRUE(contains(log, " steps/s, ETA unknown; sigma_axial/target - 1 = ")) << log;
   EXPECT_TRUE(contains(log, ", unbalanced force ratio ")) << log;
+}
+
+// Progress: on a terminal (script(1) gives the program one) a line per stage rewritten in place
+// (carriage returns, erased to its end), the loading's with its time left; --quiet prints no
+// progress, only the stages' results.
+TEST(TriaxialInputs, ProgressOnATerminalAndQuietInALog) {
+  const std::string prm = write_file("progress.prm", tiny_case);
+  const fs::path tty = work_dir() / "tty.txt";
+  const std::string command = "script -qec \"" + std::string(TRIAXIAL_EXE) + " run " + prm + " --output " +
+                              (work_dir() / "tty_out").string() +
+                              " --overwrite --set 'Loading/Final axial strain=0.005'" + "\" /dev/null > " +
+                              tty.string() + " 2>&1";
+  if (std::system("command -v script > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "script(1) is not installed (Debian: bsdutils)";
+  ASSERT_EQ(std::system(command.c_str()), 0) << read_text(tty);
+  const std::string terminal = read_text(tty);
+  EXPECT_TRUE(contains(terminal, "\r  consolidation: step ")) << terminal;
+  EXPECT_TRUE(contains(terminal, "\033[K")) << terminal;
+  EXPECT_TRUE(contains(terminal, " steps/s, ETA ")) << terminal;
+  EXPECT_FALSE(contains(terminal, "sigma_axial/target - 1")) << terminal; // the log's detail only
+  std::string log;
+  ASSERT_EQ(run_triaxial("run " + short_case() + " --output " + (work_dir() / "quiet").string() +
+                             " --overwrite --quiet",
+                         log),
+            0)
+      << log;
+  EXPECT_FALSE(contains(log, "  consolidation: step")) << log;
+  EXPECT_FALSE(contains(log, "  shear: ")) << log;
+  EXPECT_TRUE(contains(log, "consolidated after ")) << log;
+  EXPECT_TRUE(contains(log, "peak stress ratio ")) << log;
 }
 
 namespace {

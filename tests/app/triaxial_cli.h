@@ -91,7 +91,7 @@ inline double summary_number(const std::string &json, const std::string &key) {
 }
 
 // A 90 degree wedge of ~500 spheres of d = 3 mm, soft (E = 5 GPa: a 12x longer time step than
-// steel) so that the run takes seconds.
+// steel) so that the run takes seconds; no plots (the results' own test makes them).
 /// A small DEM-only case: the rigid cylinder as the lateral boundary (a servo at sigma_3).
 inline const char *const tiny_case = R"(subsection Geometry
   set Radius = 0.02
@@ -117,6 +117,7 @@ subsection Loading
 end
 subsection Output
   set Interval = 200
+  set Plots = false
 end
 )";
 

@@ -2,6 +2,7 @@
 // wedge, and agreement of the quasi-static and explicit dynamic steppers.
 #include "fem/solvers/explicit_dynamic_solver.h"
 #include "fem/membrane/membrane.h"
+#include "fem/output/membrane_fields.h"
 #include "fem/output/membrane_output.h"
 #include "fem/solvers/quasi_static_solver.h"
 #include "fem/geometry/surface_queries.h"
@@ -9,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <deal.II/base/quadrature_lib.h>
+
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -129,12 +133,49 @@ TEST(ExplicitDynamics, ReachesTheQuasiStaticEquilibrium) {
   EXPECT_LT(rel, 1e-3);
 }
 
-// The .vtu output is written and carries the documented fields.
+// A uniform pressure p of the specimen on the membrane, given as contact forces: point forces
+// p n dA (outward, as the particles press) at the 4 x 4 Gauss points of every cell (an
+// independent quadrature: the fields use degree + 1 points), spread to the nodes with the
+// shape functions.  Every node then reads p, the seam's and the
+// edges' nodes too (each carries its own side's share of the load).  The tolerance 1e-4: the
+// two quadratures of N_I n dA on the 30 degree curved cells differ by 5.3e-5 (degree 1) and
+// 1.3e-5 (degree 2); the node's normal averaged instead (|n_I| / a_I) reads 2% low there, a
+// node's cells missed half or twice.
+TEST(MembraneOutput, ContactPressureOfUniformContactForcesIsThePressure) {
+  for (const unsigned int degree : {1u, 2u}) {
+    Membrane m(scenes::tube(4, 3, 3, degree, EdgeCondition::sealed));
+    const double p = 80e3;
+    Vector<double> forces(m.n_dofs());
+    const dealii::QGauss<2> fine(4);
+    for (unsigned int c = 0; c < m.n_cells(); ++c)
+      for (unsigned int q = 0; q < fine.size(); ++q) {
+        const ReferencePoint g = m.geometry().evaluate(c, fine.point(q));
+        const dealii::Tensor<1, 3> n_dA = cross_product_3d(g.dX[0], g.dX[1]) * fine.weight(q);
+        m.add_point_force(PointForce{c, fine.point(q), p * n_dA}, forces);
+      }
+    const MembraneFields f = membrane_fields(m, forces);
+    double worst = 0.0;
+    for (const double value : f.contact_pressure)
+      worst = std::max(worst, std::abs(value / p - 1.0));
+    std::printf("degree %u: %zu nodes, %zu quads, largest |p_I / p - 1| = %.2e\n", degree, f.position.size(),
+                f.quads.size(), worst);
+    EXPECT_LT(worst, 1e-4);
+    EXPECT_EQ(f.quads.size(), m.n_cells() * degree * degree);
+    // The areas tile the reference sleeve: theta R H.
+    double area = 0.0;
+    for (const double a : f.area)
+      area += a;
+    EXPECT_NEAR(area, 0.5 * M_PI * 0.05 * 0.04, 1e-9);
+  }
+}
+
+// The .vtu output is written and carries the documented fields (their values: the pvpython
+// test of the `triaxial` outputs, tests/app/check_results_paraview.py).
 TEST(MembraneOutput, WritesVtuWithFields) {
   Membrane m(scenes::tube(4, 3, 3, 2, EdgeCondition::sealed));
   inflate(m, 1.1, 1);
   const std::string file = "membrane_output_test.vtu";
-  write_membrane_vtu(m, file);
+  write_membrane_vtu(m, file, Vector<double>());
   std::FILE *f = std::fopen(file.c_str(), "r");
   ASSERT_NE(f, nullptr);
   std::string text;
