@@ -33,6 +33,7 @@ inline constexpr HistoryColumn history_columns[] = {
     {"lw_lateral_band", "Pa", "%.9g"},
     {"segment", "1", "%.0f"},
     {"inertial_number", "1", "%.6g"},
+    {"energy_balance_error", "1", "%.3g"},
 };
 inline constexpr std::size_t n_history_columns = sizeof history_columns / sizeof history_columns[0];
 /// The index of `stage`, the one text column.

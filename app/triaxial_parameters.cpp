@@ -608,13 +608,21 @@ void OutputParameters::declare_parameters(ParameterHandler &prm) {
       "(porosity, coordination, Love-Weber sigma_zz, sigma_rr, sigma_theta and q, mean particle "
       "rotation since the stage began, the membrane's radial displacement) into profiles.csv and "
       "the snapshot's /profiles; 0 = none.");
-  prm.declare_entry("Progress interval", number(OutputParameters().progress_interval), Patterns::Double(0, max_double),
-                    "Wall-clock seconds between progress lines when stdout is a file or a pipe (on a terminal one "
-                    "line per stage is updated in place; --quiet prints none); > 0.");
-  prm.declare_entry("Plots", OutputParameters().plots ? "true" : "false", Patterns::Bool(),
-                    "At the end, stress_strain.png (the stress ratio and the volumetric strain against the axial "
-                    "strain) and profiles.png (the height profiles), by scripts/plot_results.py with Debian's "
-                    "python3-matplotlib; skipped with a message where it is missing.");
+  prm.declare_entry(
+      "Progress interval", number(OutputParameters().progress_interval), Patterns::Double(0, max_double),
+      "Wall-clock seconds between progress lines when stdout is a file or a pipe (on a terminal one "
+      "line per stage is updated in place; --quiet prints none); > 0.");
+  prm.declare_entry(
+      "Energy balance", OutputParameters().energy_balance ? "true" : "false", Patterns::Bool(),
+      "Book the particles' energies every step (kinetic, elastic, dissipated, the work of the "
+      "platens, the cylinder and the membrane) for history.csv's energy_balance_error (7% of the "
+      "stepping's time on the wedge_triaxial example, one thread); false: the column is empty "
+      "(nan) and the books cost nothing; the results are the same bits either way.");
+  prm.declare_entry(
+      "Plots", OutputParameters().plots ? "true" : "false", Patterns::Bool(),
+      "At the end, stress_strain.png (the stress ratio and the volumetric strain against the axial "
+      "strain) and profiles.png (the height profiles), by scripts/plot_results.py with Debian's "
+      "python3-matplotlib; skipped with a message where it is missing.");
   prm.declare_entry(
       "Profile radial bins", std::to_string(OutputParameters().radial_bins), Patterns::Integer(0, 1000),
       "The same along the radius in this many annuli of equal width out to the lateral boundary; 0 = "
@@ -629,6 +637,7 @@ void OutputParameters::parse_parameters(ParameterHandler &prm) {
   final_packing = prm.get("Final packing");
   snapshot_rows = static_cast<unsigned int>(prm.get_integer("Snapshot rows"));
   plots = prm.get_bool("Plots");
+  energy_balance = prm.get_bool("Energy balance");
   progress_interval = prm.get_double("Progress interval");
   height_bins = static_cast<unsigned int>(prm.get_integer("Profile height bins"));
   radial_bins = static_cast<unsigned int>(prm.get_integer("Profile radial bins"));

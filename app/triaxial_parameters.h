@@ -182,9 +182,11 @@ struct OutputParameters {
   double interval = 1000; ///< between history rows, in `unit`
   IntervalUnit unit = IntervalUnit::steps;
   std::string final_packing = "final_packing.csv"; ///< in the output directory
-  double progress_interval = 10.0; ///< s of wall time between progress lines in a log
-  bool plots = true; ///< stress_strain.png and profiles.png at the end (plots.h)
-  unsigned int height_bins = 10, radial_bins = 5;  ///< profiles at each snapshot; 0: none that way
+  double progress_interval = 10.0;                 ///< s of wall time between progress lines in a log
+  bool plots = true;
+  bool energy_balance = true; ///< book the energies every step: history's energy_balance_error ///<
+                              ///< stress_strain.png and profiles.png at the end (plots.h)
+  unsigned int height_bins = 10, radial_bins = 5; ///< profiles at each snapshot; 0: none that way
   unsigned int snapshot_rows =
       20; ///< a snapshot (results_NNNNN.h5, membrane .vtu) every this many history rows; 0: none
 

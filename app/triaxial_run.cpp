@@ -41,7 +41,8 @@ std::string fmt(double x) {
 }
 } // namespace
 
-TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output, StageProgress::Mode progress)
+TriaxialRun::TriaxialRun(const TriaxialParameters &prm, const OutputFolder &output,
+                         StageProgress::Mode progress)
     : prm_(prm), dir_(output.path()), progress_(progress, prm.output.progress_interval), results_(dir_) {
   const auto start = Clock::now();
   make_specimen();
@@ -104,6 +105,7 @@ void TriaxialRun::make_specimen() {
   const OutputParameters &o = prm_.output;
   settings.track_rotation =
       o.snapshot_rows > 0 && o.height_bins + o.radial_bins > 0; // the profiles' rotation
+  settings.track_energy = o.energy_balance;
   sys_ = std::make_unique<dem::DemSystem>(mats, settings);
   for (std::size_t i = 0; i < packing.size(); ++i) {
     sys_->add_particle(packing.positions[i], packing.radii[i], ball,
@@ -147,6 +149,7 @@ void TriaxialRun::make_specimen() {
   h_ref_ = height();
   v_ref_ = volume();
   previous_row_height_ = h_ref_;
+  energy_start_ = sys_->energy().balance();
   std::printf("specimen: %zu particles in a %.1f degree wedge, R = %.2f mm, H = %.2f mm, porosity %.4f, "
               "dt = %.3g s\n",
               packing.size(), 180.0 / M_PI * sys_->wedge().angle(), 1e3 * R, 1e3 * H,
@@ -344,10 +347,11 @@ void TriaxialRun::after_window(Stage stage, const triaxial::Window &w) {
   const double target =
       stage == Stage::preparation && prm_.preparation.stress > 0.0 ? prm_.preparation.stress : lateral;
   char text[160];
-  std::snprintf(text, sizeof text,
-                "sigma_axial/target - 1 = %+.4f, sigma_radial/target - 1 = %+.4f, unbalanced force ratio %.3g, "
-                "porosity %.4f",
-                w.axial / target - 1.0, w.radial / lateral - 1.0, w.unbalanced, w.porosity);
+  std::snprintf(
+      text, sizeof text,
+      "sigma_axial/target - 1 = %+.4f, sigma_radial/target - 1 = %+.4f, unbalanced force ratio %.3g, "
+      "porosity %.4f",
+      w.axial / target - 1.0, w.radial / lateral - 1.0, w.unbalanced, w.porosity);
   progress_detail_ = text;
   report_progress(stage);
 }
@@ -363,9 +367,21 @@ void TriaxialRun::report_progress(Stage stage) {
   if (loading) // the path travelled: strain turns count both ways
     loading_travel_ += std::abs(eps_a - progress_strain_);
   progress_strain_ = eps_a;
-  const double ratio = row_.n > 0 ? row_.mean_axial() / row_.mean_radial() : stages_->axial_stress() / lateral_->radial_stress();
-  const double done = loading && loading_path_ > 0.0 ? std::min(1.0, loading_travel_ / loading_path_) : std::nan("");
+  const double ratio = row_.n > 0 ? row_.mean_axial() / row_.mean_radial()
+                                  : stages_->axial_stress() / lateral_->radial_stress();
+  const double done =
+      loading && loading_path_ > 0.0 ? std::min(1.0, loading_travel_ / loading_path_) : std::nan("");
   progress_.update(triaxial::stage_name(stage), sys_->steps_done(), eps_a, ratio, done, progress_detail_);
+}
+
+double TriaxialRun::energy_balance_error() const {
+  // The books' drift over the energy that went through them: the work of the walls and the
+  // membrane on the particles, what was dissipated, and the mechanical energy at the start.
+  if (!prm_.output.energy_balance)
+    return std::nan("");
+  const dem::EnergyBook e = sys_->energy();
+  const double through = std::abs(e.wall_work) + e.dissipated() + std::abs(energy_start_);
+  return through > 0.0 ? (e.balance() - energy_start_) / through : 0.0;
 }
 
 void TriaxialRun::write_row(Stage stage, const StressMean &s) {
@@ -399,7 +415,8 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
                lw[2],
                lw[3],
                static_cast<double>(stages_->segment()),
-               inertial};
+               inertial,
+               energy_balance_error()};
   for (std::size_t c = 0; c < n_history_columns; ++c) {
     if (c > 0)
       std::fputc(',', history_);
@@ -416,7 +433,8 @@ void TriaxialRun::write_row(Stage stage, const StressMean &s) {
   const bool loading = stage == Stage::shear || stage == Stage::isotropic;
   if (loading) {
     char text[160];
-    std::snprintf(text, sizeof text, "segment %u, volumetric strain %+.3f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa",
+    std::snprintf(text, sizeof text,
+                  "segment %u, volumetric strain %+.3f%%, sigma_axial %.2f kPa, sigma_radial %.2f kPa",
                   stages_->segment(), 100.0 * (1.0 - v / v_ref_), sa / 1e3, sr / 1e3);
     progress_detail_ = text;
   }

@@ -125,6 +125,10 @@ private:
   void after_step(Stage stage) override;
   void after_window(Stage stage, const triaxial::Window &w) override;
   void write_row(Stage stage, const StressMean &s);
+  /// (E_mech + dissipated - W) now minus at the start, over |W| + dissipated + |that start|:
+  /// the energy books' error relative to the energy through them (NaN with
+  /// Output/Energy balance = false).
+  double energy_balance_error() const;
   /// The progress line (stage_progress.h) after a step of `stage`, printed when due.
   void report_progress(Stage stage);
   void write_final_packing() const;
@@ -152,15 +156,17 @@ private:
   std::uint64_t interval_steps_ = 1, preparation_steps_ = 0, consolidation_steps_ = 0;
   StressMean row_;
   std::uint64_t shear_rows_ = 0, progress_rows_ = 1; // history rows written in shear; rows per progress line
-  std::string progress_detail_; // the stage's own figures for the progress line
+  std::string progress_detail_;                      // the stage's own figures for the progress line
   Stage progress_stage_ = Stage::preparation;
-  double loading_path_ = 0.0, loading_travel_ = 0.0, progress_strain_ = 0.0; // the program's strain path (ETA)
+  double loading_path_ = 0.0, loading_travel_ = 0.0,
+         progress_strain_ = 0.0; // the program's strain path (ETA)
   std::FILE *history_ = nullptr;
   double peak_ratio_ = 0.0, strain_at_peak_ = 0.0; // past the ramp
   double ramp_peak_ratio_ = 0.0;                   // the largest ratio within the ramp
   double shear_start_ratio_ = 0.0;                 // sigma_a / sigma_r of the last consolidation window
   double mean_diameter_ = 0.0;                     // of the particles (m): the inertial number's d
   double previous_row_time_ = 0.0, previous_row_height_ = 0.0; // the last history row's (s, m)
+  double energy_start_ = 0.0;                                  // the energy balance's value at the start (J)
   double max_inertial_number_ = 0.0;                           // of the loading's rows
   bool warned_inertial_ = false;
   double bottom_travel_ = 0.0, top_travel_ = 0.0; // the platens' z motion over the consolidation (m)

@@ -49,7 +49,7 @@ with open(os.path.join(folder, "history.csv")) as f:
     rows = list(reader)
 # The CSV's formats, as the program prints them (app/history_columns.h).
 formats = {"coordination_number": "%.6g", "unbalanced_force_ratio": "%.6g", "inertial_number": "%.6g",
-           "segment": "%.0f"}
+           "segment": "%.0f", "energy_balance_error": "%.3g"}
 table = h5py.File(os.path.join(folder, "results.h5"), "r")
 history = table["history"]
 check(sorted(history.keys()) == sorted(header), "history columns %s differ from the CSV's %s" % (sorted(history.keys()), header))

@@ -11,7 +11,10 @@
 
 #include <hdf5.h>
 
-#include <regex>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -157,9 +160,17 @@ TEST(ResultsOutput, DefaultsPrintAsWrittenAndASpeedLimitOfZeroIsRefused) {
   std::string log;
   ASSERT_EQ(run_triaxial("print-parameters", log), 0);
   EXPECT_NE(log.find("set Membrane speed limit = 0.15\n"), std::string::npos);
-  std::smatch long_number;
-  EXPECT_FALSE(std::regex_search(log, long_number, std::regex("= -?[0-9]\\.[0-9]{12,}")))
-      << long_number.str();
+  // No value with 12 or more digits after its decimal point.
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t eq = line.find(" = "), dot = line.find('.', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || dot == std::string::npos || line.find_first_of("#", 0) < eq)
+      continue;
+    std::size_t digits = 0;
+    while (dot + 1 + digits < line.size() && std::isdigit(static_cast<unsigned char>(line[dot + 1 + digits])))
+      ++digits;
+    EXPECT_LT(digits, 12u) << line;
+  }
   const std::string prm = write_file("tiny.prm", tiny_case);
   EXPECT_EQ(
       run_triaxial("run " + prm + " --output " + (work_dir() / "never").string() +
@@ -169,4 +180,45 @@ TEST(ResultsOutput, DefaultsPrintAsWrittenAndASpeedLimitOfZeroIsRefused) {
   EXPECT_NE(log.find("Coupling/Membrane speed limit"), std::string::npos) << log;
   EXPECT_NE(log.find("> 0 (m/s)"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(work_dir() / "never"));
+}
+
+// history.csv's energy_balance_error: the books (kinetic, elastic, dissipated, the work of the
+// platens, the cylinder or the membrane on the particles) close to below 1e-3 of the energy
+// through them on every loading row, in the rigid cylinder and under the membrane (measured at
+// most 3.2e-5 in both on the tiny specimen; a term not booked, such as the membrane's work,
+// would leave percent).  With Output/Energy balance = false the column is empty (nan).
+TEST(ResultsOutput, EnergyBooksCloseOnEveryLoadingRow) {
+  const std::string prm = write_file("tiny.prm", tiny_case);
+  for (const char *lateral : {"rigid cylinder", "membrane"}) {
+    const fs::path out = work_dir() / "energy";
+    fs::remove_all(out);
+    std::string log, header;
+    ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() +
+                               " --set 'Lateral boundary/Type=" + lateral +
+                               "' --set 'Loading/Final axial strain=0.01' --set 'Output/Snapshot rows=0'",
+                           log),
+              0)
+        << log;
+    double worst = 0.0;
+    std::size_t rows = 0;
+    for (const auto &row : read_history(out / "history.csv", header))
+      if (row.at("stage") == "shear") {
+        worst = std::max(worst, std::abs(std::stod(row.at("energy_balance_error"))));
+        ++rows;
+      }
+    std::printf("%s: largest |energy_balance_error| over %zu shear rows %.2e\n", lateral, rows, worst);
+    EXPECT_GT(rows, 10u);
+    EXPECT_LT(worst, 1e-3) << lateral;
+  }
+  const fs::path out = work_dir() / "no_energy";
+  fs::remove_all(out);
+  std::string log, header;
+  ASSERT_EQ(run_triaxial("run " + prm + " --output " + out.string() +
+                             " --set 'Loading/Final axial strain=0.002' --set 'Output/Energy balance=false'",
+                         log),
+            0)
+      << log;
+  const auto rows = read_history(out / "history.csv", header);
+  ASSERT_FALSE(rows.empty());
+  EXPECT_EQ(rows.back().at("energy_balance_error"), "nan");
 }

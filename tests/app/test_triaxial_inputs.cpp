@@ -564,14 +564,18 @@ TEST(TriaxialInputs, SigintWritesTheStateReachedAndExits130) {
   const dem::PackingData p = dem::read_packing_csv((out / "final_packing.csv").string());
   EXPECT_TRUE(contains(summary, "\"n_particles\": " + std::to_string(p.size()) + ",")) << summary;
   EXPECT_GT(p.size(), 400u);
-  // Complete rows only: every line ends with a newline and has all 19 columns.
+  // Complete rows only: every line ends with a newline and has all the header's columns.
   const std::string history = read_text(out / "history.csv");
   ASSERT_FALSE(history.empty());
   EXPECT_EQ(history.back(), '\n');
   std::istringstream lines(history);
-  std::size_t n = 0;
+  std::string header;
+  std::getline(lines, header);
+  const auto commas = std::count(header.begin(), header.end(), ',');
+  EXPECT_EQ(commas, 19); // 20 columns
+  std::size_t n = 1;
   for (std::string line; std::getline(lines, line); ++n)
-    EXPECT_EQ(std::count(line.begin(), line.end(), ','), 18) << "line " << n + 1 << ": " << line;
+    EXPECT_EQ(std::count(line.begin(), line.end(), ','), commas) << "line " << n + 1 << ": " << line;
   EXPECT_GE(n, 21u);
 }
 
