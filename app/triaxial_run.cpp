@@ -254,7 +254,7 @@ void TriaxialRun::write_snapshot(Stage stage) {
     // The same state as a .vtu series (ParaView's own reader, the curved cells and the stresses).
     char name[32];
     std::snprintf(name, sizeof name, "membrane_%05zu.vtu", series_.size());
-    fem::write_membrane_vtu(m, dir_ + "/" + name, membrane_->contact_forces());
+    fem::write_membrane_vtu(m, f, dir_ + "/" + name);
     series_.emplace_back(sys_->time(), name);
     // The whole series again at each snapshot, atomically: a reader (ParaView while the run goes
     // on, or after an interrupted run) sees the last complete one.

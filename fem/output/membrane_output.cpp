@@ -14,10 +14,7 @@ namespace fem {
 
 using namespace dealii;
 
-void write_membrane_vtu(Membrane &membrane, const std::string &filename,
-                        const Vector<double> &contact_forces) {
-  const MembraneFields fields = membrane_fields(membrane, contact_forces); // the stress cache at u too
-
+void write_membrane_vtu(const Membrane &membrane, const MembraneFields &fields, const std::string &filename) {
   const unsigned int n_cells = membrane.n_cells(), n_q = membrane.quadrature_points_per_cell();
   const double t0 = membrane.parameters().material.thickness;
   const QGauss<2> quadrature(membrane.basis().degree() + 1);

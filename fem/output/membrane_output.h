@@ -8,15 +8,14 @@
 //   contact_pressure        the particles' contact pressure (Pa): the nodal one of
 //                           membrane_fields.h interpolated and averaged over the cell
 #include "fem/membrane/membrane.h"
+#include "fem/output/membrane_fields.h"
 
 #include <string>
 
 namespace fem {
 
-/// Writes `filename`; `contact_forces`: the particles' contact forces per raw dof (N), or empty.
-/// Refreshes the stress cache at the current displacement first (one residual assembly), so
-/// the stresses belong to the displacement written.
-void write_membrane_vtu(Membrane &membrane, const std::string &filename,
-                        const dealii::Vector<double> &contact_forces);
+/// Writes `filename`; `fields`: membrane_fields() of its current state (which refreshed the
+/// stress cache at the displacement, so the stresses belong to the displacement written).
+void write_membrane_vtu(const Membrane &membrane, const MembraneFields &fields, const std::string &filename);
 
 } // namespace fem

@@ -175,7 +175,7 @@ TEST(MembraneOutput, WritesVtuWithFields) {
   Membrane m(scenes::tube(4, 3, 3, 2, EdgeCondition::sealed));
   inflate(m, 1.1, 1);
   const std::string file = "membrane_output_test.vtu";
-  write_membrane_vtu(m, file, Vector<double>());
+  write_membrane_vtu(m, membrane_fields(m, Vector<double>()), file);
   std::FILE *f = std::fopen(file.c_str(), "r");
   ASSERT_NE(f, nullptr);
   std::string text;
